@@ -296,6 +296,7 @@ void gait_params_guess(double *p);
 /* Copies the shipped walking gait (the optimised default) into p. */
 void gait_params_default(double *p);
 
+
 /* Parses text of "name value" lines ('#' starts a comment; blank lines
  * ignored) into p, which should hold a starting vector: variables not named
  * keep their value. On error returns GAIT_EPARSE (unknown name, bad number,
@@ -332,6 +333,24 @@ void gait_env_default(gait_env *env);
 
 /* Checks an environment: GAIT_OK or GAIT_EINVAL. */
 int gait_env_check(const gait_env *env);
+
+/* ---------------------------------------------------------------- presets */
+
+/* The shipped gaits: each a design vector with the environment it was
+ * optimised for ("level" = gait_params_default at gait_env_default; the
+ * load and incline conditions of Dorn et al. 2015, docs/results.md). */
+int gait_preset_count(void);
+/* Short name ("level", "load8", "incline5", ...) and a one-line description
+ * of preset i; NULL for i out of range. */
+const char *gait_preset_name(int i);
+const char *gait_preset_description(int i);
+/* Index of a named preset, or -1 (also for NULL). */
+int gait_preset_index(const char *name);
+/* Copies preset i's design vector into params[GAIT_NPARAM] and its
+ * environment (gait_env_default with the preset's incline and load) into
+ * env; either may be NULL. GAIT_OK, or GAIT_EINVAL for i out of range (then
+ * nothing is written). */
+int gait_preset(int i, double *params, gait_env *env);
 
 /* Sets one environment field from text, e.g. ("incline", "0.0873"). Keys are
  * the field names. Returns GAIT_OK, GAIT_EINVAL (unknown key) or GAIT_EPARSE

@@ -43,7 +43,7 @@
 #define QD0_FIRST 65
 #define QD0_LAST 73
 #define CKPT_MAGIC "gait-optimize-checkpoint"
-#define CKPT_VERSION 1
+#define CKPT_VERSION 2
 
 /* ===================================================================== PRNG */
 
@@ -123,6 +123,8 @@ typedef struct options {
     int have_target;
     double target;
     double tolx;
+    long patience;               /* 0: off */
+    double patience_tol;         /* relative improvement that counts */
     int threads;
     const char *out, *checkpoint, *resume, *log;
     char *saved_out, *saved_log; /* paths taken from a checkpoint (owned) */
@@ -155,6 +157,9 @@ static void usage(FILE *f)
 "  --target-objective X  stop once the best objective is <= X\n"
 "  --tol-x X             stop once sigma*sqrt(max C_ii) < X (default 1e-9,\n"
 "                        in normalised units)\n"
+"  --patience P          stop once the best has not improved by more than\n"
+"                        --patience-tol (relative) for P generations (0: off)\n"
+"  --patience-tol T      relative improvement that resets --patience (1e-4)\n"
 "  --threads T           evaluation threads (default 2)\n"
 "  --out FILE            best vector (gait_params_format), rewritten\n"
 "                        atomically whenever the best improves\n"
@@ -226,6 +231,7 @@ static void parse_args(int argc, char **argv, options *o)
     o->seed = 1;
     o->gens = 1000;
     o->tolx = 1e-9;
+    o->patience_tol = 1e-4;
     o->threads = 2;
     gait_env_default(&o->env);
 
@@ -315,6 +321,12 @@ static void parse_args(int argc, char **argv, options *o)
             if (parse_double(val, &d) || d < 0) die("bad --tol-x '%s'", val);
             o->tolx = d;
             o->tolx_given = 1;
+        } else if (!strcmp(name, "--patience")) {
+            if (parse_long(val, &l) || l < 0) die("bad --patience '%s'", val);
+            o->patience = l;
+        } else if (!strcmp(name, "--patience-tol")) {
+            if (parse_double(val, &d) || !(d >= 0 && d < 1)) die("bad --patience-tol '%s' (need 0 <= T < 1)", val);
+            o->patience_tol = d;
         } else if (!strcmp(name, "--threads")) {
             if (parse_long(val, &l) || l < 1 || l > 1024) die("bad --threads '%s' (need 1..1024)", val);
             o->threads = (int)l;
@@ -361,6 +373,8 @@ typedef struct state {
     double pen_base;             /* last bound-penalty base weight */
     double best_f;
     long best_gen, best_eval;
+    double ref_f;                /* best at the last improvement by more than --patience-tol */
+    long ref_gen;                /* generation of that improvement */
     gait_result best_res;
     double best_x[GAIT_NPARAM];
 } state;
@@ -654,6 +668,7 @@ static void write_checkpoint(const state *s, const options *o)
     put_vec(f, "B", s->B, n * n);
     put_vec(f, "D", s->D, n);
     fprintf(f, "best %a %ld %ld\n", s->best_f, s->best_gen, s->best_eval);
+    fprintf(f, "stall %a %ld\n", s->ref_f, s->ref_gen);
     put_result(f, &s->best_res);
     put_vec(f, "best_x", s->best_x, GAIT_NPARAM);
     fprintf(f, "end\n");
@@ -757,6 +772,7 @@ static int load_checkpoint(const char *path, options *o, state *s)
     char *buf = read_file(path, &len), *str;
     reader r;
     int i, n;
+    long version;
     gait_env *e = &o->env;
     gait_result *b = &s->best_res;
     if (!buf) {
@@ -767,7 +783,8 @@ static int load_checkpoint(const char *path, options *o, state *s)
     r.path = path;
     r.bad = 0;
     rd_key(&r, CKPT_MAGIC);
-    if (rd_l(&r) != CKPT_VERSION) rd_fail(&r, "version");
+    version = rd_l(&r);
+    if (version != 1 && version != CKPT_VERSION) rd_fail(&r, "version");
     rd_key(&r, "library");
     str = rd_rest(&r);
     if (!r.bad && strcmp(str, gait_version()) != 0)
@@ -882,6 +899,14 @@ static int load_checkpoint(const char *path, options *o, state *s)
     s->best_f = rd_d(&r);
     s->best_gen = rd_l(&r);
     s->best_eval = rd_l(&r);
+    if (version >= 2) {
+        rd_key(&r, "stall");
+        s->ref_f = rd_d(&r);
+        s->ref_gen = rd_l(&r);
+    } else {
+        s->ref_f = s->best_f;
+        s->ref_gen = s->best_gen;
+    }
     rd_key(&r, "best_result");
     b->objective = rd_d(&r);
     b->j_fail = rd_d(&r);
@@ -1280,6 +1305,8 @@ int main(int argc, char **argv)
         s.nevals = 1;
         s.best_f = s.best_res.objective;
         s.best_gen = 0;
+        s.ref_f = s.best_f;
+        s.ref_gen = 0;
         s.best_eval = 1;
         memcpy(s.best_x, s.start, sizeof s.best_x);
         s.elapsed = now_s() - t0;
@@ -1375,6 +1402,10 @@ int main(int argc, char **argv)
             s.best_eval = s.nevals - lambda + gbest + 1;
             memcpy(s.best_x, X + (size_t)gbest * GAIT_NPARAM, sizeof s.best_x);
             improved = 1;
+        }
+        if (s.best_f < s.ref_f - o.patience_tol * fabs(s.ref_f)) {
+            s.ref_f = s.best_f;
+            s.ref_gen = s.gen;
         }
 
         /* ---- CMA-ES update (tutorial eqs. 39-47, Table 1) */
@@ -1483,6 +1514,10 @@ int main(int argc, char **argv)
             stop = stopbuf;
         } else if (cond > 1e14) {
             snprintf(stopbuf, sizeof stopbuf, "covariance matrix ill-conditioned (condition %.3g > 1e14)", cond);
+            stop = stopbuf;
+        } else if (o.patience > 0 && s.gen - s.ref_gen >= o.patience) {
+            snprintf(stopbuf, sizeof stopbuf, "no improvement by more than %g (relative) in %ld generations",
+                     o.patience_tol, o.patience);
             stop = stopbuf;
         } else if (s.gen >= o.gens)
             stop = "maximum generation reached";

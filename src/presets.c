@@ -1,0 +1,62 @@
+/* presets.c - the shipped gaits: named design vectors with their environments.
+ *
+ * "level" is the shipped default (gait_params_default) at gait_env_default().
+ * The experiment conditions of Dorn et al. (2015), loads on the level and
+ * unloaded inclines, are optimised in a chain from it (docs/results.md); each
+ * table is generated from an optimiser output file. */
+
+#include <string.h>
+
+#include "../gait.h"
+#include "gait_internal.h"
+
+typedef struct {
+    const char *name;
+    const char *description;
+    double incline_deg; /* uphill + */
+    double load;        /* kg */
+    const double *params;
+} preset;
+
+static const double level_params[GAIT_NPARAM] = {
+#include "default_params.def"
+};
+
+static const preset presets[] = {
+    {"level", "level ground, unloaded (the shipped default)", 0.0, 0.0, level_params},
+};
+
+#define NPRESET ((int)(sizeof presets / sizeof presets[0]))
+
+int gait_preset_count(void) { return NPRESET; }
+
+const char *gait_preset_name(int i)
+{
+    return i >= 0 && i < NPRESET ? presets[i].name : NULL;
+}
+
+const char *gait_preset_description(int i)
+{
+    return i >= 0 && i < NPRESET ? presets[i].description : NULL;
+}
+
+int gait_preset_index(const char *name)
+{
+    int i;
+    if (!name) return -1;
+    for (i = 0; i < NPRESET; i++)
+        if (strcmp(name, presets[i].name) == 0) return i;
+    return -1;
+}
+
+int gait_preset(int i, double *params, gait_env *env)
+{
+    if (i < 0 || i >= NPRESET) return GAIT_EINVAL;
+    if (params) memcpy(params, presets[i].params, sizeof(double) * GAIT_NPARAM);
+    if (env) {
+        gait_env_default(env);
+        env->incline = presets[i].incline_deg * (GAIT_PI / 180.0);
+        env->load = presets[i].load;
+    }
+    return GAIT_OK;
+}
