@@ -204,3 +204,14 @@ clean:
 	rm -rf $(BUILD)
 
 FORCE:
+
+# optimize: an IPOP search (one restart) interrupted twice, before and after
+# its restart, and resumed from its checkpoint ends with the same best vector
+# as the uninterrupted search (docs/optimize.md, "Checkpoint and resume").
+OPT_SMOKE = $(BUILD)/optimize --gens 2 --pop 4 --threads 1 --duration 0.3 --restarts 1
+EXAMPLE_SMOKE += $(OPT_SMOKE) --out $(BUILD)/smoke_ipop.txt >/dev/null && \
+    $(OPT_SMOKE) --max-evals 7 --out $(BUILD)/smoke_ipop_r.txt \
+        --checkpoint $(BUILD)/smoke_ipop_r.ckpt >/dev/null && \
+    $(BUILD)/optimize --resume $(BUILD)/smoke_ipop_r.ckpt --max-evals 17 --threads 2 >/dev/null && \
+    $(BUILD)/optimize --resume $(BUILD)/smoke_ipop_r.ckpt --max-evals 0 >/dev/null && \
+    cmp $(BUILD)/smoke_ipop.txt $(BUILD)/smoke_ipop_r.txt;

@@ -43,7 +43,8 @@
 #define QD0_FIRST 65
 #define QD0_LAST 73
 #define CKPT_MAGIC "gait-optimize-checkpoint"
-#define CKPT_VERSION 2
+#define CKPT_VERSION 3 /* 3: restarts (IPOP); 1 and 2 are still read */
+#define COND_MAX 1e14  /* stop a run when the condition number of C exceeds this */
 
 /* ===================================================================== PRNG */
 
@@ -125,12 +126,18 @@ typedef struct options {
     double tolx;
     long patience;               /* 0: off */
     double patience_tol;         /* relative improvement that counts */
+    int tol_flat;                /* end a run after this many flat generations in a row (0: off) */
+    int restarts;                /* IPOP restarts after the first run */
+    long max_evals;              /* evaluation budget of the whole search (0: none) */
+    double ipop_factor;          /* population growth per restart */
+    int restart_from_best;       /* restart at the best so far (1) or at the start (0) */
     int threads;
     const char *out, *checkpoint, *resume, *log;
     char *saved_out, *saved_log; /* paths taken from a checkpoint (owned) */
     /* which search options were given (to warn about them on --resume) */
     int search_given;
     int gens_given, target_given, tolx_given;
+    int patience_given, patience_tol_given, tol_flat_given, restarts_given, max_evals_given;
 } options;
 
 static void usage(FILE *f)
@@ -160,6 +167,16 @@ static void usage(FILE *f)
 "  --patience P          stop once the best has not improved by more than\n"
 "                        --patience-tol (relative) for P generations (0: off)\n"
 "  --patience-tol T      relative improvement that resets --patience (1e-4)\n"
+"  --tol-flat N          end a run after N flat-fitness generations in a row\n"
+"                        (default 5; 0: off)\n"
+"restarts (IPOP-CMA-ES, Auger & Hansen 2005):\n"
+"  --restarts R          after a run ends by a stop rule (--gens, --tol-x,\n"
+"                        condition, --patience, --tol-flat), start a new\n"
+"                        one, up to R times (default 0: no restarts)\n"
+"  --ipop-factor K       population of restart r: lambda * K^r (default 2)\n"
+"  --restart-from start|best  mean of a new run: the start vector (default,\n"
+"                        as in IPOP) or the best vector so far\n"
+"  --max-evals N         evaluation budget of the whole search (0: none)\n"
 "  --threads T           evaluation threads (default 2)\n"
 "  --out FILE            best vector (gait_params_format), rewritten\n"
 "                        atomically whenever the best improves\n"
@@ -232,6 +249,8 @@ static void parse_args(int argc, char **argv, options *o)
     o->gens = 1000;
     o->tolx = 1e-9;
     o->patience_tol = 1e-4;
+    o->tol_flat = 5;
+    o->ipop_factor = 2.0;
     o->threads = 2;
     gait_env_default(&o->env);
 
@@ -324,9 +343,32 @@ static void parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(name, "--patience")) {
             if (parse_long(val, &l) || l < 0) die("bad --patience '%s'", val);
             o->patience = l;
+            o->patience_given = 1;
         } else if (!strcmp(name, "--patience-tol")) {
             if (parse_double(val, &d) || !(d >= 0 && d < 1)) die("bad --patience-tol '%s' (need 0 <= T < 1)", val);
             o->patience_tol = d;
+            o->patience_tol_given = 1;
+        } else if (!strcmp(name, "--tol-flat")) {
+            if (parse_long(val, &l) || l < 0 || l > 1000000) die("bad --tol-flat '%s'", val);
+            o->tol_flat = (int)l;
+            o->tol_flat_given = 1;
+        } else if (!strcmp(name, "--restarts")) {
+            if (parse_long(val, &l) || l < 0 || l > 60) die("bad --restarts '%s' (need 0..60)", val);
+            o->restarts = (int)l;
+            o->restarts_given = 1;
+        } else if (!strcmp(name, "--max-evals")) {
+            if (parse_long(val, &l) || l < 0) die("bad --max-evals '%s'", val);
+            o->max_evals = l;
+            o->max_evals_given = 1;
+        } else if (!strcmp(name, "--ipop-factor")) {
+            if (parse_double(val, &d) || !(d >= 1 && d <= 10)) die("bad --ipop-factor '%s' (need 1..10)", val);
+            o->ipop_factor = d;
+            o->search_given = 1;
+        } else if (!strcmp(name, "--restart-from")) {
+            if (!strcmp(val, "start")) o->restart_from_best = 0;
+            else if (!strcmp(val, "best")) o->restart_from_best = 1;
+            else die("--restart-from must be 'start' or 'best', not '%s'", val);
+            o->search_given = 1;
         } else if (!strcmp(name, "--threads")) {
             if (parse_long(val, &l) || l < 1 || l > 1024) die("bad --threads '%s' (need 1..1024)", val);
             o->threads = (int)l;
@@ -373,8 +415,16 @@ typedef struct state {
     double pen_base;             /* last bound-penalty base weight */
     double best_f;
     long best_gen, best_eval;
-    double ref_f;                /* best at the last improvement by more than --patience-tol */
+    double ref_f;                /* run best at its last improvement by more than --patience-tol */
     long ref_gen;                /* generation of that improvement */
+    /* restarts (checkpoint version 3) */
+    int restart;                 /* index of the current run, 0 = the first */
+    int lambda0;                 /* population of the first run */
+    long run_gen0;               /* generations completed before this run started */
+    long run_eval0;              /* evaluations before this run started */
+    double run_best_f;           /* best objective of this run */
+    int flat_count;              /* flat-fitness generations in a row */
+    double cond;                 /* condition number of C at the last eigendecomposition */
     gait_result best_res;
     double best_x[GAIT_NPARAM];
 } state;
@@ -644,6 +694,9 @@ static void write_checkpoint(const state *s, const options *o)
     fprintf(f, "gens %ld\n", o->gens);
     fprintf(f, "target %d %a\n", o->have_target, o->target);
     fprintf(f, "tolx %a\n", o->tolx);
+    fprintf(f, "stopping %ld %a %d %d %ld\n", o->patience, o->patience_tol, o->tol_flat, o->restarts,
+            o->max_evals);
+    fprintf(f, "ipop %a %d\n", o->ipop_factor, o->restart_from_best);
     fprintf(f, "out_file %s\n", o->out ? o->out : "-");
     fprintf(f, "log_file %s\n", o->log ? o->log : "-");
     put_vec(f, "lower", s->lower, GAIT_NPARAM);
@@ -669,6 +722,8 @@ static void write_checkpoint(const state *s, const options *o)
     put_vec(f, "D", s->D, n);
     fprintf(f, "best %a %ld %ld\n", s->best_f, s->best_gen, s->best_eval);
     fprintf(f, "stall %a %ld\n", s->ref_f, s->ref_gen);
+    fprintf(f, "restart %d %d %ld %ld %a %d %a\n", s->restart, s->lambda0, s->run_gen0, s->run_eval0,
+            s->run_best_f, s->flat_count, s->cond);
     put_result(f, &s->best_res);
     put_vec(f, "best_x", s->best_x, GAIT_NPARAM);
     fprintf(f, "end\n");
@@ -784,7 +839,7 @@ static int load_checkpoint(const char *path, options *o, state *s)
     r.bad = 0;
     rd_key(&r, CKPT_MAGIC);
     version = rd_l(&r);
-    if (version != 1 && version != CKPT_VERSION) rd_fail(&r, "version");
+    if (version < 1 || version > CKPT_VERSION) rd_fail(&r, "version");
     rd_key(&r, "library");
     str = rd_rest(&r);
     if (!r.bad && strcmp(str, gait_version()) != 0)
@@ -852,6 +907,28 @@ static int load_checkpoint(const char *path, options *o, state *s)
         if (!o->target_given) { o->have_target = have_target; o->target = target; }
         if (!o->tolx_given) o->tolx = tolx;
     }
+    if (version >= 3) {
+        long patience, max_evals;
+        double patience_tol;
+        int tol_flat, restarts;
+        rd_key(&r, "stopping");
+        patience = rd_l(&r);
+        patience_tol = rd_d(&r);
+        tol_flat = (int)rd_l(&r);
+        restarts = (int)rd_l(&r);
+        max_evals = rd_l(&r);
+        if (!o->patience_given) o->patience = patience;
+        if (!o->patience_tol_given) o->patience_tol = patience_tol;
+        if (!o->tol_flat_given) o->tol_flat = tol_flat;
+        if (!o->restarts_given) o->restarts = restarts;
+        if (!o->max_evals_given) o->max_evals = max_evals;
+        rd_key(&r, "ipop");
+        o->ipop_factor = rd_d(&r);
+        o->restart_from_best = (int)rd_l(&r);
+    } else {
+        o->ipop_factor = 2.0;
+        o->restart_from_best = 0;
+    }
     /* output files: the command line wins, else the previous session's */
     rd_key(&r, "out_file");
     str = rd_rest(&r);
@@ -906,6 +983,25 @@ static int load_checkpoint(const char *path, options *o, state *s)
     } else {
         s->ref_f = s->best_f;
         s->ref_gen = s->best_gen;
+    }
+    if (version >= 3) {
+        rd_key(&r, "restart");
+        s->restart = (int)rd_l(&r);
+        s->lambda0 = (int)rd_l(&r);
+        s->run_gen0 = rd_l(&r);
+        s->run_eval0 = rd_l(&r);
+        s->run_best_f = rd_d(&r);
+        s->flat_count = (int)rd_l(&r);
+        s->cond = rd_d(&r);
+        if (!r.bad && (s->restart < 0 || s->lambda0 < 2)) rd_fail(&r, "restart");
+    } else { /* one run, as version 2 ran it */
+        s->restart = 0;
+        s->lambda0 = s->lambda;
+        s->run_gen0 = 0;
+        s->run_eval0 = 0;
+        s->run_best_f = s->best_f;
+        s->flat_count = 0;
+        s->cond = 1.0;
     }
     rd_key(&r, "best_result");
     b->objective = rd_d(&r);
@@ -1099,8 +1195,15 @@ static void print_command(FILE *f, const char *argv0, const options *o, const st
     shell_quote(f, argv0);
     fprintf(f, " --from %s", o->from_default ? "default" : "guess");
     if (o->start_file) { fputs(" --start ", f); shell_quote(f, o->start_file); }
-    fprintf(f, " --seed %" PRIu64 " --pop %d --sigma-rel %s --gens %ld", o->seed, s->lambda,
+    fprintf(f, " --seed %" PRIu64 " --pop %d --sigma-rel %s --gens %ld", o->seed, s->lambda0,
             fmt_exact(b1, sizeof b1, o->sigma_rel), o->gens);
+    if (o->restarts > 0)
+        fprintf(f, " --restarts %d --ipop-factor %s --restart-from %s", o->restarts,
+                fmt_exact(b1, sizeof b1, o->ipop_factor), o->restart_from_best ? "best" : "start");
+    if (o->max_evals > 0) fprintf(f, " --max-evals %ld", o->max_evals);
+    if (o->patience > 0)
+        fprintf(f, " --patience %ld --patience-tol %s", o->patience, fmt_exact(b1, sizeof b1, o->patience_tol));
+    fprintf(f, " --tol-flat %d", o->tol_flat);
     fprintf(f, " --duration %s --load %s --speed %s", fmt_exact(b1, sizeof b1, e->duration),
             fmt_exact(b2, sizeof b2, e->load), fmt_exact(b3, sizeof b3, e->target_speed));
     if (o->have_incline_deg && e->incline == o->incline_deg * (OPT_PI / 180.0))
@@ -1204,6 +1307,123 @@ static void init_search(const options *o, state *s)
     s->pen_base = 0.0;
     s->best_f = HUGE_VAL;
     s->best_gen = s->best_eval = 0;
+    s->restart = 0;
+    s->lambda0 = s->lambda;
+    s->run_gen0 = s->run_eval0 = 0;
+    s->run_best_f = HUGE_VAL;
+    s->flat_count = 0;
+    s->cond = 1.0;
+}
+
+/* ================================================================ restarts */
+
+/* Population of run r: round(lambda0 K^r), at most 100000. */
+static int restart_lambda(int lambda0, double factor, int r)
+{
+    double l = floor(lambda0 * pow(factor, (double)r) + 0.5);
+    return l > 100000.0 ? 100000 : (int)l;
+}
+
+/* Starts run s->restart + 1 (IPOP-CMA-ES, Auger & Hansen 2005): a larger
+ * population, and the initial distribution of the first run (sigma = 1,
+ * C = I, fresh paths and bound-penalty weights) around the start vector or,
+ * with --restart-from best, around the best vector so far. Draws no random
+ * numbers. The caller re-derives the strategy parameters and buffers. */
+static void start_new_run(const options *o, state *s)
+{
+    int j, n = s->n;
+    s->restart++;
+    s->lambda = restart_lambda(s->lambda0, o->ipop_factor, s->restart);
+    s->run_gen0 = s->gen;
+    s->run_eval0 = s->counteval;
+    s->eigeneval = s->counteval;
+    s->sigma = 1.0;
+    for (j = 0; j < n * n; j++) s->C[j] = s->B[j] = 0.0;
+    for (j = 0; j < n; j++) {
+        int i = s->free_idx[j];
+        s->m[j] = o->restart_from_best ? (s->best_x[i] - s->start[i]) / s->scale[i] : 0.0;
+        s->pc[j] = s->ps[j] = 0.0;
+        s->C[j * n + j] = s->B[j * n + j] = s->D[j] = s->bmult[j] = 1.0;
+    }
+    s->pen_base = 0.0;
+    s->run_best_f = HUGE_VAL;
+    s->ref_f = HUGE_VAL;
+    s->ref_gen = s->gen;
+    s->flat_count = 0;
+    s->cond = 1.0;
+}
+
+/* Why the current run should end (a stop rule of this run), or NULL.
+ * Evaluated from the state alone, so a resumed checkpoint decides exactly
+ * as the uninterrupted run did; stopping options may differ on resume. */
+static const char *run_stop_reason(const options *o, const state *s, char *buf, size_t cap)
+{
+    int j, n = s->n;
+    double maxdiag = 0, sdiag;
+    for (j = 0; j < n; j++) maxdiag = fmax(maxdiag, s->C[j * n + j]);
+    sdiag = s->sigma * sqrt(maxdiag);
+    if (!isfinite(s->sigma) || !isfinite(sdiag)) return "non-finite step size";
+    if (sdiag < o->tolx) {
+        snprintf(buf, cap, "step size collapsed (sigma*sqrt(max C_ii) = %.3g < --tol-x %.3g)", sdiag, o->tolx);
+        return buf;
+    }
+    if (s->cond > COND_MAX) {
+        snprintf(buf, cap, "covariance matrix ill-conditioned (condition %.3g > %.0e)", s->cond, COND_MAX);
+        return buf;
+    }
+    if (o->patience > 0 && s->gen - s->ref_gen >= o->patience) {
+        snprintf(buf, cap, "no improvement by more than %g (relative) in %ld generations", o->patience_tol,
+                 o->patience);
+        return buf;
+    }
+    if (o->tol_flat > 0 && s->flat_count >= o->tol_flat) {
+        snprintf(buf, cap, "flat fitness in %d generations in a row", s->flat_count);
+        return buf;
+    }
+    if (s->gen - s->run_gen0 >= o->gens) return "maximum generation reached";
+    return NULL;
+}
+
+/* The per-population work arrays. */
+typedef struct buffers {
+    double *Z, *Y, *X, *d2, *fraw, *fsel, *sorted, *mold, *ymean, *zmean, *tmpv, *work;
+    gait_result *res;
+    int *status;
+    ranked *rk;
+} buffers;
+
+static void buffers_alloc(buffers *b, int n, int lambda)
+{
+    b->Z = xcalloc((size_t)lambda * (size_t)n, sizeof(double));
+    b->Y = xcalloc((size_t)lambda * (size_t)n, sizeof(double));
+    b->X = xcalloc((size_t)lambda * GAIT_NPARAM, sizeof(double));
+    b->d2 = xcalloc((size_t)n, sizeof(double));
+    b->fraw = xcalloc((size_t)lambda, sizeof(double));
+    b->fsel = xcalloc((size_t)lambda, sizeof(double));
+    b->sorted = xcalloc((size_t)lambda, sizeof(double));
+    b->mold = xcalloc((size_t)n, sizeof(double));
+    b->ymean = xcalloc((size_t)n, sizeof(double));
+    b->zmean = xcalloc((size_t)n, sizeof(double));
+    b->tmpv = xcalloc((size_t)n, sizeof(double));
+    b->work = xcalloc((size_t)n * (size_t)n, sizeof(double));
+    b->res = xcalloc((size_t)lambda, sizeof *b->res);
+    b->status = xcalloc((size_t)lambda, sizeof *b->status);
+    b->rk = xcalloc((size_t)lambda, sizeof *b->rk);
+}
+
+static void buffers_free(buffers *b)
+{
+    free(b->Z); free(b->Y); free(b->X); free(b->d2); free(b->fraw); free(b->fsel); free(b->sorted);
+    free(b->mold); free(b->ymean); free(b->zmean); free(b->tmpv); free(b->work); free(b->res);
+    free(b->status); free(b->rk);
+}
+
+/* h:mm:ss */
+static const char *fmt_hms(char *buf, size_t cap, double sec)
+{
+    long t = sec > 0 && sec < 1e9 ? (long)(sec + 0.5) : 0;
+    snprintf(buf, cap, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+    return buf;
 }
 
 /* =================================================================== main */
@@ -1212,6 +1432,7 @@ int main(int argc, char **argv)
 {
     options o;
     state s;
+    buffers b;
     int n, lambda, i, j, k, resumed = 0;
     double *Z, *Y, *X, *d2, *fraw, *fsel, *sorted, *mold, *ymean, *zmean, *tmpv, *work;
     gait_result *res;
@@ -1219,8 +1440,9 @@ int main(int argc, char **argv)
     ranked *rk;
     FILE *logf = NULL;
     const char *stop = NULL;
-    char stopbuf[256];
+    char stopbuf[256], runbuf[256];
     double t_session0 = now_s(), elapsed0;
+    long nevals_session0;
 
     parse_args(argc, argv, &o);
     memset(&s, 0, sizeof s);
@@ -1251,22 +1473,11 @@ int main(int argc, char **argv)
     lambda = s.lambda;
     derive_box(&s);
     strategy_init(&s);
-
-    Z = xcalloc((size_t)lambda * (size_t)n, sizeof(double));
-    Y = xcalloc((size_t)lambda * (size_t)n, sizeof(double));
-    X = xcalloc((size_t)lambda * GAIT_NPARAM, sizeof(double));
-    d2 = xcalloc((size_t)n, sizeof(double));
-    fraw = xcalloc((size_t)lambda, sizeof(double));
-    fsel = xcalloc((size_t)lambda, sizeof(double));
-    sorted = xcalloc((size_t)lambda, sizeof(double));
-    mold = xcalloc((size_t)n, sizeof(double));
-    ymean = xcalloc((size_t)n, sizeof(double));
-    zmean = xcalloc((size_t)n, sizeof(double));
-    tmpv = xcalloc((size_t)n, sizeof(double));
-    work = xcalloc((size_t)n * (size_t)n, sizeof(double));
-    res = xcalloc((size_t)lambda, sizeof *res);
-    status = xcalloc((size_t)lambda, sizeof *status);
-    rk = xcalloc((size_t)lambda, sizeof *rk);
+    buffers_alloc(&b, n, lambda);
+#define BIND_BUFFERS() (Z = b.Z, Y = b.Y, X = b.X, d2 = b.d2, fraw = b.fraw, fsel = b.fsel, \
+                        sorted = b.sorted, mold = b.mold, ymean = b.ymean, zmean = b.zmean, \
+                        tmpv = b.tmpv, work = b.work, res = b.res, status = b.status, rk = b.rk)
+    BIND_BUFFERS();
 
     printf("gait optimize: library %s, CMA-ES in %d of %d variables, lambda %d, mu %d, "
            "mu_eff %.3f, seed %" PRIu64 ", threads %d\n",
@@ -1275,6 +1486,11 @@ int main(int argc, char **argv)
            o.env.incline, o.env.incline * 180.0 / OPT_PI, o.env.load, o.env.duration, o.env.target_speed);
     printf("start: %s%s%s, sigma-rel %g\n", o.from_default ? "default" : "guess",
            o.start_file ? " + " : "", o.start_file ? o.start_file : "", o.sigma_rel);
+    if (o.restarts > 0)
+        printf("restarts: up to %d (IPOP: population lambda0 %d x %g per restart, each from the %s)%s\n",
+               o.restarts, s.lambda0, o.ipop_factor, o.restart_from_best ? "best so far" : "start",
+               o.max_evals > 0 ? "" : "; no --max-evals budget");
+    if (o.max_evals > 0) printf("budget: %ld evaluations\n", o.max_evals);
 
     if (o.log) {
         long pos;
@@ -1284,14 +1500,14 @@ int main(int argc, char **argv)
         pos = ftell(logf);
         if (pos <= 0)
             fprintf(logf, "generation,evaluations,best,gen_best,gen_median,sigma,axis_ratio,"
-                          "j_fail,j_vel,j_head,j_effort,speed,t_fall,invalid,elapsed_s,evals_per_s\n");
+                          "j_fail,j_vel,j_head,j_effort,speed,t_fall,invalid,elapsed_s,evals_per_s,"
+                          "run,lambda\n");
         fflush(logf);
     }
 
     if (resumed) {
-        printf("resumed from %s at generation %ld: best %.10g, sigma %.4g, %ld evaluations\n",
-               o.resume, s.gen, s.best_f, s.sigma, s.nevals);
-        if (o.have_target && s.best_f <= o.target) stop = "target objective reached";
+        printf("resumed from %s at generation %ld (run %d, lambda %d): best %.10g, sigma %.4g, "
+               "%ld evaluations\n", o.resume, s.gen, s.restart, s.lambda, s.best_f, s.sigma, s.nevals);
     } else {
         /* generation 0: the start vector itself (does not enter CMA-ES) */
         int st;
@@ -1305,6 +1521,7 @@ int main(int argc, char **argv)
         s.nevals = 1;
         s.best_f = s.best_res.objective;
         s.best_gen = 0;
+        s.run_best_f = s.best_f;
         s.ref_f = s.best_f;
         s.ref_gen = 0;
         s.best_eval = 1;
@@ -1316,20 +1533,57 @@ int main(int argc, char **argv)
         fflush(stdout);
         write_best(&s, &o);
         write_checkpoint(&s, &o);
-        if (o.have_target && s.best_f <= o.target) stop = "target objective reached";
     }
     elapsed0 = s.elapsed;
     t_session0 = now_s();
+    nevals_session0 = s.nevals;
 
-    while (!stop) {
-        double tg0 = now_s(), tg, rate, med, gbest_f, iqr, meandiag, cond = 0.0, psn, hsig, delta_h;
-        double c_old, sdiag, maxdiag;
+    for (;;) {
+        double tg0, tg, rate, med, gbest_f, iqr, meandiag, psn, hsig, delta_h;
+        double c_old;
         int nvalid, ninv, gbest, improved = 0, kflat;
+        const char *why;
 
-        if (s.gen >= o.gens) {
-            stop = "maximum generation reached";
+        /* ---- the stop rules, from the (checkpointed) state: the whole
+         * search, then this run (which may restart) */
+        if (o.have_target && s.best_f <= o.target) {
+            stop = "target objective reached";
             break;
         }
+        if (o.max_evals > 0 && s.nevals >= o.max_evals) {
+            snprintf(stopbuf, sizeof stopbuf, "evaluation budget used (%ld >= --max-evals %ld)", s.nevals,
+                     o.max_evals);
+            stop = stopbuf;
+            break;
+        }
+        why = run_stop_reason(&o, &s, runbuf, sizeof runbuf);
+        if (why && s.restart < o.restarts) {
+            printf("run %d ended: %s (best of the run %.10g, %ld generations, %ld evaluations)\n", s.restart,
+                   why, s.run_best_f, s.gen - s.run_gen0, s.counteval - s.run_eval0);
+            start_new_run(&o, &s);
+            buffers_free(&b);
+            free(s.w);
+            lambda = s.lambda;
+            strategy_init(&s);
+            buffers_alloc(&b, n, lambda);
+            BIND_BUFFERS();
+            printf("restart %d of %d at generation %ld: lambda %d, mu %d, mu_eff %.3f, from the %s, "
+                   "sigma 1 (best so far %.10g)\n", s.restart, o.restarts, s.gen, lambda, s.mu, s.mueff,
+                   o.restart_from_best ? "best so far" : "start", s.best_f);
+            fflush(stdout);
+            write_checkpoint(&s, &o);
+            continue;
+        }
+        if (why) {
+            if (why == runbuf) {
+                snprintf(stopbuf, sizeof stopbuf, "%s", runbuf);
+                why = stopbuf;
+            }
+            stop = why;
+            break;
+        }
+
+        tg0 = now_s();
         s.gen++;
 
         /* ---- sample lambda candidates (main thread; fixed order) */
@@ -1403,8 +1657,9 @@ int main(int argc, char **argv)
             memcpy(s.best_x, X + (size_t)gbest * GAIT_NPARAM, sizeof s.best_x);
             improved = 1;
         }
-        if (s.best_f < s.ref_f - o.patience_tol * fabs(s.ref_f)) {
-            s.ref_f = s.best_f;
+        if (gbest_f < s.run_best_f) s.run_best_f = gbest_f;
+        if (!(s.ref_f < HUGE_VAL) || s.run_best_f < s.ref_f - o.patience_tol * fabs(s.ref_f)) {
+            s.ref_f = s.run_best_f;
             s.ref_gen = s.gen;
         }
 
@@ -1428,7 +1683,7 @@ int main(int argc, char **argv)
         psn = 0;
         for (j = 0; j < n; j++) psn += s.ps[j] * s.ps[j];
         psn = sqrt(psn);
-        hsig = psn / sqrt(1.0 - pow(1.0 - s.cs, 2.0 * (double)s.gen)) / s.chin < 1.4 + 2.0 / (n + 1.0) ? 1.0 : 0.0;
+        hsig = psn / sqrt(1.0 - pow(1.0 - s.cs, 2.0 * (double)(s.gen - s.run_gen0))) / s.chin < 1.4 + 2.0 / (n + 1.0) ? 1.0 : 0.0;
         for (j = 0; j < n; j++)
             s.pc[j] = (1.0 - s.cc) * s.pc[j] + hsig * sqrt(s.cc * (2.0 - s.cc) * s.mueff) * ymean[j];
         delta_h = (1.0 - hsig) * s.cc * (2.0 - s.cc);
@@ -1467,64 +1722,60 @@ int main(int argc, char **argv)
         kflat = (int)ceil(0.1 + lambda / 4.0) - 1;
         if (kflat > 0 && kflat < lambda && rk[0].v == rk[kflat].v) {
             s.sigma *= exp(0.2 + s.cs / s.ds);
+            s.flat_count++;
             fprintf(stderr, "optimize: warning: flat fitness at generation %ld; sigma increased\n", s.gen);
-        }
+        } else
+            s.flat_count = 0;
 
         /* lazy eigendecomposition */
         if ((double)(s.counteval - s.eigeneval) > lambda / (s.c1 + s.cmu) / n / 10.0)
-            cond = update_eigen(&s, work);
+            s.cond = update_eigen(&s, work);
 
         /* ---- report */
         tg = now_s();
         s.elapsed = elapsed0 + (tg - t_session0);
         rate = lambda / fmax(tg - tg0, 1e-9);
         {
-            double dmax = 0, dmin = HUGE_VAL;
+            double dmax = 0, dmin = HUGE_VAL, per_eval, left, left_run;
+            long done = s.nevals - nevals_session0;
+            char eta[32];
             for (j = 0; j < n; j++) {
                 if (s.D[j] > dmax) dmax = s.D[j];
                 if (s.D[j] < dmin) dmin = s.D[j];
             }
-            printf("gen %4ld  best %.6e  gen best %.6e  median %.6e  sigma %.3e  %.2f ev/s  %.1f s  | ",
-                   s.gen, s.best_f, gbest_f, med, s.sigma, rate, s.elapsed);
+            /* ETA: to the end of this run by --gens, or of the --max-evals
+             * budget if that comes first (stop rules may end it sooner) */
+            per_eval = done > 0 ? (tg - t_session0) / (double)done : 0.0;
+            left_run = (double)(o.gens - (s.gen - s.run_gen0)) * lambda;
+            left = left_run;
+            if (o.max_evals > 0 && (double)(o.max_evals - s.nevals) < left) left = (double)(o.max_evals - s.nevals);
+            if (left < 0) left = 0;
+            printf("gen %4ld  best %.6e  gen best %.6e  median %.6e  sigma %.3e  %.2f ev/s  %.1f s  eta %s%s  | ",
+                   s.gen, s.best_f, gbest_f, med, s.sigma, rate, s.elapsed, fmt_hms(eta, sizeof eta, left * per_eval),
+                   left < left_run ? " (budget)" : o.restarts > 0 ? " (run)" : "");
             print_terms(&res[gbest]);
+            if (o.restarts > 0) printf("  [run %d, lambda %d]", s.restart, lambda);
             if (ninv) printf("  (%d invalid)", ninv);
             if (improved) printf("  *");
             printf("\n");
             fflush(stdout);
             if (logf) {
                 const gait_result *r = &res[gbest];
-                fprintf(logf, "%ld,%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.3f,%.3f\n",
+                fprintf(logf, "%ld,%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.3f,%.3f,%d,%d\n",
                         s.gen, s.nevals, s.best_f, gbest_f, med, s.sigma, dmax / dmin, r->j_fail, r->j_vel,
-                        r->j_head, r->j_effort, r->speed, r->t_fall, ninv, s.elapsed, rate);
+                        r->j_head, r->j_effort, r->speed, r->t_fall, ninv, s.elapsed, rate, s.restart, lambda);
                 fflush(logf);
             }
         }
         if (improved) write_best(&s, &o);
         write_checkpoint(&s, &o);
-
-        /* ---- stopping */
-        maxdiag = 0;
-        for (j = 0; j < n; j++) maxdiag = fmax(maxdiag, s.C[j * n + j]);
-        sdiag = s.sigma * sqrt(maxdiag);
-        if (o.have_target && s.best_f <= o.target) stop = "target objective reached";
-        else if (!isfinite(s.sigma) || !isfinite(sdiag)) stop = "non-finite step size";
-        else if (sdiag < o.tolx) {
-            snprintf(stopbuf, sizeof stopbuf, "step size collapsed (sigma*sqrt(max C_ii) = %.3g < --tol-x %.3g)",
-                     sdiag, o.tolx);
-            stop = stopbuf;
-        } else if (cond > 1e14) {
-            snprintf(stopbuf, sizeof stopbuf, "covariance matrix ill-conditioned (condition %.3g > 1e14)", cond);
-            stop = stopbuf;
-        } else if (o.patience > 0 && s.gen - s.ref_gen >= o.patience) {
-            snprintf(stopbuf, sizeof stopbuf, "no improvement by more than %g (relative) in %ld generations",
-                     o.patience_tol, o.patience);
-            stop = stopbuf;
-        } else if (s.gen >= o.gens)
-            stop = "maximum generation reached";
     }
 
     printf("stop: %s (generation %ld, %ld evaluations, %ld invalid, %.1f s)\n", stop, s.gen, s.nevals,
            s.ninvalid, s.elapsed);
+    if (o.restarts > 0)
+        printf("runs: %d of at most %d (the last with lambda %d, %ld generations)\n", s.restart + 1,
+               o.restarts + 1, s.lambda, s.gen - s.run_gen0);
     printf("final best objective %.17g (generation %ld, evaluation %ld)\n  ", s.best_f, s.best_gen,
            s.best_eval);
     print_terms(&s.best_res);
@@ -1536,8 +1787,7 @@ int main(int argc, char **argv)
     fflush(stdout);
     if (logf) fclose(logf);
 
-    free(Z); free(Y); free(X); free(d2); free(fraw); free(fsel); free(sorted);
-    free(mold); free(ymean); free(zmean); free(tmpv); free(work); free(res); free(status); free(rk);
+    buffers_free(&b);
     free(s.w); free(s.zlo); free(s.zhi); free(s.m); free(s.pc); free(s.ps); free(s.C); free(s.B);
     free(s.D); free(s.bmult); free(o.start_file); free(o.saved_out); free(o.saved_log);
     return 0;
