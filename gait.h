@@ -237,14 +237,25 @@ typedef struct gait_ode_options {
                             [0, 0.2]; 0 = the classic controller */
     long max_steps;      /* accepted + rejected steps before GAIT_EMAXSTEPS */
     long max_evals;      /* derivative calls before GAIT_EMAXEVALS */
+    int method;          /* GAIT_ODE_DOPRI5 (0, default) or GAIT_ODE_RKC */
+    int rkc_max_stages;  /* RKC: most stages per step, in [2, 1000]; 0 = 200 */
 } gait_ode_options;
 
+/* Integration methods (gait_ode_options.method, gait_env.integrator). */
+#define GAIT_ODE_DOPRI5 0 /* Dormand-Prince 5(4), explicit, FSAL */
+#define GAIT_ODE_RKC 1    /* Runge-Kutta-Chebyshev, 2nd order, extended real
+                             stability interval (Sommeijer, Shampine & Verwer
+                             1997); for moderately stiff problems whose
+                             stiff eigenvalues are real and negative */
+
 /* Defaults: rtol 1e-6, atol 1e-9, h_init 1e-3, h_min 1e-12, h_max 1e300,
- * safety 0.9, fac_min 0.2, fac_max 5, beta 0.04, max_steps 1e7, max_evals 1e8. */
+ * safety 0.9, fac_min 0.2, fac_max 5, beta 0.04, max_steps 1e7, max_evals 1e8,
+ * method GAIT_ODE_DOPRI5, rkc_max_stages 0 (200). */
 void gait_ode_options_default(gait_ode_options *opt);
 
-/* Dormand-Prince 5(4) integrator state (Dormand & Prince 1980; Hairer, Norsett
- * & Wanner, Solving ODEs I, sec. II.5-6). Pointer-free. */
+/* Integrator state: Dormand-Prince 5(4) (Dormand & Prince 1980; Hairer,
+ * Norsett & Wanner, Solving ODEs I, sec. II.5-6) or RKC (opt.method; docs/
+ * integrator.md). Pointer-free. */
 typedef struct gait_ode {
     int n;                      /* dimension */
     double t;                   /* s, current time */
@@ -257,6 +268,13 @@ typedef struct gait_ode {
     int rejected_last;          /* the previous attempt was rejected */
     double err_last;            /* error norm of the last accepted step */
     int err_index;              /* component dominating the last error norm */
+    /* RKC only (zero for DOPRI5) */
+    int stages;                 /* stages of the last attempted step */
+    int rho_age;                /* accepted steps since the last estimate */
+    double rho;                 /* 1/s, spectral-radius estimate; 0 = none */
+    double h_last;              /* s, last accepted step */
+    long rho_evals;             /* derivative calls spent on estimates */
+    double v[GAIT_ODE_MAXDIM];  /* power-iteration direction */
     gait_ode_options opt;
 } gait_ode;
 
@@ -274,8 +292,9 @@ int gait_ode_init(gait_ode *ode, const gait_ode_options *opt, int n, double t0,
  * already, or GAIT_EINVAL for a NULL ode or f or a NaN t_end. */
 int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end);
 
-/* Dense output: the state at t in [ode->t_prev, ode->t] (4th-order accurate,
- * continuous). Outside that interval it extrapolates. */
+/* Dense output: the state at t in [ode->t_prev, ode->t] (DOPRI5: 4th-order
+ * accurate; RKC: cubic Hermite from the step's end values and slopes, 3rd
+ * order; both continuous). Outside that interval it extrapolates. */
 void gait_ode_dense(const gait_ode *ode, double t, double *y);
 
 /* ---------------------------------------------------------- design vector */
@@ -325,7 +344,13 @@ typedef struct gait_env {
                             need h <= 5 ms) */
     long max_steps;      /* integrator steps, >= 1 */
     long max_evals;      /* derivative calls, >= 7 */
+    long integrator;     /* GAIT_ODE_DOPRI5 (0, default) or GAIT_ODE_RKC;
+                            with RKC the step is also capped at
+                            GAIT_RKC_H_MAX, so that the gait events, found
+                            at step ends, are timed to within it */
 } gait_env;
+
+#define GAIT_RKC_H_MAX 0.001 /* s */
 
 /* The default environment: level, unloaded, 10 s, 1.5 m/s, and the default
  * integration settings (docs/integrator.md). */

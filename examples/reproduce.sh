@@ -10,6 +10,8 @@
 #   OPTIMIZE   the optimiser binary             (build/optimize)
 #   OUT        where runs and results go        (build/reproduce)
 #   START      parameter file of the level gait (none: the shipped default)
+#   LOAD_START, INCLINE_START  start files of the first condition of each
+#              chain, if not START (to continue from an earlier run's best)
 #   POP        population size                  (16)
 #   SIGMA      --sigma-rel of each condition     (0.03)
 #   PATIENCE   stop rule: generations without a relative improvement of
@@ -54,6 +56,8 @@ run_condition() {
     else
         if [ -n "$prev" ]; then
             from="--start $OUT/$prev.txt"
+        elif [ -n "$first" ]; then
+            from="--start $first"
         elif [ -n "$START" ]; then
             from="--start $START"
         else
@@ -87,6 +91,7 @@ run_condition() {
 }
 
 chain_load() {
+    first=${LOAD_START:-}
     run_condition load8 "" 801 --load 8
     run_condition load16 load8 1601 --load 16
     run_condition load24 load16 2401 --load 24
@@ -94,6 +99,7 @@ chain_load() {
 }
 
 chain_incline() {
+    first=${INCLINE_START:-}
     run_condition incline5 "" 501 --incline 5
     run_condition incline10 incline5 1001 --incline 10
     run_condition incline15 incline10 1501 --incline 15

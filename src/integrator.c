@@ -113,7 +113,10 @@ int gait_ode_init(gait_ode *ode, const gait_ode_options *opt, int n, double t0,
         !(opt->fac_min > 0.0 && opt->fac_min < 1.0) ||
         !(opt->fac_max > 1.0) || !isfinite(opt->fac_max) ||
         !(opt->beta >= 0.0 && opt->beta <= 0.2) ||
-        opt->max_steps < 1 || opt->max_evals < 1)
+        opt->max_steps < 1 || opt->max_evals < 1 ||
+        (opt->method != GAIT_ODE_DOPRI5 && opt->method != GAIT_ODE_RKC) ||
+        opt->rkc_max_stages < 0 || opt->rkc_max_stages == 1 ||
+        opt->rkc_max_stages > 1000)
         return GAIT_EINVAL;
     for (i = 0; i < n; i++)
         if (!(opt->atol_scale[i] >= 0.0) || !isfinite(opt->atol_scale[i]) ||
@@ -141,6 +144,8 @@ int gait_ode_init(gait_ode *ode, const gait_ode_options *opt, int n, double t0,
     return GAIT_OK;
 }
 
+static int rkc_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end);
+
 int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
 {
     double k2[GAIT_ODE_MAXDIM], k3[GAIT_ODE_MAXDIM], k4[GAIT_ODE_MAXDIM],
@@ -155,6 +160,8 @@ int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
         return GAIT_EINVAL;
     if (!(t_end > ode->t))
         return GAIT_EDONE;
+    if (ode->opt.method == GAIT_ODE_RKC)
+        return rkc_step(ode, f, user, t_end);
     n = ode->n;
     o = &ode->opt;
     y = ode->y;
@@ -313,4 +320,290 @@ void gait_ode_dense(const gait_ode *ode, double t, double *y)
                         theta1 * (ode->dense[2][i] +
                                   theta * (ode->dense[3][i] +
                                            theta1 * ode->dense[4][i])));
+}
+
+/* ------------------------------------------------------------------ RKC */
+
+/*
+ * Runge-Kutta-Chebyshev, second order: B. P. Sommeijer, L. F. Shampine &
+ * J. G. Verwer (1997), "RKC: an explicit solver for parabolic PDEs",
+ * J. Comp. Appl. Math. 88:315-326, and its Fortran code rkc.f (stage
+ * recursion, damping eps = 2/13, error estimate, step control, the
+ * nonlinear power iteration for the spectral radius). An s-stage step is
+ * stable for h rho <= 0.65 s^2 (about), so s grows with sqrt(h rho): for a few
+ * large real negative eigenvalues on top of a smooth motion the step is set by
+ * accuracy, not stability. Dense output is the cubic Hermite interpolant of the
+ * step's end values and slopes (the slope at the new point is computed anyway,
+ * for the error estimate, and reused as the next step's first stage).
+ */
+
+#define RKC_DEFAULT_MAX_STAGES 200
+#define RKC_RHO_EVERY 25      /* accepted steps between spectral-radius estimates */
+#define RKC_RHO_MAXITER 50    /* power-iteration limit */
+
+/* Euclidean norm. */
+static double norm2(const double *v, int n)
+{
+    double s = 0.0;
+    int i;
+    for (i = 0; i < n; i++)
+        s += v[i] * v[i];
+    return sqrt(s);
+}
+
+/* Spectral radius of df/dy at (t, y) by the nonlinear power iteration of
+ * rkc.f (rkcrho): v <- y + dy (f(y+dv) - f(y)) / |...|, with |dv| = sqrt(eps)
+ * |y|. Starts from ode->v (the previous direction) and stores the new one.
+ * Returns 0 on success (ode->rho set), 1 if an evaluation failed. A non-
+ * converged iteration still gives its last (1.2 x) estimate. */
+static int rkc_rho(gait_ode *ode, gait_ode_fn f, void *user)
+{
+    const double uround = 2.220446049250313e-16, sqrtu = 1.4901161193847656e-08;
+    double v[GAIT_ODE_MAXDIM], fv[GAIT_ODE_MAXDIM], fn[GAIT_ODE_MAXDIM];
+    double ynrm, vnrm, dynrm, sigma = 0.0, sigmal;
+    int n = ode->n, i, iter;
+    const double *y = ode->y;
+
+    /* f at (t, y) afresh, not the stored ode->f: a caller whose f has
+     * discrete state (the walker's gait phases) may have changed it since
+     * the step ended, and a stale slope would look like a huge eigenvalue */
+    ode->rho_evals++;
+    if (eval(ode, f, user, ode->t, y, fn))
+        return 1;
+
+    ynrm = norm2(y, n);
+    vnrm = norm2(ode->v, n);
+    if (ynrm != 0.0 && vnrm != 0.0) {
+        dynrm = ynrm * sqrtu;
+        for (i = 0; i < n; i++) v[i] = y[i] + ode->v[i] * (dynrm / vnrm);
+    } else if (ynrm != 0.0) {
+        dynrm = ynrm * sqrtu;
+        /* no direction yet: y's own direction plus a fixed alternating
+         * pattern, so that no component is missed */
+        for (i = 0; i < n; i++) v[i] = y[i] + (y[i] + (i % 2 ? -ynrm : ynrm) / n) * sqrtu;
+        dynrm = 0.0;
+        for (i = 0; i < n; i++) dynrm += (v[i] - y[i]) * (v[i] - y[i]);
+        dynrm = sqrt(dynrm);
+    } else {
+        dynrm = uround;
+        for (i = 0; i < n; i++) v[i] = dynrm / sqrt((double)n);
+    }
+    for (iter = 1; iter <= RKC_RHO_MAXITER; iter++) {
+        double dfnrm;
+        ode->rho_evals++;
+        if (eval(ode, f, user, ode->t, v, fv))
+            return 1;
+        for (i = 0; i < n; i++) fv[i] -= fn[i];
+        dfnrm = norm2(fv, n);
+        sigmal = sigma;
+        sigma = dfnrm / dynrm;
+        ode->rho = 1.2 * sigma;
+        if (iter >= 2 && fabs(sigma - sigmal) <= fmax(sigma, 1e-300) * 0.01)
+            break;
+        if (dfnrm != 0.0) {
+            for (i = 0; i < n; i++) v[i] = y[i] + fv[i] * (dynrm / dfnrm);
+        } else { /* f did not change: nudge one component */
+            i = iter % n;
+            v[i] = y[i] + (v[i] - y[i] != 0.0 ? -(v[i] - y[i]) : dynrm);
+        }
+    }
+    for (i = 0; i < n; i++) ode->v[i] = v[i] - y[i];
+    if (!isfinite(ode->rho))
+        return 1;
+    ode->rho_age = 0;
+    return 0;
+}
+
+/* Number of stages for step h: the smallest s >= 2 with stability interval
+ * covering h rho (rkc.f: s = 1 + sqrt(1 + 1.54 h rho)). */
+static int rkc_stages(double h, double rho, int smax)
+{
+    double s = 1.0 + sqrt(1.0 + 1.54 * h * rho);
+    if (!(s < (double)smax)) return smax;
+    return s < 2.0 ? 2 : (int)s;
+}
+
+/* One RKC attempt of s stages from (t, y) with slope fn: writes the new
+ * state into yn. Returns 1 if a stage failed. */
+static int rkc_attempt(gait_ode *ode, gait_ode_fn f, void *user, double h, int s,
+                       double *yn)
+{
+    double yjm1[GAIT_ODE_MAXDIM], yjm2[GAIT_ODE_MAXDIM], fj[GAIT_ODE_MAXDIM];
+    const double *y = ode->y, *fn = ode->f;
+    double w0, w1, temp1, temp2, arg, bjm1, bjm2, mus, thjm1, thjm2, zjm1, zjm2,
+        dzjm1, dzjm2, d2zjm1, d2zjm2;
+    double t = ode->t;
+    int n = ode->n, i, j;
+
+    w0 = 1.0 + 2.0 / (13.0 * (double)s * (double)s);
+    temp1 = w0 * w0 - 1.0;
+    temp2 = sqrt(temp1);
+    arg = (double)s * log(w0 + temp2);
+    w1 = sinh(arg) * temp1 / (cosh(arg) * (double)s * temp2 - w0 * sinh(arg));
+    bjm1 = 1.0 / ((2.0 * w0) * (2.0 * w0));
+    bjm2 = bjm1;
+    /* stage 1 */
+    mus = w1 * bjm1;
+    for (i = 0; i < n; i++) {
+        yjm2[i] = y[i];
+        yjm1[i] = y[i] + h * mus * fn[i];
+    }
+    thjm2 = 0.0;
+    thjm1 = mus;
+    zjm1 = w0;
+    zjm2 = 1.0;
+    dzjm1 = 1.0;
+    dzjm2 = 0.0;
+    d2zjm1 = 0.0;
+    d2zjm2 = 0.0;
+    /* stages 2..s: three-term Chebyshev recursion */
+    for (j = 2; j <= s; j++) {
+        double zj = 2.0 * w0 * zjm1 - zjm2;
+        double dzj = 2.0 * w0 * dzjm1 - dzjm2 + 2.0 * zjm1;
+        double d2zj = 2.0 * w0 * d2zjm1 - d2zjm2 + 4.0 * dzjm1;
+        double bj = d2zj / (dzj * dzj);
+        double ajm1 = 1.0 - zjm1 * bjm1;
+        double mu = 2.0 * w0 * bj / bjm1;
+        double nu = -bj / bjm2;
+        double thj;
+        mus = mu * w1 / w0;
+        if (eval(ode, f, user, t + h * thjm1, yjm1, fj))
+            return 1;
+        for (i = 0; i < n; i++) {
+            double yj = mu * yjm1[i] + nu * yjm2[i] + (1.0 - mu - nu) * y[i] +
+                        h * mus * (fj[i] - ajm1 * fn[i]);
+            yjm2[i] = yjm1[i];
+            yjm1[i] = yj;
+        }
+        thj = mu * thjm1 + nu * thjm2 + mus * (1.0 - ajm1);
+        thjm2 = thjm1;
+        thjm1 = thj;
+        bjm2 = bjm1;
+        bjm1 = bj;
+        zjm2 = zjm1;
+        zjm1 = zj;
+        dzjm2 = dzjm1;
+        dzjm1 = dzj;
+        d2zjm2 = d2zjm1;
+        d2zjm1 = d2zj;
+    }
+    memcpy(yn, yjm1, (size_t)n * sizeof yn[0]);
+    return !all_finite(yn, n);
+}
+
+static int rkc_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
+{
+    double yn[GAIT_ODE_MAXDIM], fnew[GAIT_ODE_MAXDIM];
+    const gait_ode_options *o = &ode->opt;
+    int smax = o->rkc_max_stages ? o->rkc_max_stages : RKC_DEFAULT_MAX_STAGES;
+    int n = ode->n, i, estimated = 0;
+    double h_prop = fmin(fmax(ode->h, o->h_min), o->h_max);
+
+    for (;;) {
+        double t = ode->t, h = h_prop, t_new, err, sum = 0.0, emax = -1.0, fac;
+        int clipped = 0, imax = 0, s;
+
+        if (ode->steps + ode->rejected >= o->max_steps)
+            return GAIT_EMAXSTEPS;
+        /* spectral radius: at the start, every RKC_RHO_EVERY steps, and once
+         * per step after a rejection (rkc.f) */
+        if (ode->rho == 0.0 || ode->rho_age >= RKC_RHO_EVERY || (ode->rejected_last && !estimated)) {
+            estimated = 1;
+            if (ode->evals > o->max_evals - RKC_RHO_MAXITER - 1)
+                return GAIT_EMAXEVALS;
+            if (rkc_rho(ode, f, user))
+                return GAIT_ENONFINITE;
+        }
+        /* the step may not need more than smax stages */
+        if (1.54 * h * ode->rho > (double)(smax - 1) * (double)(smax - 1) - 1.0)
+            h = fmax(((double)(smax - 1) * (double)(smax - 1) - 1.0) / (1.54 * ode->rho), o->h_min);
+        t_new = t + h;
+        if (t_new >= t_end) {
+            h = t_end - t;
+            t_new = t_end;
+            clipped = 1;
+        } else if (t_new <= t) {
+            return GAIT_EHMIN;
+        }
+        s = rkc_stages(h, ode->rho, smax);
+        ode->stages = s;
+        if (ode->evals > o->max_evals - s)
+            return GAIT_EMAXEVALS;
+        if (rkc_attempt(ode, f, user, h, s, yn) || eval(ode, f, user, t_new, yn, fnew))
+            goto failed;
+
+        /* error estimate of rkc.f: (12 (y - yn) + 6 h (f + fnew)) / 15, in the
+         * mixed norm of DOPRI5 */
+        for (i = 0; i < n; i++) {
+            double atol = o->atol_scale[i] != 0.0 ? o->atol_scale[i] : o->atol;
+            double sc = atol + o->rtol * fmax(fabs(ode->y[i]), fabs(yn[i]));
+            double e = (0.8 * (ode->y[i] - yn[i]) + 0.4 * h * (ode->f[i] + fnew[i])) / sc;
+            sum += e * e;
+            if (fabs(e) > emax) {
+                emax = fabs(e);
+                imax = i;
+            }
+        }
+        err = sqrt(sum / n);
+        if (!isfinite(err))
+            goto failed;
+
+        if (err <= 1.0) {
+            double h_new;
+            /* rkc.f's controller: the first step by err alone, later steps
+             * with the previous step and error (a PI-type rule) */
+            if (err == 0.0)
+                fac = o->fac_max;
+            else if (ode->h_last > 0.0 && ode->err_last > 0.0)
+                fac = o->safety * (h / ode->h_last) * pow(ode->err_last, 1.0 / 3.0) / pow(err, 2.0 / 3.0);
+            else
+                fac = o->safety / pow(err, 1.0 / 3.0);
+            fac = fmin(o->fac_max, fmax(o->fac_min, fac));
+            if (ode->rejected_last)
+                fac = fmin(fac, 1.0);
+            h_new = h * fac;
+            if (clipped && fac >= 1.0 && h_new < h_prop)
+                h_new = h_prop;
+            h_new = fmin(fmax(h_new, o->h_min), o->h_max);
+            /* dense output: the cubic Hermite interpolant, in DOPRI5's
+             * coefficient form with the last coefficient zero */
+            for (i = 0; i < n; i++) {
+                double yd = yn[i] - ode->y[i];
+                double bs = h * ode->f[i] - yd;
+                ode->dense[0][i] = ode->y[i];
+                ode->dense[1][i] = yd;
+                ode->dense[2][i] = bs;
+                ode->dense[3][i] = yd - h * fnew[i] - bs;
+                ode->dense[4][i] = 0.0;
+            }
+            memcpy(ode->y, yn, (size_t)n * sizeof yn[0]);
+            memcpy(ode->f, fnew, (size_t)n * sizeof fnew[0]);
+            ode->t_prev = t;
+            ode->t = t_new;
+            ode->h = h_new;
+            ode->h_last = h;
+            ode->steps++;
+            ode->rho_age++;
+            ode->rejected_last = 0;
+            ode->err_last = err;
+            ode->err_index = imax;
+            return GAIT_OK;
+        }
+
+        ode->rejected++;
+        ode->rejected_last = 1;
+        if (h <= o->h_min)
+            return GAIT_EHMIN;
+        h_prop = fmax(h * fmax(o->fac_min, o->safety / pow(err, 1.0 / 3.0)), o->h_min);
+        ode->h = h_prop;
+        continue;
+
+    failed:
+        ode->rejected++;
+        ode->rejected_last = 1;
+        if (h <= o->h_min)
+            return GAIT_ENONFINITE;
+        h_prop = fmax(h * o->fac_min, o->h_min);
+        ode->h = h_prop;
+    }
 }

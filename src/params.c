@@ -153,6 +153,7 @@ void gait_env_default(gait_env *env)
     env->h_max = 0.005;
     env->max_steps = 1000000;
     env->max_evals = 4000000;
+    env->integrator = GAIT_ODE_DOPRI5;
 }
 
 int gait_env_check(const gait_env *e)
@@ -168,6 +169,7 @@ int gait_env_check(const gait_env *e)
     if (!(e->h_init > 0.0 && e->h_init <= e->h_max)) return GAIT_EINVAL;
     if (!(e->h_min > 0.0 && e->h_min <= e->h_max)) return GAIT_EINVAL;
     if (e->max_steps < 1 || e->max_evals < 7) return GAIT_EINVAL;
+    if (e->integrator != GAIT_ODE_DOPRI5 && e->integrator != GAIT_ODE_RKC) return GAIT_EINVAL;
     return GAIT_OK;
 }
 
@@ -175,7 +177,7 @@ int gait_env_set(gait_env *env, const char *key, const char *value)
 {
     static const char *const keys[] = {"incline", "load", "duration", "target_speed",
                                        "rtol", "atol", "h_init", "h_min", "h_max",
-                                       "max_steps", "max_evals"};
+                                       "max_steps", "max_evals", "integrator"};
     double *fields[9];
     char *end;
     double v;
@@ -184,9 +186,15 @@ int gait_env_set(gait_env *env, const char *key, const char *value)
     fields[0] = &env->incline, fields[1] = &env->load, fields[2] = &env->duration;
     fields[3] = &env->target_speed, fields[4] = &env->rtol, fields[5] = &env->atol;
     fields[6] = &env->h_init, fields[7] = &env->h_min, fields[8] = &env->h_max;
-    for (i = 0; i < 11; i++)
+    for (i = 0; i < 12; i++)
         if (strcmp(key, keys[i]) == 0) break;
-    if (i == 11) return GAIT_EINVAL;
+    if (i == 12) return GAIT_EINVAL;
+    if (i == 11) { /* a method name or its number */
+        if (strcmp(value, "dopri5") == 0 || strcmp(value, "0") == 0) env->integrator = GAIT_ODE_DOPRI5;
+        else if (strcmp(value, "rkc") == 0 || strcmp(value, "1") == 0) env->integrator = GAIT_ODE_RKC;
+        else return GAIT_EPARSE;
+        return GAIT_OK;
+    }
     v = strtod(value, &end);
     if (end == value || *end != '\0' || !gait_isfinite(v)) return GAIT_EPARSE;
     if (i < 9) {

@@ -289,6 +289,12 @@ int gait_sim_init(gait_sim *s, const double *params, const gait_env *env)
     opt.h_max = env->h_max;
     opt.max_steps = env->max_steps;
     opt.max_evals = env->max_evals;
+    opt.method = (int)env->integrator;
+    if (opt.method == GAIT_ODE_RKC && opt.h_max > GAIT_RKC_H_MAX) {
+        opt.h_max = GAIT_RKC_H_MAX;
+        if (opt.h_init > opt.h_max) opt.h_init = opt.h_max;
+        if (opt.h_min > opt.h_max) opt.h_min = opt.h_max;
+    }
     {
         double y0[GAIT_NSTATE];
         memcpy(y0, s->ode.y, sizeof y0);

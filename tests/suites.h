@@ -3,6 +3,7 @@
 SUITE(api)
 SUITE(dynamics)
 SUITE(integrator)
+SUITE(rkc)
 SUITE(contact)
 SUITE(muscle)
 SUITE(reflex)
