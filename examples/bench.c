@@ -1202,6 +1202,126 @@ static void bench_sweep(const bench_cfg *c)
            rel_err(r.objective, ref.objective), rel_err(r.speed, ref.speed));
 }
 
+/* ================================================ 8. DOPRI5 versus RKC */
+
+#define RKC_RTOL 1e-4  /* the tolerance RKC is used at (optimiser example) */
+#define REF_RTOL 1e-9  /* the tight DOPRI5 reference */
+
+typedef struct method_run {
+    gait_result r;
+    double ms;         /* CPU time of the evaluation (thread clock: robust on a busy machine) */
+} method_run;
+
+static void run_method(const double *p, const gait_env *base, int method, double rtol,
+                       int timed_runs, method_run *out)
+{
+    gait_env env = *base;
+    double t[16];
+    int i, n = timed_runs < 1 ? 1 : timed_runs > 16 ? 16 : timed_runs;
+    env.integrator = method;
+    env.rtol = rtol;
+    for (i = 0; i < n; i++) time_eval(p, &env, &out->r, &t[i]);
+    out->ms = 1e3 * summarize(t, n).med;
+}
+
+static int same_gait(const gait_result *a, const gait_result *b)
+{
+    return a->end_reason == b->end_reason && a->heel_strikes_leg[0] == b->heel_strikes_leg[0] &&
+           a->heel_strikes_leg[1] == b->heel_strikes_leg[1];
+}
+
+/* Step size and stage count of RKC along one right stride of the default. */
+static void rkc_stride(const bench_cfg *c)
+{
+    static gait_sim sim;
+    gait_env env = c->env;
+    int prev_mode, phase = 0, printed = 0;
+    double t_hs = -1.0, t_next = 0.0, h_sum = 0, st_sum = 0, n_st = 0, n_sw = 0, h_sw = 0, st_sw = 0;
+    env.integrator = GAIT_ODE_RKC;
+    env.rtol = RKC_RTOL;
+    if (gait_sim_init(&sim, c->p, &env) != GAIT_OK) return;
+    prev_mode = sim.mode[0];
+    printf("  along one right stride (RKC, rtol %g; every 5 %% of the stride's time):\n", RKC_RTOL);
+    printf("    %8s %6s %10s %7s %10s %6s\n", "t (s)", "right", "h (ms)", "stages", "rho (1/s)", "err");
+    while (gait_sim_step(&sim) == GAIT_OK) {
+        int hs = prev_mode != GAIT_MODE_STANCE && sim.mode[0] == GAIT_MODE_STANCE;
+        double t = gait_sim_time(&sim), h = sim.ode.h_last;
+        prev_mode = sim.mode[0];
+        if (hs && t > 2.0 && phase == 0) { phase = 1; t_hs = t; t_next = t; continue; }
+        if (phase == 1 && hs) break;
+        if (phase != 1) continue;
+        if (sim.mode[0] == GAIT_MODE_STANCE) { h_sum += h; st_sum += sim.ode.stages; n_st++; }
+        else { h_sw += h; st_sw += sim.ode.stages; n_sw++; }
+        if (t >= t_next && printed < 21) {
+            printf("    %8.4f %6s %10.4f %7d %10.3g %6.2f\n", t,
+                   sim.mode[0] == GAIT_MODE_STANCE ? "stance" : "swing", 1e3 * h, sim.ode.stages,
+                   sim.ode.rho, sim.ode.err_last);
+            t_next += 0.05 * 1.1; /* about 5 % of a 1.1 s stride */
+            printed++;
+        }
+    }
+    if (n_st > 0 && n_sw > 0)
+        printf("    right stance: %.0f steps, mean h %.3f ms, mean %.2f stages; right swing: %.0f steps, "
+               "mean h %.3f ms, mean %.2f stages (stride from %.3f s)\n", n_st, 1e3 * h_sum / n_st,
+               st_sum / n_st, n_sw, 1e3 * h_sw / n_sw, st_sw / n_sw, t_hs);
+}
+
+static void bench_methods(const bench_cfg *c)
+{
+    int nb = c->quick ? 2 : 8, k, i, nrows = nb + 2, robust = 0, robust_n = 0;
+    double (*vec)[GAIT_NPARAM] = xmalloc(sizeof(double[GAIT_NPARAM]) * (size_t)(nb + 1));
+    double calls_ratio[16], time_ratio[16], err_dp[16], err_rk[16];
+    int timed = c->quick ? 1 : 5;
+
+    make_batch(c->p, nb + 1, vec);
+    printf("\n8. DOPRI5 (rtol %g) against RKC (rtol %g), one core; reference DOPRI5 rtol %g\n",
+           c->env.rtol, RKC_RTOL, REF_RTOL);
+    printf("  %-11s %11s %9s %9s %9s | %9s %10s %9s | %6s %6s | %s\n", "vector", "ref R", "DP calls",
+           "DP cpu ms", "DP err", "RKC calls", "RKC cpu ms", "RKC err", "calls", "time", "same gait at 0.5x/1x/2x");
+    for (k = 0; k < nrows; k++) {
+        const double *p;
+        double guess[GAIT_NPARAM];
+        char name[16];
+        method_run ref, dp, rk, rk_lo, rk_hi;
+        int same;
+        if (k == 0) { p = c->p; strcpy(name, "default"); }
+        else if (k == 1) { gait_params_guess(guess); p = guess; strcpy(name, "guess"); }
+        else { p = vec[k - 1]; sprintf(name, "perturbed %d", k - 1); }
+        run_method(p, &c->env, GAIT_ODE_DOPRI5, REF_RTOL, 1, &ref);
+        run_method(p, &c->env, GAIT_ODE_DOPRI5, c->env.rtol, k == 0 ? timed : 1, &dp);
+        run_method(p, &c->env, GAIT_ODE_RKC, RKC_RTOL, k == 0 ? timed : 1, &rk);
+        run_method(p, &c->env, GAIT_ODE_RKC, 0.5 * RKC_RTOL, 1, &rk_lo);
+        run_method(p, &c->env, GAIT_ODE_RKC, 2.0 * RKC_RTOL, 1, &rk_hi);
+        same = same_gait(&rk.r, &rk_lo.r) && same_gait(&rk.r, &rk_hi.r) && same_gait(&rk.r, &ref.r);
+        calls_ratio[k] = (double)dp.r.evals / (double)rk.r.evals;
+        time_ratio[k] = dp.ms / rk.ms;
+        err_dp[k] = rel_err(dp.r.objective, ref.r.objective);
+        err_rk[k] = rel_err(rk.r.objective, ref.r.objective);
+        if (ref.r.end_reason == GAIT_END_TIME) { robust_n++; robust += same; }
+        printf("  %-11s %11.6g %9ld %9.1f %8.2f%% | %9ld %10.1f %8.2f%% | %5.2fx %5.2fx | %s (%s %d+%d)\n",
+               name, ref.r.objective, dp.r.evals, dp.ms, 100 * err_dp[k], rk.r.evals, rk.ms,
+               100 * err_rk[k], calls_ratio[k], time_ratio[k], same ? "yes" : "NO",
+               end_name(rk.r.end_reason), rk.r.heel_strikes_leg[0], rk.r.heel_strikes_leg[1]);
+    }
+    {
+        double cr[16], tr[16], md = 0, mr = 0;
+        for (i = 0; i < nrows; i++) {
+            cr[i] = calls_ratio[i];
+            tr[i] = time_ratio[i];
+            md = fmax(md, err_dp[i]);
+            mr = fmax(mr, err_rk[i]);
+        }
+        printf("  summary            : fewer derivative calls with RKC, median %.2fx (default %.2fx);"
+               " less CPU time, median %.2fx (default %.2fx, median of %d runs each)\n",
+               summarize(cr, nrows).med, calls_ratio[0], summarize(tr, nrows).med, time_ratio[0], timed);
+        printf("  objective error    : max %.2f %% (DOPRI5) and %.2f %% (RKC) against the reference;"
+               " walkers with the same gait at RKC 0.5x/1x/2x rtol as the reference: %d of %d\n",
+               100 * md, 100 * mr, robust, robust_n);
+    }
+    rkc_stride(c);
+    free(vec);
+}
+
 /* ======================================================== 7. memory */
 
 typedef struct stack_probe {
@@ -1323,6 +1443,7 @@ int main(int argc, char **argv)
     bench_breakdown(&c, &rec, &sim, t_eval);
     if (!c.quick) bench_sweep(&c);
     bench_memory(&c);
+    bench_methods(&c);
     printf("\nbench: %.1f s wall in total%s\n", now_s() - t0,
            c.quick ? "" : "; re-measure on an idle machine for publishable figures");
     for (i = 0; i < rec.nsnap; i++) free(rec.snaps[i].sim);
