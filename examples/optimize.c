@@ -43,7 +43,7 @@
 #define QD0_FIRST 65
 #define QD0_LAST 73
 #define CKPT_MAGIC "gait-optimize-checkpoint"
-#define CKPT_VERSION 2
+#define CKPT_VERSION 3
 
 /* ===================================================================== PRNG */
 
@@ -124,6 +124,7 @@ typedef struct options {
     double target;
     double tolx;
     long patience;               /* 0: off */
+    double speed_lo, speed_hi;   /* --speed-band (m/s); both 0: off */
     double patience_tol;         /* relative improvement that counts */
     int threads;
     const char *out, *checkpoint, *resume, *log;
@@ -160,6 +161,9 @@ static void usage(FILE *f)
 "  --patience P          stop once the best has not improved by more than\n"
 "                        --patience-tol (relative) for P generations (0: off)\n"
 "  --patience-tol T      relative improvement that resets --patience (1e-4)\n"
+"  --speed-band LO:HI    rank walkers whose mean speed is outside [LO, HI] m/s\n"
+"                        behind those inside (a search constraint; the\n"
+"                        objective itself is unchanged)\n"
 "  --threads T           evaluation threads (default 2)\n"
 "  --out FILE            best vector (gait_params_format), rewritten\n"
 "                        atomically whenever the best improves\n"
@@ -324,6 +328,12 @@ static void parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(name, "--patience")) {
             if (parse_long(val, &l) || l < 0) die("bad --patience '%s'", val);
             o->patience = l;
+        } else if (!strcmp(name, "--speed-band")) {
+            char *e2;
+            o->speed_lo = strtod(val, &e2);
+            if (e2 == val || *e2 != ':') die("bad --speed-band '%s' (need LO:HI)", val);
+            if (parse_double(e2 + 1, &o->speed_hi) || !(o->speed_lo >= 0 && o->speed_hi > o->speed_lo))
+                die("bad --speed-band '%s' (need 0 <= LO < HI)", val);
         } else if (!strcmp(name, "--patience-tol")) {
             if (parse_double(val, &d) || !(d >= 0 && d < 1)) die("bad --patience-tol '%s' (need 0 <= T < 1)", val);
             o->patience_tol = d;
@@ -641,6 +651,7 @@ static void write_checkpoint(const state *s, const options *o)
     fprintf(f, "env %a %a %a %a %a %a %a %a %a %ld %ld\n", e->incline, e->load, e->duration,
             e->target_speed, e->rtol, e->atol, e->h_init, e->h_min, e->h_max, e->max_steps,
             e->max_evals);
+    fprintf(f, "integrator %ld\n", e->integrator);
     fprintf(f, "gens %ld\n", o->gens);
     fprintf(f, "target %d %a\n", o->have_target, o->target);
     fprintf(f, "tolx %a\n", o->tolx);
@@ -784,7 +795,7 @@ static int load_checkpoint(const char *path, options *o, state *s)
     r.bad = 0;
     rd_key(&r, CKPT_MAGIC);
     version = rd_l(&r);
-    if (version != 1 && version != CKPT_VERSION) rd_fail(&r, "version");
+    if (version < 1 || version > CKPT_VERSION) rd_fail(&r, "version");
     rd_key(&r, "library");
     str = rd_rest(&r);
     if (!r.bad && strcmp(str, gait_version()) != 0)
@@ -836,6 +847,12 @@ static int load_checkpoint(const char *path, options *o, state *s)
     e->h_max = rd_d(&r);
     e->max_steps = rd_l(&r);
     e->max_evals = rd_l(&r);
+    if (version >= 3) {
+        rd_key(&r, "integrator");
+        e->integrator = rd_l(&r);
+    } else {
+        e->integrator = GAIT_ODE_DOPRI5;
+    }
     {
         long gens;
         int have_target;
@@ -1114,10 +1131,29 @@ static void print_command(FILE *f, const char *argv0, const options *o, const st
     if (e->h_max != def.h_max) fprintf(f, " --env h_max=%s", fmt_exact(b1, sizeof b1, e->h_max));
     if (e->max_steps != def.max_steps) fprintf(f, " --env max_steps=%ld", e->max_steps);
     if (e->max_evals != def.max_evals) fprintf(f, " --env max_evals=%ld", e->max_evals);
+    if (e->integrator != def.integrator)
+        fprintf(f, " --env integrator=%s", e->integrator == GAIT_ODE_RKC ? "rkc" : "dopri5");
+    if (o->speed_lo > 0 || o->speed_hi > 0)
+        fprintf(f, " --speed-band %s:%s", fmt_exact(b1, sizeof b1, o->speed_lo),
+                fmt_exact(b2, sizeof b2, o->speed_hi));
     if (o->have_target) fprintf(f, " --target-objective %s", fmt_exact(b1, sizeof b1, o->target));
     if (o->tolx != 1e-9) fprintf(f, " --tol-x %s", fmt_exact(b1, sizeof b1, o->tolx));
     fprintf(f, " --threads %d", o->threads);
     fputc('\n', f);
+}
+
+/* Speed-band constraint (--speed-band): a walker (no fall) whose mean speed
+ * lies outside [lo, hi] ranks behind every walker inside, by its distance
+ * from the band; fallers keep their objective, which is far larger. The
+ * key is what CMA-ES ranks by and what "best" means; the objective that is
+ * reported is the raw one. */
+#define SPEED_BAND_WEIGHT 1000.0 /* objective units per m/s outside the band */
+static double band_key(const options *o, const gait_result *r, double f)
+{
+    double v;
+    if (!(o->speed_hi > 0) || r->j_fail > 0 || !(f < GAIT_OBJECTIVE_INVALID)) return f;
+    v = r->speed < o->speed_lo ? o->speed_lo - r->speed : r->speed > o->speed_hi ? r->speed - o->speed_hi : 0.0;
+    return v > 0 ? f + SPEED_BAND_WEIGHT * (0.01 + v) : f;
 }
 
 static void print_terms(const gait_result *r)
@@ -1271,8 +1307,10 @@ int main(int argc, char **argv)
     printf("gait optimize: library %s, CMA-ES in %d of %d variables, lambda %d, mu %d, "
            "mu_eff %.3f, seed %" PRIu64 ", threads %d\n",
            gait_version(), n, GAIT_NPARAM, lambda, s.mu, s.mueff, o.seed, o.threads);
-    printf("env: incline %.6g rad (%.6g deg), load %g kg, duration %g s, target speed %g m/s\n",
-           o.env.incline, o.env.incline * 180.0 / OPT_PI, o.env.load, o.env.duration, o.env.target_speed);
+    printf("env: incline %.6g rad (%.6g deg), load %g kg, duration %g s, target speed %g m/s, "
+           "integrator %s, rtol %g\n",
+           o.env.incline, o.env.incline * 180.0 / OPT_PI, o.env.load, o.env.duration, o.env.target_speed,
+           o.env.integrator == GAIT_ODE_RKC ? "RKC" : "DOPRI5", o.env.rtol);
     printf("start: %s%s%s, sigma-rel %g\n", o.from_default ? "default" : "guess",
            o.start_file ? " + " : "", o.start_file ? o.start_file : "", o.sigma_rel);
 
@@ -1305,7 +1343,7 @@ int main(int argc, char **argv)
         s.nevals = 1;
         s.best_f = s.best_res.objective;
         s.best_gen = 0;
-        s.ref_f = s.best_f;
+        s.ref_f = band_key(&o, &s.best_res, s.best_f);
         s.ref_gen = 0;
         s.best_eval = 1;
         memcpy(s.best_x, s.start, sizeof s.best_x);
@@ -1361,7 +1399,7 @@ int main(int argc, char **argv)
             fraw[k] = res[k].objective;
             if (status[k] != GAIT_OK || fraw[k] >= GAIT_OBJECTIVE_INVALID) ninv++;
             else sorted[nvalid++] = fraw[k];
-            if (fraw[k] < fraw[gbest]) gbest = k;
+            if (band_key(&o, &res[k], fraw[k]) < band_key(&o, &res[gbest], fraw[gbest])) gbest = k;
         }
         s.ninvalid += ninv;
         qsort(sorted, (size_t)nvalid, sizeof(double), cmp_double);
@@ -1384,7 +1422,7 @@ int main(int argc, char **argv)
             if (anyout && v > 0 && isfinite(v) && (!(s.pen_base > 0) || v < 1e-3 * s.pen_base)) s.pen_base = v;
         }
         for (k = 0; k < lambda; k++) {
-            fsel[k] = fraw[k] + s.pen_base * fsel[k];
+            fsel[k] = band_key(&o, &res[k], fraw[k]) + s.pen_base * fsel[k];
             rk[k].v = fsel[k];
             rk[k].i = k;
         }
@@ -1395,7 +1433,7 @@ int main(int argc, char **argv)
         gbest_f = fraw[gbest];
 
         /* ---- best so far (the evaluated, in-box vector) */
-        if (gbest_f < s.best_f) {
+        if (band_key(&o, &res[gbest], gbest_f) < band_key(&o, &s.best_res, s.best_f)) {
             s.best_f = gbest_f;
             s.best_res = res[gbest];
             s.best_gen = s.gen;
@@ -1403,8 +1441,8 @@ int main(int argc, char **argv)
             memcpy(s.best_x, X + (size_t)gbest * GAIT_NPARAM, sizeof s.best_x);
             improved = 1;
         }
-        if (s.best_f < s.ref_f - o.patience_tol * fabs(s.ref_f)) {
-            s.ref_f = s.best_f;
+        if (band_key(&o, &s.best_res, s.best_f) < s.ref_f - o.patience_tol * fabs(s.ref_f)) {
+            s.ref_f = band_key(&o, &s.best_res, s.best_f);
             s.ref_gen = s.gen;
         }
 

@@ -15,9 +15,14 @@
 #   POP        population size                  (16)
 #   SIGMA      --sigma-rel of each condition     (0.03)
 #   PATIENCE   stop rule: generations without a relative improvement of
-#              PTOL of the best                 (100, PTOL 1e-4)
-#   GENS       hard cap of generations per condition (600)
-#   EXTRA      more optimiser options, e.g. "--env integrator=1"
+#              PTOL of the best                 (60, PTOL 1e-4)
+#   GENS       hard cap of generations per condition (250)
+#   SEARCH_ENV integrator settings of the search ("--env integrator=rkc
+#              --env rtol=1e-4": RKC, 4x fewer derivative calls than DOPRI5
+#              at the same accuracy; docs/performance.md)
+#   BAND       --speed-band of the search: walkers outside it rank behind
+#              those inside (1.45:1.55, the paper's band; "" = off)
+#   EXTRA      more optimiser options
 #
 # Resumable: a condition that finished has OUT/NAME.done and is skipped; one
 # that was interrupted has OUT/NAME.ckpt and is resumed bit for bit. "all"
@@ -32,10 +37,14 @@ OUT=${OUT:-build/reproduce}
 START=${START:-}
 POP=${POP:-16}
 SIGMA=${SIGMA:-0.03}
-PATIENCE=${PATIENCE:-100}
+PATIENCE=${PATIENCE:-60}
 PTOL=${PTOL:-1e-4}
-GENS=${GENS:-600}
+GENS=${GENS:-250}
 EXTRA=${EXTRA:-}
+SEARCH_ENV=${SEARCH_ENV:---env integrator=rkc --env rtol=1e-4}
+BAND=${BAND-1.45:1.55}
+band=""
+[ -n "$BAND" ] && band="--speed-band $BAND"
 
 mkdir -p "$OUT"
 
@@ -52,7 +61,7 @@ run_condition() {
         echo "[$name] resuming $OUT/$name.ckpt"
         # shellcheck disable=SC2086
         "$OPTIMIZE" --resume "$OUT/$name.ckpt" --threads 1 --gens "$GENS" \
-            --patience "$PATIENCE" --patience-tol "$PTOL" >>"$OUT/$name.out" 2>&1 &
+            --patience "$PATIENCE" --patience-tol "$PTOL" $band >>"$OUT/$name.out" 2>&1 &
     else
         if [ -n "$prev" ]; then
             from="--start $OUT/$prev.txt"
@@ -66,7 +75,7 @@ run_condition() {
         echo "[$name] starting from ${prev:-the level gait}"
         # shellcheck disable=SC2086
         "$OPTIMIZE" $from "$@" --pop "$POP" --sigma-rel "$SIGMA" --seed "$seed" --threads 1 \
-            --gens "$GENS" --patience "$PATIENCE" --patience-tol "$PTOL" $EXTRA \
+            --gens "$GENS" --patience "$PATIENCE" --patience-tol "$PTOL" $band $SEARCH_ENV $EXTRA \
             --out "$OUT/$name.txt" --checkpoint "$OUT/$name.ckpt" --log "$OUT/$name.csv" \
             >"$OUT/$name.out" 2>&1 &
     fi
