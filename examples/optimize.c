@@ -43,7 +43,7 @@
 #define QD0_FIRST 65
 #define QD0_LAST 73
 #define CKPT_MAGIC "gait-optimize-checkpoint"
-#define CKPT_VERSION 3 /* 3: restarts (IPOP); 1 and 2 are still read */
+#define CKPT_VERSION 4 /* 3: the integrator; 4: restarts (IPOP), the speed band; 1-3 are still read */
 #define COND_MAX 1e14  /* stop a run when the condition number of C exceeds this */
 
 /* ===================================================================== PRNG */
@@ -125,6 +125,7 @@ typedef struct options {
     double target;
     double tolx;
     long patience;               /* 0: off */
+    double speed_lo, speed_hi;   /* --speed-band (m/s); both 0: off */
     double patience_tol;         /* relative improvement that counts */
     int tol_flat;                /* end a run after this many flat generations in a row (0: off) */
     int restarts;                /* IPOP restarts after the first run */
@@ -138,6 +139,7 @@ typedef struct options {
     int search_given;
     int gens_given, target_given, tolx_given;
     int patience_given, patience_tol_given, tol_flat_given, restarts_given, max_evals_given;
+    int speed_band_given;
 } options;
 
 static void usage(FILE *f)
@@ -177,6 +179,9 @@ static void usage(FILE *f)
 "  --restart-from start|best  mean of a new run: the start vector (default,\n"
 "                        as in IPOP) or the best vector so far\n"
 "  --max-evals N         evaluation budget of the whole search (0: none)\n"
+"  --speed-band LO:HI    rank walkers whose mean speed is outside [LO, HI] m/s\n"
+"                        behind those inside (a search constraint; the\n"
+"                        objective itself is unchanged)\n"
 "  --threads T           evaluation threads (default 2)\n"
 "  --out FILE            best vector (gait_params_format), rewritten\n"
 "                        atomically whenever the best improves\n"
@@ -344,6 +349,13 @@ static void parse_args(int argc, char **argv, options *o)
             if (parse_long(val, &l) || l < 0) die("bad --patience '%s'", val);
             o->patience = l;
             o->patience_given = 1;
+        } else if (!strcmp(name, "--speed-band")) {
+            char *e2;
+            o->speed_lo = strtod(val, &e2);
+            if (e2 == val || *e2 != ':') die("bad --speed-band '%s' (need LO:HI)", val);
+            if (parse_double(e2 + 1, &o->speed_hi) || !(o->speed_lo >= 0 && o->speed_hi > o->speed_lo))
+                die("bad --speed-band '%s' (need 0 <= LO < HI)", val);
+            o->speed_band_given = 1;
         } else if (!strcmp(name, "--patience-tol")) {
             if (parse_double(val, &d) || !(d >= 0 && d < 1)) die("bad --patience-tol '%s' (need 0 <= T < 1)", val);
             o->patience_tol = d;
@@ -691,12 +703,14 @@ static void write_checkpoint(const state *s, const options *o)
     fprintf(f, "env %a %a %a %a %a %a %a %a %a %ld %ld\n", e->incline, e->load, e->duration,
             e->target_speed, e->rtol, e->atol, e->h_init, e->h_min, e->h_max, e->max_steps,
             e->max_evals);
+    fprintf(f, "integrator %ld\n", e->integrator);
     fprintf(f, "gens %ld\n", o->gens);
     fprintf(f, "target %d %a\n", o->have_target, o->target);
     fprintf(f, "tolx %a\n", o->tolx);
     fprintf(f, "stopping %ld %a %d %d %ld\n", o->patience, o->patience_tol, o->tol_flat, o->restarts,
             o->max_evals);
     fprintf(f, "ipop %a %d\n", o->ipop_factor, o->restart_from_best);
+    fprintf(f, "speed_band %a %a\n", o->speed_lo, o->speed_hi);
     fprintf(f, "out_file %s\n", o->out ? o->out : "-");
     fprintf(f, "log_file %s\n", o->log ? o->log : "-");
     put_vec(f, "lower", s->lower, GAIT_NPARAM);
@@ -891,6 +905,12 @@ static int load_checkpoint(const char *path, options *o, state *s)
     e->h_max = rd_d(&r);
     e->max_steps = rd_l(&r);
     e->max_evals = rd_l(&r);
+    if (version >= 3) {
+        rd_key(&r, "integrator");
+        e->integrator = rd_l(&r);
+    } else {
+        e->integrator = GAIT_ODE_DOPRI5;
+    }
     {
         long gens;
         int have_target;
@@ -907,8 +927,9 @@ static int load_checkpoint(const char *path, options *o, state *s)
         if (!o->target_given) { o->have_target = have_target; o->target = target; }
         if (!o->tolx_given) o->tolx = tolx;
     }
-    if (version >= 3) {
+    if (version >= 4) {
         long patience, max_evals;
+        double speed_lo, speed_hi;
         double patience_tol;
         int tol_flat, restarts;
         rd_key(&r, "stopping");
@@ -925,6 +946,13 @@ static int load_checkpoint(const char *path, options *o, state *s)
         rd_key(&r, "ipop");
         o->ipop_factor = rd_d(&r);
         o->restart_from_best = (int)rd_l(&r);
+        rd_key(&r, "speed_band");
+        speed_lo = rd_d(&r);
+        speed_hi = rd_d(&r);
+        if (!o->speed_band_given) {
+            o->speed_lo = speed_lo;
+            o->speed_hi = speed_hi;
+        }
     } else {
         o->ipop_factor = 2.0;
         o->restart_from_best = 0;
@@ -984,7 +1012,7 @@ static int load_checkpoint(const char *path, options *o, state *s)
         s->ref_f = s->best_f;
         s->ref_gen = s->best_gen;
     }
-    if (version >= 3) {
+    if (version >= 4) {
         rd_key(&r, "restart");
         s->restart = (int)rd_l(&r);
         s->lambda0 = (int)rd_l(&r);
@@ -1217,10 +1245,29 @@ static void print_command(FILE *f, const char *argv0, const options *o, const st
     if (e->h_max != def.h_max) fprintf(f, " --env h_max=%s", fmt_exact(b1, sizeof b1, e->h_max));
     if (e->max_steps != def.max_steps) fprintf(f, " --env max_steps=%ld", e->max_steps);
     if (e->max_evals != def.max_evals) fprintf(f, " --env max_evals=%ld", e->max_evals);
+    if (e->integrator != def.integrator)
+        fprintf(f, " --env integrator=%s", e->integrator == GAIT_ODE_RKC ? "rkc" : "dopri5");
+    if (o->speed_lo > 0 || o->speed_hi > 0)
+        fprintf(f, " --speed-band %s:%s", fmt_exact(b1, sizeof b1, o->speed_lo),
+                fmt_exact(b2, sizeof b2, o->speed_hi));
     if (o->have_target) fprintf(f, " --target-objective %s", fmt_exact(b1, sizeof b1, o->target));
     if (o->tolx != 1e-9) fprintf(f, " --tol-x %s", fmt_exact(b1, sizeof b1, o->tolx));
     fprintf(f, " --threads %d", o->threads);
     fputc('\n', f);
+}
+
+/* Speed-band constraint (--speed-band): a walker (no fall) whose mean speed
+ * lies outside [lo, hi] ranks behind every walker inside, by its distance
+ * from the band; fallers keep their objective, which is far larger. The
+ * key is what CMA-ES ranks by and what "best" means; the objective that is
+ * reported is the raw one. */
+#define SPEED_BAND_WEIGHT 1000.0 /* objective units per m/s outside the band */
+static double band_key(const options *o, const gait_result *r, double f)
+{
+    double v;
+    if (!(o->speed_hi > 0) || r->j_fail > 0 || !(f < GAIT_OBJECTIVE_INVALID)) return f;
+    v = r->speed < o->speed_lo ? o->speed_lo - r->speed : r->speed > o->speed_hi ? r->speed - o->speed_hi : 0.0;
+    return v > 0 ? f + SPEED_BAND_WEIGHT * (0.01 + v) : f;
 }
 
 static void print_terms(const gait_result *r)
@@ -1482,8 +1529,10 @@ int main(int argc, char **argv)
     printf("gait optimize: library %s, CMA-ES in %d of %d variables, lambda %d, mu %d, "
            "mu_eff %.3f, seed %" PRIu64 ", threads %d\n",
            gait_version(), n, GAIT_NPARAM, lambda, s.mu, s.mueff, o.seed, o.threads);
-    printf("env: incline %.6g rad (%.6g deg), load %g kg, duration %g s, target speed %g m/s\n",
-           o.env.incline, o.env.incline * 180.0 / OPT_PI, o.env.load, o.env.duration, o.env.target_speed);
+    printf("env: incline %.6g rad (%.6g deg), load %g kg, duration %g s, target speed %g m/s, "
+           "integrator %s, rtol %g\n",
+           o.env.incline, o.env.incline * 180.0 / OPT_PI, o.env.load, o.env.duration, o.env.target_speed,
+           o.env.integrator == GAIT_ODE_RKC ? "RKC" : "DOPRI5", o.env.rtol);
     printf("start: %s%s%s, sigma-rel %g\n", o.from_default ? "default" : "guess",
            o.start_file ? " + " : "", o.start_file ? o.start_file : "", o.sigma_rel);
     if (o.restarts > 0)
@@ -1521,8 +1570,8 @@ int main(int argc, char **argv)
         s.nevals = 1;
         s.best_f = s.best_res.objective;
         s.best_gen = 0;
-        s.run_best_f = s.best_f;
-        s.ref_f = s.best_f;
+        s.ref_f = band_key(&o, &s.best_res, s.best_f);
+        s.run_best_f = s.ref_f;
         s.ref_gen = 0;
         s.best_eval = 1;
         memcpy(s.best_x, s.start, sizeof s.best_x);
@@ -1615,7 +1664,7 @@ int main(int argc, char **argv)
             fraw[k] = res[k].objective;
             if (status[k] != GAIT_OK || fraw[k] >= GAIT_OBJECTIVE_INVALID) ninv++;
             else sorted[nvalid++] = fraw[k];
-            if (fraw[k] < fraw[gbest]) gbest = k;
+            if (band_key(&o, &res[k], fraw[k]) < band_key(&o, &res[gbest], fraw[gbest])) gbest = k;
         }
         s.ninvalid += ninv;
         qsort(sorted, (size_t)nvalid, sizeof(double), cmp_double);
@@ -1638,7 +1687,7 @@ int main(int argc, char **argv)
             if (anyout && v > 0 && isfinite(v) && (!(s.pen_base > 0) || v < 1e-3 * s.pen_base)) s.pen_base = v;
         }
         for (k = 0; k < lambda; k++) {
-            fsel[k] = fraw[k] + s.pen_base * fsel[k];
+            fsel[k] = band_key(&o, &res[k], fraw[k]) + s.pen_base * fsel[k];
             rk[k].v = fsel[k];
             rk[k].i = k;
         }
@@ -1649,7 +1698,7 @@ int main(int argc, char **argv)
         gbest_f = fraw[gbest];
 
         /* ---- best so far (the evaluated, in-box vector) */
-        if (gbest_f < s.best_f) {
+        if (band_key(&o, &res[gbest], gbest_f) < band_key(&o, &s.best_res, s.best_f)) {
             s.best_f = gbest_f;
             s.best_res = res[gbest];
             s.best_gen = s.gen;
@@ -1657,7 +1706,10 @@ int main(int argc, char **argv)
             memcpy(s.best_x, X + (size_t)gbest * GAIT_NPARAM, sizeof s.best_x);
             improved = 1;
         }
-        if (gbest_f < s.run_best_f) s.run_best_f = gbest_f;
+        {
+            double gkey = band_key(&o, &res[gbest], gbest_f);
+            if (gkey < s.run_best_f) s.run_best_f = gkey;
+        }
         if (!(s.ref_f < HUGE_VAL) || s.run_best_f < s.ref_f - o.patience_tol * fabs(s.ref_f)) {
             s.ref_f = s.run_best_f;
             s.ref_gen = s.gen;
