@@ -16,6 +16,15 @@
  * the seed only, never on the thread count. A checkpoint (hex floats) written
  * every generation resumes a run bit for bit.
  *
+ * With --restarts it is IPOP-CMA-ES (A. Auger, N. Hansen, "A Restart CMA
+ * Evolution Strategy With Increasing Population Size", CEC 2005): when a run
+ * ends by one of its stop rules (--gens, step-size collapse, condition
+ * number, --patience, flat fitness), a new run starts from the initial
+ * distribution (around the start, or the best so far with --restart-from
+ * best) with the population multiplied by --ipop-factor. The stop rules are
+ * evaluated from the checkpointed state at the top of each generation, so a
+ * resumed search restarts exactly where an uninterrupted one does.
+ *
  * See docs/optimize.md for the options, the scaling of the variables, the
  * bound handling and example commands.
  *

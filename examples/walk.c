@@ -13,7 +13,12 @@
  * and activation are written to a CSV file and drawn as an SVG figure next to
  * the reference data of Bovi et al. 2011 (examples/bovi2011_medium.h). The
  * validation figure of the paper is the percentage of the 101 points at which
- * the simulated mean lies within the experimental mean +/- 1 SD.
+ * the simulated mean lies within the experimental mean +/- 1 SD; it is also
+ * given for the GRF over stance only. The heel-strike transient (peak
+ * vertical and braking GRF in the first 15 % of stance) is measured per
+ * stride, and the timing of each muscle's force is compared with the EMG
+ * on/off periods of examples/emg_onoff.h (agreement and Cohen's kappa),
+ * printed and drawn as a second SVG figure.
  *
  * See docs/validation.md for the options, the output and how to read it.
  *
@@ -83,6 +88,7 @@ static const double paper_pct[6] = {100.0, 82.0, 95.0, 64.0, 86.0, 83.0};
 
 static const char *const muscle_name[8] = {"ILPSO", "GMAX", "HAMS", "RF",
                                            "VAS", "GAS", "SOL", "TA"};
+/* F_max (N) of the MTUs, model.md sec. 6 (for the "% of F_max" figures). */
 static const double muscle_fmax[8] = {2000, 1500, 3000, 1200, 6000, 1500, 4000, 800};
 static const char *const limit_name[3] = {"hip", "knee", "ankle"};
 
