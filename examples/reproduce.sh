@@ -17,12 +17,20 @@
 #   PATIENCE   stop rule: generations without a relative improvement of
 #              PTOL of the best                 (60, PTOL 1e-4)
 #   GENS       hard cap of generations per condition (250)
+#   POLISH_GENS  cap of the DOPRI5 polish, if one is needed (60)
 #   SEARCH_ENV integrator settings of the search ("--env integrator=rkc
 #              --env rtol=1e-4": RKC, 4x fewer derivative calls than DOPRI5
 #              at the same accuracy; docs/performance.md)
 #   BAND       --speed-band of the search: walkers outside it rank behind
 #              those inside (1.45:1.55, the paper's band; "" = off)
 #   EXTRA      more optimiser options
+#
+# Each condition's search runs under RKC (fast); its best vector is then
+# verified under gait_eval's default integrator (DOPRI5, rtol 1e-5). If it
+# falls there or leaves the speed band, a short DOPRI5 polish (sigma-rel
+# 0.01, at most POLISH_GENS generations, patience 20) from it finds a nearby
+# vector that walks under both; NAME.txt is then that vector and the search's
+# own best is kept as NAME.search.txt.
 #
 # Resumable: a condition that finished has OUT/NAME.done and is skipped; one
 # that was interrupted has OUT/NAME.ckpt and is resumed bit for bit. "all"
@@ -40,6 +48,7 @@ SIGMA=${SIGMA:-0.03}
 PATIENCE=${PATIENCE:-60}
 PTOL=${PTOL:-1e-4}
 GENS=${GENS:-250}
+POLISH_GENS=${POLISH_GENS:-60}
 EXTRA=${EXTRA:-}
 SEARCH_ENV=${SEARCH_ENV:---env integrator=rkc --env rtol=1e-4}
 BAND=${BAND-1.45:1.55}
@@ -93,10 +102,51 @@ run_condition() {
         echo "[$name] $line $eta"
     done
     wait "$pid" || { echo "[$name] optimiser failed; see $OUT/$name.out"; return 1; }
+    verify_polish "$name" "$seed" "$@" || return 1
     t1=$(date +%s)
     echo "$((t1 - t0))" >>"$OUT/$name.time"
     grep '^stop:' "$OUT/$name.out" | tail -n 1 | sed "s/^/[$name] /"
     touch "$OUT/$name.done"
+}
+
+# verify NAME OPTIONS...: prints "ok" if NAME.txt walks 10 s in the band
+# under gait_eval's default integrator, else "fail"
+verify() {
+    vname=$1
+    shift
+    # shellcheck disable=SC2086
+    line=$("$OPTIMIZE" --start "$OUT/$vname.txt" "$@" --gens 0 --threads 1 2>/dev/null | grep '^gen    0')
+    echo "$line" | awk -v band="$BAND" '{
+        for (i = 1; i <= NF; i++) { if ($i == "j_fail") f = $(i + 1); if ($i == "speed") v = $(i + 1) }
+        split(band, b, ":"); lo = b[1] + 0; hi = b[2] + 0
+        ok = (f == 0) && (band == "" || (v >= lo && v <= hi))
+        print (ok ? "ok" : "fail"), "j_fail", f, "speed", v }'
+}
+
+verify_polish() {
+    pname=$1 pseed=$2
+    shift 2
+    v=$(verify "$pname" "$@")
+    echo "[$pname] under DOPRI5 rtol 1e-5: $v"
+    case "$v" in ok*) return 0 ;; esac
+    [ -f "$OUT/$pname.search.txt" ] || cp "$OUT/$pname.txt" "$OUT/$pname.search.txt"
+    if [ -f "$OUT/$pname.polish.ckpt" ]; then
+        "$OPTIMIZE" --resume "$OUT/$pname.polish.ckpt" --threads 1 --gens "$POLISH_GENS" --patience 20 \
+            $band >>"$OUT/$pname.polish.out" 2>&1
+    else
+        # shellcheck disable=SC2086
+        "$OPTIMIZE" --start "$OUT/$pname.search.txt" "$@" --pop "$POP" --sigma-rel 0.01 \
+            --seed "$((pseed + 7))" --threads 1 --gens "$POLISH_GENS" --patience 20 $band $EXTRA \
+            --out "$OUT/$pname.polish.txt" --checkpoint "$OUT/$pname.polish.ckpt" \
+            --log "$OUT/$pname.polish.csv" >"$OUT/$pname.polish.out" 2>&1
+    fi
+    grep '^stop:' "$OUT/$pname.polish.out" | tail -n 1 | sed "s/^/[$pname] polish: /"
+    cp "$OUT/$pname.polish.txt" "$OUT/$pname.txt"
+    v=$(verify "$pname" "$@")
+    echo "[$pname] after the polish, under DOPRI5 rtol 1e-5: $v"
+    case "$v" in ok*) return 0 ;; esac
+    echo "[$pname] does not walk under DOPRI5 in the band; the chain goes on from it"
+    return 0
 }
 
 chain_load() {
