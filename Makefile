@@ -84,7 +84,7 @@ ARCHIVE_CHECK ?= 1
 .SUFFIXES:
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx \
-        check-valgrind run bench install uninstall clean FORCE
+        check-valgrind run bench reproduce install uninstall clean FORCE
 
 all: lib examples
 lib: $(LIB_A) $(LIB_SO)
@@ -180,6 +180,13 @@ run: $(BUILD)/walk
 # Speed, accuracy and memory figures (docs/performance.md); about 3 minutes.
 bench: $(BUILD)/bench
 	$(BUILD)/bench
+
+# The paper's experiment chains, loads and inclines, re-optimised from the
+# level gait (docs/experiments.md): both chains at once, one core each,
+# resumable (run it again after an interrupt), results in $(BUILD)/reproduce.
+# Hours of CPU; REPRODUCE_FLAGS passes settings (e.g. GENS=100 PATIENCE=30).
+reproduce: $(BUILD)/optimize
+	OPTIMIZE=$(BUILD)/optimize OUT=$(BUILD)/reproduce $(REPRODUCE_FLAGS) sh examples/reproduce.sh all
 
 # libFuzzer targets: make fuzz, make fuzz-build (docs/hardening.md).
 include tests/fuzz/fuzz.mk
