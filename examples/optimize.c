@@ -1811,10 +1811,13 @@ int main(int argc, char **argv)
             left = left_run;
             if (o.max_evals > 0 && (double)(o.max_evals - s.nevals) < left) left = (double)(o.max_evals - s.nevals);
             if (left < 0) left = 0;
-            printf("gen %4ld  best %.6e  gen best %.6e  median %.6e  sigma %.3e  %.2f ev/s  %.1f s  eta %s%s  | ",
-                   s.gen, s.best_f, gbest_f, med, s.sigma, rate, s.elapsed, fmt_hms(eta, sizeof eta, left * per_eval),
-                   left < left_run ? " (budget)" : o.restarts > 0 ? " (run)" : "");
+            /* the head of the line is as before (examples/reproduce.sh reads
+             * its first 110 characters); the ETA comes after the terms */
+            printf("gen %4ld  best %.6e  gen best %.6e  median %.6e  sigma %.3e  %.2f ev/s  %.1f s  | ",
+                   s.gen, s.best_f, gbest_f, med, s.sigma, rate, s.elapsed);
             print_terms(&res[gbest]);
+            printf("  eta %s%s", fmt_hms(eta, sizeof eta, left * per_eval),
+                   left < left_run ? " (budget)" : o.restarts > 0 ? " (run)" : "");
             if (o.restarts > 0) printf("  [run %d, lambda %d]", s.restart, lambda);
             if (ninv) printf("  (%d invalid)", ninv);
             if (improved) printf("  *");
