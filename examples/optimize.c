@@ -1144,14 +1144,16 @@ static void print_command(FILE *f, const char *argv0, const options *o, const st
 
 /* Speed-band constraint (--speed-band): a walker (no fall) whose mean speed
  * lies outside [lo, hi] ranks behind every walker inside, by its distance
- * from the band; fallers keep their objective, which is far larger. The
- * key is what CMA-ES ranks by and what "best" means; the objective that is
- * reported is the raw one. */
+ * from the band, and a faller behind both (a fall just before the end costs
+ * little J_fail, and must not beat a slow walker). The key is what CMA-ES
+ * ranks by and what "best" means; the objective that is reported is the
+ * raw one. */
 #define SPEED_BAND_WEIGHT 1000.0 /* objective units per m/s outside the band */
 static double band_key(const options *o, const gait_result *r, double f)
 {
     double v;
-    if (!(o->speed_hi > 0) || r->j_fail > 0 || !(f < GAIT_OBJECTIVE_INVALID)) return f;
+    if (!(o->speed_hi > 0) || !(f < GAIT_OBJECTIVE_INVALID)) return f;
+    if (r->j_fail > 0) return f + SPEED_BAND_WEIGHT * (0.01 + o->speed_lo + o->speed_hi);
     v = r->speed < o->speed_lo ? o->speed_lo - r->speed : r->speed > o->speed_hi ? r->speed - o->speed_hi : 0.0;
     return v > 0 ? f + SPEED_BAND_WEIGHT * (0.01 + v) : f;
 }
