@@ -22,8 +22,24 @@ static const double level_params[GAIT_NPARAM] = {
 #include "default_params.def"
 };
 
+static const double load8_params[GAIT_NPARAM] = {
+#include "preset_load8.def"
+};
+static const double load16_params[GAIT_NPARAM] = {
+#include "preset_load16.def"
+};
+static const double incline5_params[GAIT_NPARAM] = {
+#include "preset_incline5.def"
+};
+
+/* Chain order (docs/experiments.md): level -> load8 -> load16 -> load24 ->
+ * load32, and level -> incline5 -> incline10 -> incline15 -> incline20; the
+ * loads are 10, 20, 30, 40 % of the 80 kg body. */
 static const preset presets[] = {
     {"level", "level ground, unloaded (the shipped default)", 0.0, 0.0, level_params},
+    {"load8", "level ground, 8 kg backpack (10 % of body mass)", 0.0, 8.0, load8_params},
+    {"load16", "level ground, 16 kg backpack (20 % of body mass)", 0.0, 16.0, load16_params},
+    {"incline5", "5 deg uphill, unloaded", 5.0, 0.0, incline5_params},
 };
 
 #define NPRESET ((int)(sizeof presets / sizeof presets[0]))
