@@ -129,7 +129,8 @@ verify_polish() {
     v=$(verify "$pname" "$@")
     echo "[$pname] under DOPRI5 rtol 1e-5: $v"
     case "$v" in ok*) return 0 ;; esac
-    [ -f "$OUT/$pname.search.txt" ] || cp "$OUT/$pname.txt" "$OUT/$pname.search.txt"
+    # the search's best (unless a polish of it is being resumed)
+    [ -f "$OUT/$pname.polish.ckpt" ] || cp "$OUT/$pname.txt" "$OUT/$pname.search.txt"
     if [ -f "$OUT/$pname.polish.ckpt" ]; then
         "$OPTIMIZE" --resume "$OUT/$pname.polish.ckpt" --threads 1 --gens "$POLISH_GENS" --patience 20 \
             $band >>"$OUT/$pname.polish.out" 2>&1
