@@ -44,8 +44,7 @@ void gaitK_kinematics(const gait_model *m, const double *q, const double *qd, ga
             k->org_v[b][0] = k->org_v[p][0] - k->w[p] * ry;
             k->org_v[b][1] = k->org_v[p][1] + k->w[p] * rx;
         }
-        k->c[b] = cos(k->th[b]);
-        k->s[b] = sin(k->th[b]);
+        gaitF_sincos(k->th[b], &k->s[b], &k->c[b]);
     }
 }
 

@@ -3,14 +3,56 @@
  *
  * Internal prefixes: gaitK_ kinematics and dynamics, gaitC_ contact,
  * gaitM_ muscles, gaitR_ reflex controller, gaitP_ parameter table,
- * gaitD_ sensor delays. Nothing here is part of the public API.
+ * gaitD_ sensor delays, gaitF_ elementary functions. Nothing here is part
+ * of the public API.
  */
 #ifndef GAIT_INTERNAL_H
 #define GAIT_INTERNAL_H
 
 #include "../gait.h"
 
+/* Same bits on every IEEE-754 double machine (docs/determinism.md): no fused
+ * multiply-add contraction in any library source, whatever flags the host
+ * compiles it with. clang honours the C99 pragma (not under an explicit
+ * -ffp-contract=fast); gcc ignores it but honours its optimize pragma, also
+ * over -ffp-contract=fast and in the GNU modes whose default is to contract.
+ * This pragma lasts to the end of the translation unit. */
+#if defined(__FAST_MATH__)
+#error "gait must not be compiled with -ffast-math (it breaks NaN checks and determinism)"
+#endif
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#elif defined(__GNUC__)
+#pragma GCC optimize("fp-contract=off")
+#if defined(__FP_FAST_FMA)
+/* gcc 12's SLP vectoriser fuses a*b-c*d, a*b+c*d pairs into fmaddsub even
+ * under -ffp-contract=off (measured, docs/determinism.md); on targets with
+ * FMA it is turned off for the library's code. */
+#pragma GCC optimize("no-tree-slp-vectorize")
+#endif
+#elif defined(_MSC_VER)
+#pragma fp_contract(off)
+#else
+#pragma STDC FP_CONTRACT OFF
+#endif
+
 #define GAIT_PI 3.14159265358979323846
+
+/* ------------------------------------------------- elementary functions */
+
+/* The library's own exp, log, pow, sin, cos, tan (src/elementary.c): IEEE
+ * basic arithmetic only, so the results do not depend on the host's libm.
+ * Accuracy and special values are documented there. */
+double gaitF_exp(double x);
+double gaitF_log(double x);
+double gaitF_pow(double x, double y);
+double gaitF_sin(double x);
+double gaitF_cos(double x);
+double gaitF_tan(double x);
+void gaitF_sincos(double x, double *sinx, double *cosx);
+/* a * b + c as written; a test calls it to see that this translation unit
+ * was compiled without contraction (a fused result differs). */
+double gaitF_contract_probe(double a, double b, double c);
 #define GAIT_DEG (GAIT_PI / 180.0)
 
 /* ------------------------------------------------------------ kinematics */

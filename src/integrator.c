@@ -21,7 +21,7 @@
  */
 #include <math.h>
 #include <string.h>
-#include "../gait.h"
+#include "gait_internal.h"
 
 /* Butcher tableau (Hairer-Norsett-Wanner Table II.5.2). c6 = c7 = 1. */
 static const double C2 = 1.0 / 5.0, C3 = 3.0 / 10.0, C4 = 4.0 / 5.0,
@@ -229,11 +229,11 @@ int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
         /* PI step-size control (Hairer & Wanner's dopri5, "Lund stabilisation"):
          * fac = safety err^-(1/5 - 3/4 beta) err_old^beta, with err_old the
          * norm of the last accepted step (floored at 1e-4, as dopri5). */
-        fac_raw = err > 0.0 ? o->safety * pow(err, -(0.2 - 0.75 * o->beta)) : HUGE_VAL;
+        fac_raw = err > 0.0 ? o->safety * gaitF_pow(err, -(0.2 - 0.75 * o->beta)) : HUGE_VAL;
 
         if (err <= 1.0) {
             double fac = fmin(o->fac_max,
-                              fmax(o->fac_min, fac_raw * pow(fmax(ode->err_last, 1e-4), o->beta)));
+                              fmax(o->fac_min, fac_raw * gaitF_pow(fmax(ode->err_last, 1e-4), o->beta)));
             double h_new;
             if (ode->rejected_last)
                 fac = fmin(fac, 1.0); /* no growth right after a rejection */

@@ -108,10 +108,9 @@ int gait_model_init(gait_model *m, double incline, double load)
     m->sphere_radius = 0.01;
     m->gravity = 9.81;
     m->incline = incline;
-    m->ground_t[0] = cos(incline);
-    m->ground_t[1] = sin(incline);
-    m->ground_n[0] = -sin(incline);
-    m->ground_n[1] = cos(incline);
+    gaitF_sincos(incline, &m->ground_t[1], &m->ground_t[0]);
+    m->ground_n[0] = -m->ground_t[1];
+    m->ground_n[1] = m->ground_t[0];
     m->load = load;
     m->total_mass = m->body_mass_noload + load;
     return GAIT_OK;

@@ -80,8 +80,7 @@ void gaitM_joints_from_q(const double *q, const double *qd, gaitM_joints *j)
     for (L = 0; L < 2; L++) {
         interior_angles(q, qd, L, j);
         for (a = 0; a < GAIT_NJ; a++) {
-            j->cphi[L][a] = cos(j->phi[L][a]);
-            j->sphi[L][a] = sin(j->phi[L][a]);
+            gaitF_sincos(j->phi[L][a], &j->sphi[L][a], &j->cphi[L][a]);
         }
     }
 }
@@ -134,7 +133,7 @@ double gaitM_moment_arm(int muscle, int joint, double phi)
     for (i = 0; i < d->nlev; i++) {
         const lever *lv = &d->lev[i];
         if (lv->joint != joint) continue;
-        return lv->variable ? lv->r0 * cos(phi - lv->phi_max * GAIT_DEG) : lv->r0;
+        return lv->variable ? lv->r0 * gaitF_cos(phi - lv->phi_max * GAIT_DEG) : lv->r0;
     }
     return 0.0;
 }
@@ -156,7 +155,7 @@ void gaitM_lengths(const gaitM_joints *j, double lmtu[GAIT_NMUSCLE])
 double gaitM_force_length(double l)
 {
     double x = fabs((l - 1.0) / 0.56);
-    return exp(ln_005 * x * x * x);
+    return gaitF_exp(ln_005 * x * x * x);
 }
 
 double gaitM_fv_inverse(double fv)
@@ -253,14 +252,16 @@ double gaitM_metabolic(int i, double u, double a, double ln, double vce, double 
 {
     const struct mtu_def *d = &mtu[i % 8];
     double mass = 1059.7 * d->fmax * d->lopt / 0.25e6, lam = d->slow;
-    double g, act, maint, shorten = 0.0, work = 0.0;
+    double g, act, maint, shorten = 0.0, work = 0.0, su, cu, sa, ca;
     double hp = 0.5 * GAIT_PI;
     if (ln < 0.5) g = 0.5;
     else if (ln < 1.0) g = ln;
     else if (ln < 1.5) g = 3.0 - 2.0 * ln;
     else g = 0.0;
-    act = mass * (40.0 * lam * sin(hp * u) + 133.0 * (1.0 - lam) * (1.0 - cos(hp * u)));
-    maint = mass * g * (74.0 * lam * sin(hp * a) + 111.0 * (1.0 - lam) * (1.0 - cos(hp * a)));
+    gaitF_sincos(hp * u, &su, &cu);
+    gaitF_sincos(hp * a, &sa, &ca);
+    act = mass * (40.0 * lam * su + 133.0 * (1.0 - lam) * (1.0 - cu));
+    maint = mass * g * (74.0 * lam * sa + 111.0 * (1.0 - lam) * (1.0 - ca));
     if (vce < 0.0) {
         shorten = 0.25 * force * -vce;
         work = fce * -vce;

@@ -7,7 +7,6 @@
 
 #include <string.h>
 
-#include "../gait.h"
 #include "gait_internal.h"
 
 typedef struct {

@@ -335,7 +335,7 @@ static void after_step(gait_sim *s)
     /* fall and joint-range stop */
     event_eval(m, s->ode.y, &o);
     gaitK_com(m, &o.kin, com, NULL);
-    if (com[1] - com[0] * tan(m->incline) < fall_height) {
+    if (com[1] - com[0] * gaitF_tan(m->incline) < fall_height) {
         finish(s, GAIT_END_FALL, GAIT_OK);
         return;
     }

@@ -6,7 +6,7 @@
  * SQLite convention). gait_status_string() maps each enum gait_status code to
  * a static description. No state: only const string tables.
  */
-#include "../gait.h"
+#include "gait_internal.h"
 
 const char *gait_version(void)
 {

@@ -1,6 +1,7 @@
 /* suites.h - every test suite, in the order tests/run.c runs them.
  * SUITE(name) declares and runs `void test_name(void)`. */
 SUITE(api)
+SUITE(elementary)
 SUITE(dynamics)
 SUITE(integrator)
 SUITE(contact)

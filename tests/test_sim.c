@@ -19,14 +19,15 @@
 #include "../gait.h"
 #include "../src/gait_internal.h"
 #include "harness.h"
+#include "golden.h"
 
 #define Y_ACT (2 * GAIT_NQ)
 #define Y_LCE (2 * GAIT_NQ + GAIT_NMUSCLE)
 
-/* Golden figures of gait_eval(guess, default env). Determinism pins them to
- * 1e-6 relative; a deliberate change of the model or of the default
- * integration settings changes them: update them then, and say why. */
-static const double golden_objective = 9.3737869787551347;
+/* Golden figures of gait_eval(guess, default env), to the bit (golden.h); a
+ * deliberate change of the model or of the default integration settings
+ * changes them: update them then, and say why. */
+static const double golden_objective = GOLDEN_GUESS_OBJECTIVE;
 static const double golden_t_fall = 10.0;
 
 static double fwd(const gait_model *m, const double v[2])
@@ -578,7 +579,9 @@ static void test_eval_guess(void)
     CHECK(r.heel_strikes_leg[0] >= 5 && r.heel_strikes_leg[1] >= 5);
     CHECK(r.speed > 1.0 && r.speed < 1.5);
     CHECK(gait_isfinite(r.objective) && r.objective > 0.0);
-    CHECK_REL(r.objective, golden_objective, 1e-6, 0);
+    if (r.objective != golden_objective)
+        printf("FAIL   guess objective %a, golden %a\n", r.objective, golden_objective);
+    CHECK(r.objective == golden_objective);
     CHECK_REL(r.t_fall, golden_t_fall, 1e-6, 0);
     /* the same bits as the stepped run (gait_eval is gait_sim_run) */
     CHECK(memcmp(&r, &rec.result, sizeof r) == 0);

@@ -6,10 +6,11 @@
  * or the default vector changes; see docs/walking.md). */
 #include <string.h>
 #include "harness.h"
+#include "golden.h"
 #include "../gait.h"
 
-/* Objective and T_fall of gait_params_default() at gait_env_default(). */
-static const double golden_objective = 2.8990804913288564;
+/* Objective of gait_params_default() at gait_env_default(), to the bit. */
+static const double golden_objective = GOLDEN_DEFAULT_OBJECTIVE;
 
 void test_walk(void)
 {
@@ -63,5 +64,7 @@ void test_walk(void)
     /* gait_eval gives the same bits as the stepped run */
     CHECK(gait_eval(p, &env, &r2) == GAIT_OK);
     CHECK(memcmp(&r, &r2, sizeof r) == 0);
-    CHECK_REL(r.objective, golden_objective, 1e-9, 0.0);
+    if (r.objective != golden_objective)
+        printf("FAIL   default gait objective %a, golden %a\n", r.objective, golden_objective);
+    CHECK(r.objective == golden_objective);
 }

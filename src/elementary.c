@@ -1,0 +1,247 @@
+/*
+ * elementary.c - the library's own exp, log, pow, sin, cos and tan, built from
+ * IEEE-754 basic arithmetic only, so that results do not depend on the host's
+ * C library (docs/determinism.md).
+ *
+ * Every function here is a fixed sequence of +, -, *, / and exactly defined
+ * operations (floor, fmod, fabs: C99 Annex F defines their results exactly),
+ * so any IEEE-754 double machine that rounds each operation to double (SSE2,
+ * ARM, ...; not x87 with excess precision) gives the same bits. FP contraction
+ * is forbidden by gait_internal.h.
+ *
+ * Methods: Cody & Waite argument reduction (Cody & Waite, Software Manual for
+ * the Elementary Functions, 1980) with constants split into pieces whose
+ * products with the reduction integer are exact (the splits of Sun's fdlibm),
+ * then Taylor polynomials on the reduced interval, carried far enough that
+ * their truncation error is below 2^-60 relative; log uses the series of
+ * 2 atanh(s), s = f / (2 + f), arranged as in fdlibm's e_log.c.
+ *
+ * Accuracy, measured by tests/test_elementary.c against the host's libm
+ * (glibc, itself within about 0.5 ulp): exp and log within 1 ulp; sin and cos
+ * within 1 ulp for |x| <= 2^19 pi/2; tan within 2 ulp; pow(x, y) within about
+ * (2 + |y log x|) ulp. For |x| > 2^19 pi/2, sin and cos first reduce x exactly
+ * modulo the double nearest 2 pi, so they are deterministic, in [-1, 1], but no
+ * longer close to sin(x) (the library never needs such angles). Special
+ * values: exp(+Inf) = +Inf, exp(-Inf) = 0, exp overflows to +Inf and
+ * underflows to (sub)normals and 0 like libm; log(0) = -Inf, log(x < 0) = NaN;
+ * sin, cos, tan of +-Inf or NaN give NaN.
+ *
+ * Units: none (pure functions of doubles). Reads and writes nothing else.
+ */
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+#include "gait_internal.h"
+
+/* ------------------------------------------------------------------ exp */
+
+/* ln 2 split as in fdlibm: LN2_HI has 32 significant bits, so k * LN2_HI is
+ * exact for |k| < 2^21; LN2_LO carries the rest. */
+static const double LN2_HI = 6.93147180369123816490e-01;
+static const double LN2_LO = 1.90821492927058770002e-10;
+static const double INV_LN2 = 1.44269504088896338700e+00;
+static const double EXP_OVER = 7.09782712893383973096e+02;  /* ln(DBL_MAX) */
+static const double EXP_UNDER = -7.45133219101941108420e+02; /* ln(2^-1075) */
+
+/* 2^k for integer k in [-1022, 1023], built from its bit pattern. */
+static double pow2i(int k)
+{
+    uint64_t bits = (uint64_t)(k + 1023) << 52;
+    double r;
+    memcpy(&r, &bits, sizeof r);
+    return r;
+}
+
+/* e^r - 1 for |r| <= 0.35 (a little over ln(2) / 2): Taylor to r^13, whose
+ * remainder is below 5e-18, as r + r^2 P(r), P evaluated by Estrin's scheme
+ * (short dependency chains; the leading terms still dominate the rounding). */
+static double expm1_kernel(double r)
+{
+    double r2 = r * r, r4 = r2 * r2, q0, q1, q2, q3, q4, q5, p;
+    q0 = 1.0 / 2.0 + r * (1.0 / 6.0);
+    q1 = 1.0 / 24.0 + r * (1.0 / 120.0);
+    q2 = 1.0 / 720.0 + r * (1.0 / 5040.0);
+    q3 = 1.0 / 40320.0 + r * (1.0 / 362880.0);
+    q4 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0);
+    q5 = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
+    p = (q0 + r2 * q1) + r4 * ((q2 + r2 * q3) + r4 * (q4 + r2 * q5));
+    return r + r2 * p;
+}
+
+double gaitF_exp(double x)
+{
+    double k, r, y;
+    int ki;
+    if (x != x) return x + x;
+    if (x > EXP_OVER) return HUGE_VAL;
+    if (x < EXP_UNDER) return 0.0;
+    /* x = k ln2 + r, |r| <= ln2 / 2 (plus rounding) */
+    k = floor(x * INV_LN2 + 0.5);
+    r = (x - k * LN2_HI) - k * LN2_LO;
+    y = 1.0 + expm1_kernel(r);
+    ki = (int)k;
+    /* scale by 2^k in steps that stay normal until the last (one rounding
+     * at most, in the final product, for a subnormal result) */
+    if (ki > 1023) return y * 2.0 * pow2i(ki - 1);
+    if (ki < -1021) return (y * pow2i(ki + 1000)) * pow2i(-1000);
+    return y * pow2i(ki);
+}
+
+/* ------------------------------------------------------------------ log */
+
+static const double SQRT_HALF = 0.70710678118654752440;
+
+/* Splits finite x > 0 into m 2^e with m in [sqrt(1/2), sqrt(2)), exactly
+ * (frexp is exact by C99 Annex F). */
+static double split_binary(double x, int *e)
+{
+    double m = frexp(x, e);
+    if (m < SQRT_HALF) {
+        m *= 2.0;
+        (*e)--;
+    }
+    return m;
+}
+
+double gaitF_log(double x)
+{
+    double m, f, s, z, R, hfsq, dk;
+    int e;
+    if (x != x) return x + x;
+    if (x < 0.0) return (x - x) / 0.0;   /* NaN */
+    if (x == 0.0) return -HUGE_VAL;
+    if (x > 1.7976931348623157e308) return x; /* +Inf */
+    m = split_binary(x, &e);
+    /* log(1 + f) = 2 atanh(s) = f - (hfsq - s (hfsq + R)), R = sum
+     * 2 z^k / (2k + 1), z = s^2 <= 0.0295: to z^11, remainder < 1e-19 */
+    f = m - 1.0;
+    s = f / (2.0 + f);
+    z = s * s;
+    R = 2.0 / 23.0;
+    R = 2.0 / 21.0 + z * R;
+    R = 2.0 / 19.0 + z * R;
+    R = 2.0 / 17.0 + z * R;
+    R = 2.0 / 15.0 + z * R;
+    R = 2.0 / 13.0 + z * R;
+    R = 2.0 / 11.0 + z * R;
+    R = 2.0 / 9.0 + z * R;
+    R = 2.0 / 7.0 + z * R;
+    R = 2.0 / 5.0 + z * R;
+    R = 2.0 / 3.0 + z * R;
+    R = z * R;
+    hfsq = 0.5 * f * f;
+    dk = (double)e;
+    return dk * LN2_HI - ((hfsq - (s * (hfsq + R) + dk * LN2_LO)) - f);
+}
+
+/* x^y for x >= 0 (the library's only use: step-size factors). x < 0 or NaN
+ * gives NaN; 0^y and Inf^y follow C99 for y != 0; x^0 = 1. */
+double gaitF_pow(double x, double y)
+{
+    if (y == 0.0) return 1.0;
+    if (x != x || y != y || x < 0.0) return (x - x) * y / 0.0 + (y - y);
+    if (x == 0.0) return y > 0.0 ? 0.0 : HUGE_VAL;
+    if (x > 1.7976931348623157e308) return y > 0.0 ? HUGE_VAL : 0.0;
+    if (x == 1.0) return 1.0;
+    return gaitF_exp(y * gaitF_log(x));
+}
+
+/* --------------------------------------------------------- sin, cos, tan */
+
+/* pi/2 in three 33-bit pieces (fdlibm's pio2_1, pio2_2, pio2_3): n * piece is
+ * exact for |n| < 2^20. */
+static const double PIO2_1 = 1.57079632673412561417e+00;
+static const double PIO2_2 = 6.07710050630396597660e-11;
+static const double PIO2_3 = 2.02226624871116645580e-21;
+static const double INV_PIO2 = 6.36619772367581382433e-01;
+static const double PIO4 = 7.85398163397448278999e-01;
+/* beyond this, first reduce modulo the double nearest 2 pi (fmod is exact) */
+static const double REDUCE_MAX = 823549.6563405656; /* 2^19 pi / 2 */
+static const double TWO_PI = 6.28318530717958647692;
+
+/* a + b = *s + *e exactly (Knuth's TwoSum; no ordering of |a|, |b| needed). */
+static void two_sum(double a, double b, double *s, double *e)
+{
+    double sum = a + b, bp = sum - a, ap = sum - bp;
+    *s = sum;
+    *e = (a - ap) + (b - bp);
+}
+
+/* sin and cos of r + lo for |r| <= pi/4 (a little over), lo a tail below
+ * ulp(r): Taylor to r^17 and r^16 (remainders below 1e-19 and 3e-18), the
+ * tail entering to first order. */
+static void sincos_kernel(double r, double lo, double *s, double *c)
+{
+    double z = r * r, z2 = z * z, z4 = z2 * z2, ps, pc;
+    /* sin r = r + r^3 ps(z), ps = -1/3! + z/5! - ... + z^7/17! (Estrin) */
+    ps = ((-1.0 / 6.0 + z * (1.0 / 120.0)) + z2 * (-1.0 / 5040.0 + z * (1.0 / 362880.0))) +
+         z4 * ((-1.0 / 39916800.0 + z * (1.0 / 6227020800.0)) +
+               z2 * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0)));
+    *s = r + ((z * r) * ps + lo * (1.0 - 0.5 * z));
+    /* cos r = 1 - (z/2 - z^2 pc(z)), pc = 1/4! - z/6! + ... + z^6/16! */
+    pc = ((1.0 / 24.0 + z * (-1.0 / 720.0)) + z2 * (1.0 / 40320.0 + z * (-1.0 / 3628800.0))) +
+         z4 * ((1.0 / 479001600.0 + z * (-1.0 / 87178291200.0)) + z2 * (1.0 / 20922789888000.0));
+    *c = 1.0 - (0.5 * z - ((z * z) * pc - r * lo));
+}
+
+void gaitF_sincos(double x, double *sinx, double *cosx)
+{
+    double n = 0.0, r = x, lo = 0.0, s, c;
+    int q;
+    if (!(fabs(x) <= 1.7976931348623157e308)) {  /* Inf or NaN */
+        *sinx = *cosx = x - x;
+        return;
+    }
+    if (x == 0.0) {                                /* keeps the sign of -0 */
+        *sinx = x;
+        *cosx = 1.0;
+        return;
+    }
+    if (fabs(x) > PIO4) {
+        double t, r1, e1;
+        if (fabs(x) > REDUCE_MAX) r = fmod(x, TWO_PI);
+        /* r + lo = x - n pi/2, |r| <= pi/4 (plus rounding): t is exact, then
+         * the next two pieces are subtracted with their rounding errors kept
+         * (two_sum), so cancellation near a multiple of pi/2 loses nothing */
+        n = floor(r * INV_PIO2 + 0.5);
+        t = r - n * PIO2_1;
+        two_sum(t, -(n * PIO2_2), &r1, &e1);
+        two_sum(r1, e1 - n * PIO2_3, &r, &lo);
+    }
+    sincos_kernel(r, lo, &s, &c);
+    q = (int)(n - 4.0 * floor(n * 0.25));   /* n mod 4, in 0..3 */
+    switch (q) {
+    case 0: *sinx = s; *cosx = c; break;
+    case 1: *sinx = c; *cosx = -s; break;
+    case 2: *sinx = -s; *cosx = -c; break;
+    default: *sinx = -c; *cosx = s; break;
+    }
+}
+
+double gaitF_sin(double x)
+{
+    double s, c;
+    gaitF_sincos(x, &s, &c);
+    return s;
+}
+
+double gaitF_cos(double x)
+{
+    double s, c;
+    gaitF_sincos(x, &s, &c);
+    return c;
+}
+
+double gaitF_tan(double x)
+{
+    double s, c;
+    gaitF_sincos(x, &s, &c);
+    return s / c;
+}
+
+/* ---------------------------------------------------------------- probe */
+
+double gaitF_contract_probe(double a, double b, double c)
+{
+    return a * b + c;
+}

@@ -1,0 +1,29 @@
+/* bits.c - the same-bits check of one build configuration (make check-bits,
+ * tests/check_bits.sh): evaluates the shipped default and the initial guess at
+ * the default environment and compares both objectives with golden.h to the
+ * bit. The script compiles this file together with the library's sources
+ * under each compiler and flag set it tries, the way a host program that copies
+ * the sources would, and runs it (under qemu-user for other architectures).
+ * Prints one line; exit status 0 if both objectives match, 1 if not. */
+#include <float.h>
+#include <stdio.h>
+#include "golden.h"
+#include "../gait.h"
+
+int main(int argc, char **argv)
+{
+    double p[GAIT_NPARAM];
+    gait_result rd, rg;
+    int sd, sg, same;
+
+    gait_params_default(p);
+    sd = gait_eval(p, NULL, &rd);
+    gait_params_guess(p);
+    sg = gait_eval(p, NULL, &rg);
+    same = sd == GAIT_OK && sg == GAIT_OK && rd.objective == GOLDEN_DEFAULT_OBJECTIVE &&
+           rg.objective == GOLDEN_GUESS_OBJECTIVE;
+    printf("%-28s FLT_EVAL_METHOD %d: default %a (%.17g, %s), guess %a: %s\n",
+           argc > 1 ? argv[1] : "bits", (int)FLT_EVAL_METHOD, rd.objective, rd.objective,
+           gait_status_string(sd), rg.objective, same ? "bit-identical" : "DIFFERENT");
+    return same ? 0 : 1;
+}

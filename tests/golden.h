@@ -1,0 +1,18 @@
+/* golden.h - golden objectives, to the bit (docs/determinism.md).
+ *
+ * gait_eval of the shipped default (gait_params_default) and of the initial
+ * guess (gait_params_guess), both at gait_env_default(). The library uses only
+ * IEEE-754 basic arithmetic and its own elementary functions, so every
+ * configuration listed in docs/determinism.md must give exactly these bits:
+ * tests/test_walk.c, tests/test_sim.c and tests/bits.c (make check-bits)
+ * compare with ==. A deliberate change of the model, of the default vector or
+ * of the default integration settings changes them: update them then (print
+ * with %a), and say why in the commit. Hexadecimal, so no decimal conversion
+ * stands between the value and the bits. */
+#ifndef GAIT_TEST_GOLDEN_H
+#define GAIT_TEST_GOLDEN_H
+
+#define GOLDEN_DEFAULT_OBJECTIVE 0x1.72ecb20d5508p+1  /* 2.8978483738993077 */
+#define GOLDEN_GUESS_OBJECTIVE 0x1.2be59e14f0f7dp+3   /* 9.3717794808396722 */
+
+#endif
