@@ -438,8 +438,12 @@ static int rkc_attempt(gait_ode *ode, gait_ode_fn f, void *user, double h, int s
     w0 = 1.0 + 2.0 / (13.0 * (double)s * (double)s);
     temp1 = w0 * w0 - 1.0;
     temp2 = sqrt(temp1);
-    arg = (double)s * log(w0 + temp2);
-    w1 = sinh(arg) * temp1 / (cosh(arg) * (double)s * temp2 - w0 * sinh(arg));
+    /* the library's own exp and log (same bits on every platform) */
+    arg = (double)s * gaitF_log(w0 + temp2);
+    {
+        double ea = gaitF_exp(arg), sh = 0.5 * (ea - 1.0 / ea), ch = 0.5 * (ea + 1.0 / ea);
+        w1 = sh * temp1 / (ch * (double)s * temp2 - w0 * sh);
+    }
     bjm1 = 1.0 / ((2.0 * w0) * (2.0 * w0));
     bjm2 = bjm1;
     /* stage 1 */
@@ -555,9 +559,9 @@ static int rkc_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
             if (err == 0.0)
                 fac = o->fac_max;
             else if (ode->h_last > 0.0 && ode->err_last > 0.0)
-                fac = o->safety * (h / ode->h_last) * pow(ode->err_last, 1.0 / 3.0) / pow(err, 2.0 / 3.0);
+                fac = o->safety * (h / ode->h_last) * gaitF_pow(ode->err_last, 1.0 / 3.0) / gaitF_pow(err, 2.0 / 3.0);
             else
-                fac = o->safety / pow(err, 1.0 / 3.0);
+                fac = o->safety / gaitF_pow(err, 1.0 / 3.0);
             fac = fmin(o->fac_max, fmax(o->fac_min, fac));
             if (ode->rejected_last)
                 fac = fmin(fac, 1.0);
@@ -594,7 +598,7 @@ static int rkc_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
         ode->rejected_last = 1;
         if (h <= o->h_min)
             return GAIT_EHMIN;
-        h_prop = fmax(h * fmax(o->fac_min, o->safety / pow(err, 1.0 / 3.0)), o->h_min);
+        h_prop = fmax(h * fmax(o->fac_min, o->safety / gaitF_pow(err, 1.0 / 3.0)), o->h_min);
         ode->h = h_prop;
         continue;
 
