@@ -27,6 +27,12 @@ static const double load8_params[GAIT_NPARAM] = {
 static const double load16_params[GAIT_NPARAM] = {
 #include "preset_load16.def"
 };
+static const double load24_params[GAIT_NPARAM] = {
+#include "preset_load24.def"
+};
+static const double load32_params[GAIT_NPARAM] = {
+#include "preset_load32.def"
+};
 static const double incline5_params[GAIT_NPARAM] = {
 #include "preset_incline5.def"
 };
@@ -38,6 +44,8 @@ static const preset presets[] = {
     {"level", "level ground, unloaded (the shipped default)", 0.0, 0.0, level_params},
     {"load8", "level ground, 8 kg backpack (10 % of body mass)", 0.0, 8.0, load8_params},
     {"load16", "level ground, 16 kg backpack (20 % of body mass)", 0.0, 16.0, load16_params},
+    {"load24", "level ground, 24 kg backpack (30 % of body mass)", 0.0, 24.0, load24_params},
+    {"load32", "level ground, 32 kg backpack (40 % of body mass)", 0.0, 32.0, load32_params},
     {"incline5", "5 deg uphill, unloaded", 5.0, 0.0, incline5_params},
 };
 
