@@ -1,0 +1,254 @@
+/*
+ * gaitcycle.h - the mean gait cycle of one simulation, for examples/results.c.
+ *
+ * The stride analysis of examples/walk.c (docs/validation.md, "What it
+ * computes"), copied here so that walk.c stays untouched: a frame after every
+ * accepted integrator step; a stride is right heel strike (the right leg's
+ * mode entering stance) to the next; the first GC_SKIP_STRIDES strides are
+ * transients (model.md sec. 12); every further stride is resampled to GC_NPT
+ * points by linear interpolation in time, and the mean and SD across strides
+ * are kept (Welford). Right leg; angles in degrees, moments per kg of the
+ * 80 kg body, GRF in body weights of the 80 kg body (the load not included),
+ * rotated from the ground frame to world vertical / anterior on an incline.
+ *
+ * Besides what walk.c keeps, the recorder counts heel strikes that do not
+ * alternate (the same leg twice in a row).
+ *
+ * Header-only, static functions; include it from one program. Uses malloc for
+ * the frames of the open stride (the library itself never allocates).
+ */
+#ifndef GAIT_EXAMPLES_GAITCYCLE_H
+#define GAIT_EXAMPLES_GAITCYCLE_H
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "gait.h"
+
+#define GC_PI 3.14159265358979323846
+#define GC_RAD2DEG (180.0 / GC_PI)
+#define GC_NPT 101                    /* points per resampled stride, 0..100 % */
+#define GC_SKIP_STRIDES 2             /* transient strides left out (model.md sec. 12) */
+#define GC_MAX_STRIDE_S 5.0           /* s, a longer "stride" is standing, not walking */
+#define GC_MAX_STRIDE_SAMPLES 400000L /* frames buffered per stride, at most */
+#define GC_BODY_MASS 80.0             /* kg, moments per kg and body weight (no load) */
+#define GC_GRAVITY 9.81               /* m/s^2 */
+
+/* Per-frame variables resampled over each stride: the 8 of the Bovi 2011
+ * comparison (order of enum bovi_var), then the right leg's 8 MTU forces. */
+enum {
+    GC_HIP = 0, GC_KNEE, GC_ANKLE, GC_MHIP, GC_MKNEE, GC_MANKLE, GC_GRFV, GC_GRFAP,
+    GC_FORCE = 8, GC_NVAR = GC_FORCE + 8
+};
+
+typedef struct gc_sample {
+    double t;   /* s */
+    double xf;  /* m, COM position along the ground */
+    double met; /* W, muscle metabolic power */
+    double v[GC_NVAR];
+    int touch;  /* right foot touches */
+} gc_sample;
+
+/* Running mean and sum of squared deviations (Welford). */
+typedef struct gc_stat {
+    long n;
+    double mean, m2;
+} gc_stat;
+
+static void gc_stat_add(gc_stat *s, double x)
+{
+    double d = x - s->mean;
+    s->n++;
+    s->mean += d / (double)s->n;
+    s->m2 += d * (x - s->mean);
+}
+
+static double gc_stat_sd(const gc_stat *s)
+{
+    return s->n > 1 ? sqrt(s->m2 / (double)(s->n - 1)) : 0.0;
+}
+
+typedef struct gc_recorder {
+    double incline;        /* rad */
+    double mass, weight;   /* kg, N: the 80 kg body without the load */
+    gc_sample *buf;        /* frames of the open stride (from its heel strike) */
+    long n, cap;
+    int open;              /* a right heel strike started buf */
+    int prev_mode[2];
+    int last_hs_leg;       /* leg of the previous heel strike, -1 none */
+    int nonalternating;    /* heel strikes of the same leg as the one before */
+    double t_left_hs;      /* s, first left heel strike in the open stride, <0 none */
+    double t_lift;         /* s, right foot's last lift-off, <0 none */
+    double t_toe_off;      /* s, toe-off (lift-off confirmed) in the open stride */
+    int strides;           /* completed strides (all) */
+    int discarded;         /* completed strides too long to analyse */
+    int out_of_memory;
+    /* the analysed strides */
+    gc_stat cyc[GC_NVAR][GC_NPT];
+    gc_stat stride_time, stride_len, speed, cadence, stance, toe_off, met;
+} gc_recorder;
+
+static void gc_sample_from_frame(const gc_recorder *r, const gait_frame *f, gc_sample *s)
+{
+    double ca = cos(r->incline), sa = sin(r->incline);
+    double fn = f->grf[0][1], ft = f->grf[0][0];
+    int k;
+    s->t = f->t;
+    s->xf = f->com[0] * ca + f->com[1] * sa;
+    s->met = f->metabolic;
+    s->touch = f->touch[0];
+    s->v[GC_HIP] = f->q[GAIT_Q_HIP_R] * GC_RAD2DEG;
+    s->v[GC_KNEE] = f->q[GAIT_Q_KNEE_R] * GC_RAD2DEG;
+    s->v[GC_ANKLE] = f->q[GAIT_Q_ANKLE_R] * GC_RAD2DEG;
+    s->v[GC_MHIP] = f->moment[0] / r->mass;
+    s->v[GC_MKNEE] = f->moment[1] / r->mass;
+    s->v[GC_MANKLE] = f->moment[2] / r->mass;
+    /* ground frame (forward, normal) to world (horizontal, vertical) */
+    s->v[GC_GRFV] = (fn * ca + ft * sa) / r->weight;
+    s->v[GC_GRFAP] = (ft * ca - fn * sa) / r->weight;
+    for (k = 0; k < 8; k++) s->v[GC_FORCE + k] = f->muscle_force[k];
+}
+
+static int gc_push(gc_recorder *r, const gc_sample *s)
+{
+    if (r->n == r->cap) {
+        long cap = r->cap ? 2 * r->cap : 8192;
+        gc_sample *nb = realloc(r->buf, (size_t)cap * sizeof *nb);
+        if (!nb) {
+            r->out_of_memory = 1;
+            return -1;
+        }
+        r->buf = nb;
+        r->cap = cap;
+    }
+    r->buf[r->n++] = *s;
+    return 0;
+}
+
+/* Resamples the closed stride buf[0..n-1] to GC_NPT points and adds it to the
+ * statistics. */
+static void gc_analyse_stride(gc_recorder *r)
+{
+    const gc_sample *b = r->buf;
+    double t0 = b[0].t, t1 = b[r->n - 1].t, T = t1 - t0, touch_time = 0.0, energy = 0.0;
+    long j = 0, k;
+    int i, v;
+    if (r->n < 2 || !(T > 0.0)) return;
+    for (i = 0; i < GC_NPT; i++) {
+        double t = i == GC_NPT - 1 ? t1 : t0 + T * (double)i / (GC_NPT - 1), w;
+        while (j + 2 < r->n && b[j + 1].t <= t) j++;
+        w = b[j + 1].t > b[j].t ? (t - b[j].t) / (b[j + 1].t - b[j].t) : 1.0;
+        w = w < 0.0 ? 0.0 : w > 1.0 ? 1.0 : w;
+        for (v = 0; v < GC_NVAR; v++)
+            gc_stat_add(&r->cyc[v][i], b[j].v[v] + w * (b[j + 1].v[v] - b[j].v[v]));
+    }
+    /* touch time: a step counts if the foot touches at its end; energy: trapezoid */
+    for (k = 1; k < r->n; k++) {
+        double dt = b[k].t - b[k - 1].t;
+        if (b[k].touch) touch_time += dt;
+        energy += 0.5 * (b[k].met + b[k - 1].met) * dt;
+    }
+    gc_stat_add(&r->stride_time, T);
+    gc_stat_add(&r->stride_len, b[r->n - 1].xf - b[0].xf);
+    gc_stat_add(&r->speed, (b[r->n - 1].xf - b[0].xf) / T);
+    gc_stat_add(&r->cadence, 120.0 / T);
+    gc_stat_add(&r->stance, 100.0 * touch_time / T);
+    gc_stat_add(&r->met, energy / T);
+    if (r->t_toe_off >= 0.0) gc_stat_add(&r->toe_off, 100.0 * (r->t_toe_off - t0) / T);
+}
+
+static void gc_start_stride(gc_recorder *r, const gc_sample *s)
+{
+    r->n = 0;
+    r->open = gc_push(r, s) == 0;
+    r->t_left_hs = -1.0;
+    r->t_lift = -1.0;
+    r->t_toe_off = -1.0;
+}
+
+static void gc_count_heel_strike(gc_recorder *r, int leg)
+{
+    if (r->last_hs_leg == leg) r->nonalternating++;
+    r->last_hs_leg = leg;
+}
+
+/* Feeds one frame (taken after an accepted step) to the recorder. */
+static void gc_add(gc_recorder *r, const gait_frame *f)
+{
+    gc_sample s;
+    int hs_r = r->prev_mode[0] != GAIT_MODE_STANCE && f->mode[0] == GAIT_MODE_STANCE;
+    int hs_l = r->prev_mode[1] != GAIT_MODE_STANCE && f->mode[1] == GAIT_MODE_STANCE;
+    int to_r = r->prev_mode[0] == GAIT_MODE_STANCE && f->mode[0] != GAIT_MODE_STANCE;
+    r->prev_mode[0] = f->mode[0];
+    r->prev_mode[1] = f->mode[1];
+    if (hs_l) gc_count_heel_strike(r, 1);
+    if (hs_r) gc_count_heel_strike(r, 0);
+    gc_sample_from_frame(r, f, &s);
+
+    /* the lift-off that the toe-off debounce confirms */
+    if (r->open && r->n > 0 && r->buf[r->n - 1].touch && !s.touch) r->t_lift = s.t;
+    if (to_r && r->open && r->t_toe_off < 0.0) r->t_toe_off = r->t_lift;
+    if (hs_l && r->open && r->t_left_hs < 0.0) r->t_left_hs = s.t;
+
+    if (r->open && gc_push(r, &s) != 0) r->open = 0;
+    if (r->open && !hs_r &&
+        (s.t - r->buf[0].t > GC_MAX_STRIDE_S || r->n >= GC_MAX_STRIDE_SAMPLES)) {
+        /* standing or shuffling: this is not a stride; wait for the next one */
+        r->strides++;
+        r->discarded++;
+        r->open = 0;
+    }
+    if (!hs_r) return;
+    if (r->open) {
+        r->strides++;
+        if (r->strides > GC_SKIP_STRIDES) gc_analyse_stride(r);
+    }
+    gc_start_stride(r, &s);
+}
+
+/* Sets up a zeroed recorder for a run on the ground slope incline (rad). */
+static void gc_init(gc_recorder *r, double incline)
+{
+    r->incline = incline;
+    r->mass = GC_BODY_MASS;
+    r->weight = GC_BODY_MASS * GC_GRAVITY;
+    r->last_hs_leg = -1;
+}
+
+/* Simulates params in env, feeding a frame after every accepted step to r
+ * (from gc_init). Returns 0, or -1 (out of memory, or gait_sim_init failed:
+ * *status says which status, 0 for memory). */
+static int gc_simulate(const double *params, const gait_env *env, gc_recorder *r,
+                       gait_result *res, int *status)
+{
+    gait_sim *sim = malloc(sizeof *sim);
+    gait_frame frame;
+    double t_last;
+    int st;
+    *status = 0;
+    if (!sim) return -1;
+    st = gait_sim_init(sim, params, env);
+    if (st != GAIT_OK) {
+        *status = st;
+        free(sim);
+        return -1;
+    }
+    gait_sim_frame(sim, &frame);
+    r->prev_mode[0] = frame.mode[0];
+    r->prev_mode[1] = frame.mode[1];
+    t_last = frame.t;
+    for (;;) {
+        st = gait_sim_step(sim);
+        if (gait_sim_time(sim) > t_last) {
+            gait_sim_frame(sim, &frame);
+            gc_add(r, &frame);
+            t_last = frame.t;
+        }
+        if (st != GAIT_OK) break;
+    }
+    gait_sim_result(sim, res);
+    free(sim);
+    return 0;
+}
+
+#endif /* GAIT_EXAMPLES_GAITCYCLE_H */
