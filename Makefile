@@ -5,6 +5,7 @@
 #   make check            -Werror rebuild, ASan+UBSan, header as C++, valgrind
 #   make run              the main job: the shipped walking gait's summary
 #   make bench            speed, accuracy and memory figures
+#   make results          regenerate docs/results.md, its figures, experiments.md
 #   make install          PREFIX=/usr/local, DESTDIR honoured
 #   make clean
 #
@@ -84,7 +85,7 @@ ARCHIVE_CHECK ?= 1
 .SUFFIXES:
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx \
-        check-valgrind run bench install uninstall clean FORCE
+        check-valgrind run bench results install uninstall clean FORCE
 
 all: lib examples
 lib: $(LIB_A) $(LIB_SO)
@@ -180,6 +181,29 @@ run: $(BUILD)/walk
 # Speed, accuracy and memory figures (docs/performance.md); about 3 minutes.
 bench: $(BUILD)/bench
 	$(BUILD)/bench
+
+# ----------------------------------------------------------------- results
+# docs/results.md, its SVG figures, results.csv and docs/experiments.md from
+# the shipped presets (examples/results.c, docs/experiments.md; well under a
+# minute). Uses docs/experiments.txt (the record of the optimisation chains)
+# and docs/results_notes.md (hand-written interpretation) if they exist.
+# RESULTS_ARGS adds conditions, e.g. RESULTS_ARGS='try:5:0:best.txt'.
+RESULTS_ARGS ?=
+results: $(BUILD)/results
+	$(BUILD)/results --out docs \
+	    $(if $(wildcard docs/experiments.txt),--runs docs/experiments.txt) \
+	    $(if $(wildcard docs/results_notes.md),--notes docs/results_notes.md) \
+	    $(RESULTS_ARGS)
+	sh tests/check_results.sh docs $(BUILD)/results $(RESULTS_ARGS)
+
+$(BUILD)/results: examples/gaitcycle.h examples/results_experiments.h \
+    examples/dorn2015_reported.h examples/bovi2011_medium.h examples/emg_onoff.h
+
+# make test: a short run of every preset plus one falling condition, written
+# under $(BUILD) (never docs/), then the consistency check and its self-test.
+EXAMPLE_SMOKE += $(BUILD)/results --quiet --out $(BUILD)/results-smoke --duration 4 \
+    fall5:5:0: && sh tests/check_results.sh --self-test $(BUILD)/results-smoke \
+    $(BUILD)/results fall5:5:0:;
 
 # libFuzzer targets: make fuzz, make fuzz-build (docs/hardening.md).
 include tests/fuzz/fuzz.mk

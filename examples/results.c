@@ -29,6 +29,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/stat.h>
 
 #include "gait.h"
 #include "gaitcycle.h"
@@ -689,8 +690,8 @@ static int write_muscle_svg(const char *path, const series *s, const char *fig)
              "2011 (on where the mean envelope >= min + 0.30 (max - min), a choice, not the "
              "authors'; no iliopsoas).");
     svg_note(f, 40.0, 844.0, "Several bars in one row: several source muscles (e.g. the "
-             "hamstrings). Simulated: mean over strides 3 on, right leg. Conditions that did not walk "
-             "are not drawn.");
+             "hamstrings). Simulated: mean over strides 3 on, right leg. Conditions that did "
+             "not walk are not drawn.");
     fprintf(f, "</svg>\n");
     return fclose(f) ? -1 : 0;
 }
@@ -803,7 +804,8 @@ static int write_metabolic_svg(const char *path, const series *ls, const series 
         if (fabs(is->c[k]->incline_deg) < 1e-9) level = is->c[k];
     p.x0 = 860.0;
     {
-        double x[MAX_COND], y[MAX_COND], lo = 0.0, hi = SILDER_MET_INCREASE_PCT, xl = 0.0, xh = 20.0;
+        double x[MAX_COND], y[MAX_COND], lo = 0.0, hi = SILDER_MET_INCREASE_PCT, xl = 0.0;
+        double xh = 20.0;
         int n;
         for (k = 0; k < is->n && level; k++) {
             lo = fmin(lo, 100.0 * (is->c[k]->s.met_kg / level->s.met_kg - 1.0));
@@ -838,8 +840,8 @@ static int write_metabolic_svg(const char *path, const series *ls, const series 
              "including basal; +34 % at 5\u00b0 and +71 % at 10\u00b0 over level; Silder et "
              "al. (people): +113 % at 5.71\u00b0, excluding basal.");
     svg_note(f, 40.0, 604.0, "The paper states no per-load values in its text (its Fig 4 shows "
-             "them as bars only), so none are drawn for loads. Conditions that did not walk are not "
-             "drawn.");
+             "them as bars only), so none are drawn for loads. Conditions that did not walk "
+             "are not drawn.");
     fprintf(f, "</svg>\n");
     return fclose(f) ? -1 : 0;
 }
@@ -1213,12 +1215,13 @@ static int write_markdown(const char *path, const condition *c, int n, const ser
 
     fprintf(f, "## Conditions\n\n");
     table_outcome(f, c, n);
-    fprintf(f, "Objective R = 500000 J_fail + 50 J_vel + 25 J_head + J_effort at the preset's own "
-            "environment. A condition counts as walking if it reaches the duration without a "
-            "fall, with alternating heel strikes; \"(FELL)\" and \"(IRREGULAR)\" mark the "
-            "others in every table (their numbers, where any, come from the strides before the "
-            "fall, or from right-heel-strike intervals that are not whole strides). Non-alternating: heel strikes of the same leg "
-            "twice in a row.\n\n");
+    fprintf(f, "Objective R = 500000 J_fail + 50 J_vel + 25 J_head + J_effort at the "
+            "condition's own environment. A condition counts as walking if it reaches the "
+            "duration without a fall, with alternating heel strikes; \"(FELL)\" and "
+            "\"(IRREGULAR)\" mark the others in every table (their numbers, where any, come "
+            "from the strides before the fall, or from right-heel-strike intervals that are "
+            "not whole strides). "
+            "Non-alternating: heel strikes of the same leg twice in a row.\n\n");
 
     fprintf(f, "## Gait and metabolic power\n\n");
     table_gait(f, c, n);
@@ -1448,6 +1451,12 @@ static int write_all(const options *o, const condition *c, int n)
     char path[PATH_CAP];
     int k, bad = 0;
     if (!ls || !is) {
+        free(ls);
+        free(is);
+        return -1;
+    }
+    if (mkdir(o->out, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "results: cannot create %s: %s\n", o->out, strerror(errno));
         free(ls);
         free(is);
         return -1;

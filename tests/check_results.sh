@@ -1,0 +1,160 @@
+#!/bin/sh
+# check_results.sh - checks what examples/results.c wrote: every condition is
+# in every table, no number is NaN or infinite, a walking condition has a
+# number in every cell, the tables agree with each other and with the CSV,
+# and every figure the page names exists and is a complete SVG.
+#
+#   usage: tests/check_results.sh [--self-test] DIR RESULTS_BINARY [CONDITION ...]
+#
+# The expected conditions are `RESULTS_BINARY --list CONDITION ...` (the
+# library's presets plus the extra conditions given). --self-test also checks
+# that the checker fails on a copy with a NaN, a missing row or a truncated
+# figure. Exit 0 if all is well, 1 with one line per problem otherwise.
+set -u
+
+self_test=0
+if [ "${1:-}" = "--self-test" ]; then
+    self_test=1
+    shift
+fi
+dir=${1:-}
+bin=${2:-}
+if [ -z "$dir" ] || [ -z "$bin" ] || [ ! -x "$bin" ]; then
+    echo "check_results: usage: $0 [--self-test] DIR RESULTS_BINARY [CONDITION ...]" >&2
+    exit 1
+fi
+shift 2
+names=$("$bin" --list "$@") || { echo "check_results: FAIL: $bin --list" >&2; exit 1; }
+
+# check DIR: prints one line per problem, returns the number of problems (max 1)
+check() {
+    d=$1
+    md=$d/results.md
+    csv=$d/results.csv
+    for f in "$md" "$csv" "$d/experiments.md"; do
+        if [ ! -s "$f" ]; then
+            echo "check_results: FAIL: $f missing or empty"
+            return 1
+        fi
+    done
+    printf '%s\n' "$names" | awk -v md="$md" -v csv="$csv" '
+        function fail(msg) { print "check_results: FAIL: " msg; bad = 1 }
+        function trim(s) { gsub(/^[ \t]+|[ \t]+$/, "", s); return s }
+        function isnum(s) { return s ~ /^[-+]?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?$/ }
+        # expected names from stdin
+        FILENAME == "-" { if ($0 != "") { want[$0] = 1; nwant++ } next }
+        # results.md: the tables after "<!-- table: NAME -->"
+        FILENAME == md {
+            if (tolower($0) ~ /(^|[^a-z])(nan|inf|infinity)([^a-z]|$)/)
+                fail(md ": line " FNR ": not a number: " $0)
+            if ($0 ~ /^<!-- table: /) {
+                t = $0; sub(/^<!-- table: /, "", t); sub(/ -->$/, "", t)
+                tables[++nt] = t; row = 0; next
+            }
+            if (t == "" || $0 !~ /^\|/) { t = ""; next }
+            ncol = split($0, cell, "|") - 2
+            row++
+            if (row == 1) { cols[t] = ncol; next }
+            if (row == 2) next
+            if (ncol != cols[t]) fail(md ": table " t ": row " row " has " ncol " cells, header " cols[t])
+            name = trim(cell[2])
+            flagged = name ~ / \((FELL|IRREGULAR)\)$/
+            sub(/ \((FELL|IRREGULAR)\)$/, "", name)
+            seen[t, name]++
+            if (!(name in want)) fail(md ": table " t ": unexpected condition " name)
+            if (t != "outcome" && !flagged)
+                for (k = 3; k <= ncol + 1; k++)
+                    if (!isnum(trim(cell[k])))
+                        fail(md ": table " t ": " name ": cell " (k - 1) " is not a number: " trim(cell[k]))
+            if (t == "outcome") { outcome_flag[name] = flagged }
+            if (t == "gait" && !flagged) {
+                d = trim(cell[8]) - trim(cell[7])
+                if (d < 1.50 || d > 1.52) fail(md ": " name ": + basal - muscles = " d ", not 1.51 W/kg")
+            }
+            next
+        }
+        # results.csv
+        FILENAME == csv {
+            if (FNR == 1) { ncsv = split($0, head, ","); next }
+            n = split($0, v, ",")
+            if (n != ncsv) fail(csv ": line " FNR ": " n " fields, header " ncsv)
+            if (tolower($0) ~ /(^|[^a-z])(nan|inf|infinity)([^a-z]|$)/) fail(csv ": line " FNR ": not a number")
+            csvseen[v[1]]++
+            if (v[4] == 1) {
+                for (k = 2; k <= n; k++) if (!isnum(v[k])) fail(csv ": " v[1] ": field " head[k] " empty")
+                # metabolic per kg of total mass x (80 + load) = per kg of body x 80
+                a = v[17] * (80 + v[3]); b = v[15] * 80
+                if (a - b > 1e-3 * b || b - a > 1e-3 * b) fail(csv ": " v[1] ": per-kg metabolic columns disagree")
+            }
+            if (!(v[1] in want)) fail(csv ": unexpected condition " v[1])
+            if ((v[1] in outcome_flag) && outcome_flag[v[1]] == (v[4] == 1))
+                fail(csv ": " v[1] ": walks = " v[4] " but the page says otherwise")
+            next
+        }
+        END {
+            if (nwant == 0) fail("no expected conditions")
+            split("outcome gait kinetics muscles", need, " ")
+            for (i = 1; i <= 4; i++) {
+                found = 0
+                for (j = 1; j <= nt; j++) if (tables[j] == need[i]) found = 1
+                if (!found) fail(md ": table " need[i] " missing")
+                for (w in want) if (seen[need[i], w] != 1)
+                    fail(md ": table " need[i] ": condition " w " appears " (seen[need[i], w] + 0) " times")
+            }
+            for (w in want) if (csvseen[w] != 1) fail(csv ": condition " w " appears " (csvseen[w] + 0) " times")
+            exit bad
+        }' - "$md" "$csv" || return 1
+
+    # every figure the page names: present, complete, no NaN coordinates
+    figs=$(sed -n 's/.*](\([^)]*\.svg\)).*/\1/p' "$md")
+    if [ -z "$figs" ]; then
+        echo "check_results: FAIL: $md names no figure"
+        return 1
+    fi
+    for s in $figs; do
+        f=$d/$s
+        if [ ! -s "$f" ] || ! head -n 1 "$f" | grep -q '^<?xml' ||
+            [ "$(tail -n 1 "$f")" != "</svg>" ]; then
+            echo "check_results: FAIL: $f missing or incomplete"
+            return 1
+        fi
+        if grep -qiE '(^|[^a-z])(nan|inf)([^a-z]|$)' "$f"; then
+            echo "check_results: FAIL: $f has a non-finite number"
+            return 1
+        fi
+    done
+    if ! grep -q '^<!-- table: runs -->' "$d/experiments.md"; then
+        echo "check_results: FAIL: $d/experiments.md has no runs table"
+        return 1
+    fi
+    return 0
+}
+
+check "$dir" || exit 1
+echo "check_results: $dir: $(printf '%s\n' "$names" | wc -l | tr -d ' ') conditions, tables and figures consistent"
+
+if [ "$self_test" = 1 ]; then
+    tmp=$dir/.self-test
+    first=$(printf '%s\n' "$names" | head -n 1)
+    # each broken copy must fail
+    for broken in nan row svg; do
+        rm -rf "$tmp"
+        mkdir -p "$tmp"
+        cp "$dir"/*.md "$dir"/*.csv "$dir"/*.svg "$tmp"/
+        case $broken in
+        nan) awk -v n="$first" 'index($0, "| " n " |") == 1 && !d { sub(/\| [0-9.]+ \|/, "| nan |"); d = 1 } 1' \
+                "$dir/results.md" >"$tmp/results.md" ;;
+        row) awk -v n="$first" '!(index($0, "| " n " |") == 1 && ++k == 2)' \
+                "$dir/results.md" >"$tmp/results.md" ;;
+        svg) head -n 3 "$dir/results_metabolic.svg" >"$tmp/results_metabolic.svg" ;;
+        esac
+        if check "$tmp" >/dev/null; then
+            echo "check_results: FAIL: self-test: a copy with a broken '$broken' passed"
+            rm -rf "$tmp"
+            exit 1
+        fi
+    done
+    rm -rf "$tmp"
+    echo "check_results: self-test: NaN, missing row and truncated figure are caught"
+fi
+exit 0
