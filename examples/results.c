@@ -752,7 +752,7 @@ static void metabolic_panel(FILE *f, panel *p, const series *s, const char *titl
     axis_fit(&p->ya, lo, hi * 1.05);
     svg_axes(f, p, title, "W per kg", s->what[0] == 'l' ? "backpack load (kg)"
              : "incline (deg)");
-    for (w = 0; w < 3; w++) {
+    for (w = 2; w >= 0; w--) { /* muscles only last, on top */
         for (k = 0; k < s->n; k++) {
             x[k] = series_x(s, s->c[k]);
             y[k] = met_value(s->c[k], w);
@@ -816,7 +816,7 @@ static int write_metabolic_svg(const char *path, const series *ls, const series 
         axis_fit(&p.xa, xl, xh);
         axis_fit(&p.ya, lo, hi * 1.05);
         svg_axes(f, &p, "Increase over level (incline)", "% of level", "incline (deg)");
-        for (w = 0; w < 2 && level; w++) {
+        for (w = 1; w >= 0 && level; w--) {
             for (k = 0, n = 0; k < is->n; k++) {
                 x[n] = is->c[k]->incline_deg;
                 y[n++] = 100.0 * (met_value(is->c[k], w) / met_value(level, w) - 1.0);

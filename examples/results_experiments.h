@@ -12,7 +12,8 @@
  *
  * BEST is the best objective, reached at generation BEST_GEN; BEST_WINDOW the
  * best WINDOW_GENS generations before the last (how flat the end was); WALL_S
- * the wall time in seconds ("-" if unknown); STOP the optimiser's stop reason.
+ * the wall time in seconds (NAME.time, else the log's elapsed_s; "-" if
+ * unknown); STOP the optimiser's stop reason.
  * Included once, by results.c (uses its condition type and helpers).
  */
 #ifndef GAIT_EXAMPLES_RESULTS_EXPERIMENTS_H
@@ -44,7 +45,7 @@ typedef struct run_record {
 static int summarise_one(const char *dir, const char *name, const char *start)
 {
     char path[PATH_CAP], *text, *line, *save = NULL, stop[200] = "", head[300] = "";
-    double best = NAN, wall = 0.0;
+    double best = NAN, wall = 0.0, elapsed = -1.0;
     double *bests = NULL;
     long gens = 0, evals = 0, best_gen = 0, nb = 0, cap = 0, k;
     int have_wall = 0;
@@ -57,7 +58,15 @@ static int summarise_one(const char *dir, const char *name, const char *start)
     for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
         long g, e;
         double b;
+        const char *q = line;
+        int field;
         if (sscanf(line, "%ld,%ld,%lf", &g, &e, &b) != 3) continue;
+        /* elapsed_s, the 15th field: the optimiser's own clock, kept across resumes */
+        for (field = 1; field < 15 && q; field++) {
+            q = strchr(q, ',');
+            if (q) q++;
+        }
+        if (q) elapsed = strtod(q, NULL);
         if (nb == cap) {
             double *nbuf;
             cap = cap ? 2 * cap : 1024;
@@ -101,6 +110,10 @@ static int summarise_one(const char *dir, const char *name, const char *start)
             save = NULL;
             for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
                 if (line == first) snprintf(head, sizeof head, "%s", line);
+                if (!strncmp(line, "start: ", 7) && strlen(head) + strlen(line) + 3 < sizeof head) {
+                    strcat(head, "; ");
+                    strcat(head, line);
+                }
                 if (!strncmp(line, "stop: ", 6)) {
                     char *paren = strstr(line, " (generation");
                     if (paren) *paren = '\0';
@@ -115,6 +128,7 @@ static int summarise_one(const char *dir, const char *name, const char *start)
     printf("run %s %s %ld %ld %.10g %ld %.10g ", name, start, gens, evals, best, best_gen,
            bests[k]);
     if (have_wall) printf("%.0f", wall);
+    else if (elapsed >= 0.0) printf("%.0f", elapsed); /* not finished: the log's clock */
     else printf("-");
     printf(" %s\n", stop);
     if (head[0]) printf("log %s %s\n", name, head);
@@ -223,9 +237,10 @@ static int write_experiments(const char *path, const char *runs, const condition
             "population of 16, an initial step of 0.03 of each variable's range (`--sigma-rel`) "
             "and at most 600 generations; the optimiser's header line per run (below) says what "
             "was used.\n"
-            "- **Stop rule.** A condition stops once its best objective has not improved by more "
-            "than a relative 1e-4 for 100 generations (`--patience 100 --patience-tol 1e-4`, "
-            "the defaults of examples/reproduce.sh), or at the generation cap. The paper stopped "
+            "- **Stop rule.** With the defaults of examples/reproduce.sh, a condition stops once "
+            "its best objective has not improved by more than a relative 1e-4 for 100 "
+            "generations (`--patience 100 --patience-tol 1e-4`), or at the generation cap; the "
+            "column \"stop\" gives the rule that ended each run. The paper stopped "
             "after about %d generations without improvement; the shorter patience is a choice "
             "for this machine. The column \"last %d gens\" shows how flat the end was: the "
             "relative improvement of the best over the last %d generations.\n"
@@ -246,6 +261,7 @@ static int write_experiments(const char *path, const char *runs, const condition
         const run_record *q = NULL;
         const condition *p = NULL;
         char w[48], po[64];
+        double rel;
         for (j = 0; j < nr; j++)
             if (!strcmp(r[j].name, chain[i].name)) q = &r[j];
         for (j = 0; j < n; j++)
@@ -262,10 +278,11 @@ static int write_experiments(const char *path, const char *runs, const condition
         }
         fmt_wall(q->wall, w, sizeof w);
         if (q->wall > 0.0) total += q->wall;
-        fprintf(f, "| %s | %s | %ld | %ld | %.6g (%ld) | %.2g %% | %s | %s | %s |\n", q->name,
-                q->start, q->gens, q->evals, q->best, q->best_gen,
-                q->best_window != 0.0 ? 100.0 * (q->best_window - q->best) / fabs(q->best_window)
-                : 0.0, w, q->stop, po);
+        rel = q->best_window != 0.0 ? 100.0 * (q->best_window - q->best) / fabs(q->best_window)
+                                    : 0.0;
+        fprintf(f, "| %s | %s | %ld | %ld | %.6g (%ld) | %.*g %% | %s | %s | %s |\n", q->name,
+                q->start, q->gens, q->evals, q->best, q->best_gen, rel >= 1.0 ? 3 : 2, rel, w,
+                q->stop, po);
     }
     fprintf(f, "\n");
     if (have) {
