@@ -16,6 +16,17 @@
  * expenditure (including basal rate) was 3.91 W/kg". */
 #define DORN_MET_LEVEL_WITH_BASAL_W_PER_KG 3.91
 
+/* Results, "Simulations of Normal Walking": "92% of the gait cycle of joint
+ * angles ... and 78% of the joint moments ... were within 1 standard
+ * deviation of experimental data". */
+#define DORN_WITHIN_SD_ANGLES_PCT 92.0
+#define DORN_WITHIN_SD_MOMENTS_PCT 78.0
+
+/* Results, "Simulations of Inclined Walking": "At an incline of 5° and 10°,
+ * the model adopted a strategy that was kinematically similar to normal
+ * walking, with hip, knee, and ankle curves largely within 1 standard
+ * deviation of normal gait." (no number) */
+
 /* Results, "Simulations of Loaded Walking": "Walking simulations across all
  * loads predicted a constant stride length (1.45 m)". */
 #define DORN_STRIDE_LENGTH_LOADED_M 1.45

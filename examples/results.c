@@ -571,6 +571,26 @@ static double exp_mean(int v, int i)
 
 static double exp_sd(int v, int i) { return bovi2011_medium[i][2 * v + 1]; }
 
+/* The paper's validation figure against normal walking: % of the GC_NPT points
+ * at which the mean of variable v lies within the Bovi 2011 mean +/- 1 SD. */
+static double band_pct(const summary *s, int v)
+{
+    int i, in = 0;
+    for (i = 0; i < GC_NPT; i++)
+        if (fabs(s->mean[v][i] - exp_mean(v, i)) <= exp_sd(v, i)) in++;
+    return 100.0 * in / GC_NPT;
+}
+
+static double band_angles(const summary *s)
+{
+    return (band_pct(s, GC_HIP) + band_pct(s, GC_KNEE) + band_pct(s, GC_ANKLE)) / 3.0;
+}
+
+static double band_moments(const summary *s)
+{
+    return (band_pct(s, GC_MHIP) + band_pct(s, GC_MKNEE) + band_pct(s, GC_MANKLE)) / 3.0;
+}
+
 static void set_cycle_xaxis(panel *p)
 {
     p->xa.lo = 0.0;
@@ -943,6 +963,32 @@ static void table_muscles(FILE *f, const condition *c, int n)
     fprintf(f, "\n");
 }
 
+static void table_band(FILE *f, const condition *c, int n)
+{
+    static const char *const head[8] = {"hip angle", "knee angle", "ankle angle",
+                                        "hip moment", "knee moment", "ankle moment",
+                                        "vertical GRF", "AP GRF"};
+    int i, v;
+    char b[32];
+    fprintf(f, "<!-- table: band -->\n| condition | angles (%%) |");
+    for (v = 0; v < 3; v++) fprintf(f, " %s |", head[v]);
+    fprintf(f, " moments |");
+    for (v = 3; v < 8; v++) fprintf(f, " %s |", head[v]);
+    fprintf(f, "\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (i = 0; i < n; i++) {
+        const summary *s = &c[i].s;
+        row_name(f, &c[i]);
+        fprintf(f, " %s |", num(&c[i], c[i].s.strides ? band_angles(s) : 0.0, 0, b, sizeof b));
+        for (v = 0; v < 3; v++)
+            fprintf(f, " %s |", num(&c[i], c[i].s.strides ? band_pct(s, v) : 0.0, 0, b, sizeof b));
+        fprintf(f, " %s |", num(&c[i], c[i].s.strides ? band_moments(s) : 0.0, 0, b, sizeof b));
+        for (v = 3; v < 8; v++)
+            fprintf(f, " %s |", num(&c[i], c[i].s.strides ? band_pct(s, v) : 0.0, 0, b, sizeof b));
+        fprintf(f, "\n");
+    }
+    fprintf(f, "\n");
+}
+
 /* ---------------------------------------------- comparison sentences */
 
 /* Describes how y[0..n-1] (ordered by x) moves: every step up, overall up,
@@ -963,6 +1009,10 @@ static const char *trend(const double *y, int n, char *buf, size_t cap)
     else snprintf(buf, cap, "falls overall (%+.1f %%) but not at every step", rel);
     return buf;
 }
+
+static int rises(const double *y, int n) { return n >= 2 && y[n - 1] > y[0]; }
+
+static const char *as_paper(int agrees) { return agrees ? "as in the paper" : "unlike the paper"; }
 
 /* The values of field fn over a series, for trend(). */
 typedef double (*getter)(const condition *);
@@ -1039,7 +1089,7 @@ static void sentences_load(FILE *f, const series *s)
     fprintf(f, "- **Metabolic power with load** (paper: rises with load; its text gives no "
             "per-load values): with basal, per kg of the 80 kg body, ");
     list_values(f, s, g_met_basal, 2, " W/kg");
-    fprintf(f, "; it %s. ", trend(y, n, b, sizeof b));
+    fprintf(f, "; it %s, %s. ", trend(y, n, b, sizeof b), as_paper(rises(y, n)));
     series_values(s, g_met_tot, y);
     fprintf(f, "Per kg of body + load it %s.\n", trend(y, n, b, sizeof b));
     /* GRF slope through the level gait */
@@ -1053,24 +1103,30 @@ static void sentences_load(FILE *f, const series *s)
         fprintf(f, "%s%s %.3f BW (%+.1f %%)", k ? ", " : "", s->c[k]->name, s->c[k]->s.grf_late,
                 r);
     }
-    fprintf(f, ". Least squares through the level gait: **%+.1f %% per +10 %% BW** (the added "
-            "weight alone would give +10 %%).\n", 10.0 * sxy / sxx);
+    fprintf(f, ". Least squares through the level gait: **%+.1f %% per +10 %% BW** (paper "
+            "%+.1f %%; the added weight alone would give +10 %%).\n", 10.0 * sxy / sxx,
+            DORN_GRF_LATE_PCT_PER_10PCT_BW);
     /* moments and forces */
-    fprintf(f, "- **Support moments and muscles under load** (paper: knee extensor and ankle "
-            "plantarflexor moments and VAS, GAS, SOL forces rise with load): peak stance knee "
-            "extensor moment ");
-    series_values(s, g_knee_ext, y);
-    fprintf(f, "%s; ankle plantarflexor moment ", trend(y, n, b, sizeof b));
-    series_values(s, g_ankle_pf, y);
-    fprintf(f, "%s; hip extensor moment ", trend(y, n, b, sizeof b));
-    series_values(s, g_hip_ext, y);
-    fprintf(f, "%s. Peak force: VAS ", trend(y, n, b, sizeof b));
-    series_values(s, g_vas, y);
-    fprintf(f, "%s; GAS ", trend(y, n, b, sizeof b));
-    series_values(s, g_gas, y);
-    fprintf(f, "%s; SOL ", trend(y, n, b, sizeof b));
-    series_values(s, g_sol, y);
-    fprintf(f, "%s (values in the tables above).\n", trend(y, n, b, sizeof b));
+    {
+        static const struct {
+            const char *what;
+            getter g;
+        } support[5] = {{"peak stance knee extensor moment", g_knee_ext},
+                        {"ankle plantarflexor moment", g_ankle_pf},
+                        {"peak force of VAS", g_vas}, {"GAS", g_gas}, {"SOL", g_sol}};
+        int j, up = 0;
+        fprintf(f, "- **Support moments and muscles under load** (paper: knee extensor and "
+                "ankle plantarflexor moments and VAS, GAS, SOL forces rise with load): ");
+        for (j = 0; j < 5; j++) {
+            series_values(s, support[j].g, y);
+            up += rises(y, n);
+            fprintf(f, "%s%s %s", j ? "; " : "", support[j].what, trend(y, n, b, sizeof b));
+        }
+        series_values(s, g_hip_ext, y);
+        fprintf(f, ". **%d of these 5 rise** from level to the heaviest load, as the paper "
+                "reports for all 5. Hip extensor moment (paper: not stated for loads): %s.\n",
+                up, trend(y, n, b, sizeof b));
+    }
 }
 
 static void sentences_incline(FILE *f, const series *s, const condition *conds, int nc)
@@ -1110,16 +1166,32 @@ static void sentences_incline(FILE *f, const series *s, const condition *conds, 
     fprintf(f, " (%s); cadence ", trend(y, n, b, sizeof b));
     list_values(f, s, g_cadence, 1, "");
     series_values(s, g_cadence, y);
-    fprintf(f, " steps/min (%s).\n", trend(y, n, b, sizeof b));
+    fprintf(f, " steps/min (%s). ", trend(y, n, b, sizeof b));
+    {
+        double st[MAX_COND];
+        series_values(s, g_stride, st);
+        fprintf(f, "Shorter strides and a higher cadence at the steepest incline than on the "
+                "level: %s.\n", as_paper(!rises(st, n) && rises(y, n)));
+    }
+    /* 5 and 10 deg: close to normal walking? */
+    fprintf(f, "- **5\u00b0 and 10\u00b0 against normal walking** (paper: kinematically similar "
+            "to level walking, angles largely within 1 SD of normal gait): joint angles within "
+            "1 SD of Bovi 2011 for %.0f %% of the cycle on the level",
+            band_angles(&level->s));
+    for (k = 0; k < n; k++)
+        if (s->c[k]->incline_deg > 1e-9 && s->c[k]->incline_deg <= 10.0 + 1e-9)
+            fprintf(f, ", %.0f %% for %s", band_angles(&s->c[k]->s), s->c[k]->name);
+    fprintf(f, " (table \"Against normal walking\").\n");
     /* metabolic increase */
     fprintf(f, "- **Metabolic power with incline** (paper: rises, but less than in people): "
             "with basal, per kg, ");
     list_values(f, s, g_met_basal, 2, " W/kg");
     series_values(s, g_met_basal, y);
-    fprintf(f, "; it %s.", trend(y, n, b, sizeof b));
+    fprintf(f, "; it %s, %s.", trend(y, n, b, sizeof b), as_paper(rises(y, n)));
     {
         static const double deg[2] = {5.0, 10.0};
         static const double paper[2] = {DORN_MET_INCREASE_5DEG_PCT, DORN_MET_INCREASE_10DEG_PCT};
+        double inc;
         int j;
         for (j = 0; j < 2; j++) {
             const condition *c = find(conds, nc, deg[j], 0.0);
@@ -1127,10 +1199,12 @@ static void sentences_incline(FILE *f, const series *s, const condition *conds, 
                 fprintf(f, " At %.0f\u00b0: no condition that walks.", deg[j]);
                 continue;
             }
+            inc = 100.0 * (g_met(c) / g_met(level) - 1.0);
             fprintf(f, " At %.0f\u00b0 (%s): **%+.0f %%** over level, muscles only (excluding "
-                    "basal), %+.0f %% with basal (paper: %+.0f %%).", deg[j], c->name,
-                    100.0 * (g_met(c) / g_met(level) - 1.0),
-                    100.0 * (g_met_basal(c) / g_met_basal(level) - 1.0), paper[j]);
+                    "basal), %+.0f %% with basal (paper: %+.0f %%; ours is %.2f x the "
+                    "paper's).", deg[j], c->name, inc,
+                    100.0 * (g_met_basal(c) / g_met_basal(level) - 1.0), paper[j],
+                    inc / paper[j]);
         }
         fprintf(f, " People: %+.0f %% at %.2f\u00b0 excluding basal (Silder et al., as cited by "
                 "the paper).\n", SILDER_MET_INCREASE_PCT, SILDER_MET_INCREASE_DEG);
@@ -1242,6 +1316,15 @@ static int write_markdown(const char *path, const condition *c, int n, const ser
             "included; \"vs level\" relative to the level gait). Moments: net internal, per kg of "
             "the 80 kg body, peaks in stance (knee flexor: the most negative knee moment). "
             "Angles: stance peaks of hip flexion, knee flexion and ankle dorsiflexion.\n\n");
+
+    fprintf(f, "## Against normal walking\n\n");
+    table_band(f, c, n);
+    fprintf(f, "%% of the gait cycle at which the condition's mean lies within the mean +/- 1 SD "
+            "of normal level walking (Bovi et al. 2011, adults, medium speed; ankle angle "
+            "+20\u00b0), the paper's validation figure (its level gait: angles %.0f %%, moments "
+            "%.0f %%). For loads and inclines this measures how far the gait moves away from "
+            "normal walking, not an error.\n\n", DORN_WITHIN_SD_ANGLES_PCT,
+            DORN_WITHIN_SD_MOMENTS_PCT);
 
     fprintf(f, "## Peak muscle forces\n\n");
     table_muscles(f, c, n);

@@ -93,8 +93,8 @@ check() {
         }
         END {
             if (nwant == 0) fail("no expected conditions")
-            split("outcome gait kinetics muscles", need, " ")
-            for (i = 1; i <= 4; i++) {
+            split("outcome gait kinetics band muscles", need, " ")
+            for (i = 1; i <= 5; i++) {
                 found = 0
                 for (j = 1; j <= nt; j++) if (tables[j] == need[i]) found = 1
                 if (!found) fail(md ": table " need[i] " missing")
