@@ -1129,13 +1129,19 @@ static void sentences_load(FILE *f, const series *s)
     }
 }
 
-static void sentences_incline(FILE *f, const series *s, const condition *conds, int nc)
+static void sentences_incline(FILE *f, const series *all, const condition *conds, int nc)
 {
     double y[MAX_COND];
     char b[128];
-    int n = s->n, k, any = 0;
-    const condition *level = n > 0 && find(conds, nc, 0.0, 0.0) ? find(conds, nc, 0.0, 0.0)
-                                                                 : NULL;
+    int n, k, any = 0;
+    const condition *level = find(conds, nc, 0.0, 0.0);
+    series up, *s = &up;
+    /* the paper's comparisons are uphill: level and the positive inclines */
+    up.what = all->what;
+    up.n = 0;
+    for (k = 0; k < all->n; k++)
+        if (all->c[k]->incline_deg > -1e-9) up.c[up.n++] = all->c[k];
+    n = up.n;
     if (!level || !has_nonlevel(s)) {
         sentence_missing(f, "Inclined walking", "needs the level gait and at least one inclined "
                          "condition that walks");
