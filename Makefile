@@ -85,7 +85,7 @@ ARCHIVE_CHECK ?= 1
 .SUFFIXES:
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx \
-        check-valgrind run bench results install uninstall clean FORCE
+        check-valgrind run bench results results-check install uninstall clean FORCE
 
 all: lib examples
 lib: $(LIB_A) $(LIB_SO)
@@ -195,6 +195,15 @@ results: $(BUILD)/results
 	    $(if $(wildcard docs/results_notes.md),--notes docs/results_notes.md) \
 	    $(RESULTS_ARGS)
 	sh tests/check_results.sh docs $(BUILD)/results $(RESULTS_ARGS)
+
+# Fails if docs/ is not what `make results` would write now (a stale page).
+results-check: $(BUILD)/results
+	$(BUILD)/results --quiet --out $(BUILD)/results-check \
+	    $(if $(wildcard docs/experiments.txt),--runs docs/experiments.txt) \
+	    $(if $(wildcard docs/results_notes.md),--notes docs/results_notes.md) \
+	    $(RESULTS_ARGS)
+	for f in $(BUILD)/results-check/*; do cmp "$$f" "docs/$${f##*/}" || exit 1; done
+	@echo "results-check: docs/ is up to date"
 
 $(BUILD)/results: examples/gaitcycle.h examples/results_experiments.h \
     examples/dorn2015_reported.h examples/bovi2011_medium.h examples/emg_onoff.h

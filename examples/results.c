@@ -1366,6 +1366,16 @@ static int write_markdown(const char *path, const condition *c, int n, const ser
                 "`make results`)._\n");
     fprintf(f, "\n");
 
+    fprintf(f, "## Regenerating this page\n\n"
+            "```sh\nmake results            # evaluate the presets, rewrite docs/results.md, "
+            "the figures, results.csv, experiments.md\nmake results-check      # regenerate "
+            "under build/ and compare with docs/ (stale page?)\nbuild/results --out DIR "
+            "NAME:INCLINE_DEG:LOAD_KG:PARAMFILE ...   # with extra conditions\n```\n\n"
+            "PARAMFILE holds `name value` lines (`gait_params_parse`, e.g. an optimiser's best "
+            "vector) over `gait_params_default()`; `--no-presets` leaves the presets out. "
+            "`results.csv` has every number of the tables, one row per condition. `make test` "
+            "runs a short version into build/ and checks it with tests/check_results.sh.\n\n");
+
     fprintf(f, "## Sources of the reference numbers\n\n"
             "- Dorn TW, Wang JM, Hicks JL, Delp SL. Predictive Simulation Generates Human "
             "Adaptations during Loaded and Inclined Walking. PLoS ONE 10(4): e0121407, 2015 "
