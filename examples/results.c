@@ -758,13 +758,21 @@ static const char *const met_label[3] = {"ours: muscles only", "ours: muscles + 
 #define COLOR_PAPER "#c0392b"
 #define COLOR_PEOPLE "#7d3c98"
 
-static void metabolic_panel(FILE *f, panel *p, const series *s, const char *title)
+/* The largest metabolic value drawn, so the two panels share their y axis. */
+static double metabolic_max(const series *s, double hi)
 {
-    double x[MAX_COND], y[MAX_COND], lo = 0.0, hi = DORN_MET_LEVEL_WITH_BASAL_W_PER_KG, xl = 0,
+    int k, w;
+    for (k = 0; k < s->n; k++)
+        for (w = 0; w < 3; w++) hi = fmax(hi, met_value(s->c[k], w));
+    return hi;
+}
+
+static void metabolic_panel(FILE *f, panel *p, const series *s, const char *title, double hi)
+{
+    double x[MAX_COND], y[MAX_COND], lo = 0.0, xl = 0,
            xh = s->what[0] == 'l' ? 32.0 : 20.0; /* at least the paper's conditions */
     int k, w;
     for (k = 0; k < s->n; k++) {
-        for (w = 0; w < 3; w++) hi = fmax(hi, met_value(s->c[k], w));
         xl = fmin(xl, series_x(s, s->c[k]));
         xh = fmax(xh, series_x(s, s->c[k]));
     }
@@ -790,6 +798,7 @@ static int write_metabolic_svg(const char *path, const series *ls, const series 
     FILE *f = fopen(path, "w");
     const condition *level = NULL;
     panel p;
+    double hi;
     int k, w;
     if (!f) return -1;
     svg_begin(f, 1200, 640, "Metabolic power against load and incline",
@@ -815,9 +824,10 @@ static int write_metabolic_svg(const char *path, const series *ls, const series 
     p.w = 290.0;
     p.h = 360.0;
     p.x0 = 80.0;
-    metabolic_panel(f, &p, ls, "Load (level ground)");
+    hi = metabolic_max(is, metabolic_max(ls, DORN_MET_LEVEL_WITH_BASAL_W_PER_KG));
+    metabolic_panel(f, &p, ls, "Load (level ground)", hi);
     p.x0 = 470.0;
-    metabolic_panel(f, &p, is, "Incline (unloaded)");
+    metabolic_panel(f, &p, is, "Incline (unloaded)", hi);
 
     /* increase over level, % */
     for (k = 0; k < is->n; k++)
