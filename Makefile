@@ -209,10 +209,13 @@ $(BUILD)/results: examples/gaitcycle.h examples/results_experiments.h \
     examples/dorn2015_reported.h examples/bovi2011_medium.h examples/emg_onoff.h
 
 # make test: a short run of every preset plus one falling condition, written
-# under $(BUILD) (never docs/), then the consistency check and its self-test.
+# under $(BUILD) (never docs/), then the consistency check and its self-test,
+# and the level row against build/walk's summary of the same run.
 EXAMPLE_SMOKE += $(BUILD)/results --quiet --out $(BUILD)/results-smoke --duration 4 \
-    fall5:5:0: && sh tests/check_results.sh --self-test $(BUILD)/results-smoke \
-    $(BUILD)/results fall5:5:0:;
+    fall5:5:0: && $(BUILD)/walk --duration 4 --csv $(BUILD)/results-smoke-walk.csv \
+    --svg $(BUILD)/results-smoke-walk.svg > $(BUILD)/results-smoke-walk.txt && \
+    sh tests/check_results.sh --self-test --walk $(BUILD)/results-smoke-walk.txt \
+    $(BUILD)/results-smoke $(BUILD)/results fall5:5:0:;
 
 # libFuzzer targets: make fuzz, make fuzz-build (docs/hardening.md).
 include tests/fuzz/fuzz.mk

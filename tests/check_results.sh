@@ -4,19 +4,27 @@
 # number in every cell, the tables agree with each other and with the CSV,
 # and every figure the page names exists and is a complete SVG.
 #
-#   usage: tests/check_results.sh [--self-test] DIR RESULTS_BINARY [CONDITION ...]
+#   usage: tests/check_results.sh [--self-test] [--walk FILE] DIR RESULTS_BINARY
+#                                 [CONDITION ...]
 #
 # The expected conditions are `RESULTS_BINARY --list CONDITION ...` (the
 # library's presets plus the extra conditions given). --self-test also checks
 # that the checker fails on a copy with a NaN, a missing row or a truncated
-# figure. Exit 0 if all is well, 1 with one line per problem otherwise.
+# figure. --walk FILE compares the "level" row of results.csv with build/walk's
+# printed summary of the same run (FILE: its output at the same duration), so
+# that examples/gaitcycle.h cannot drift from walk.c's stride analysis.
+# Exit 0 if all is well, 1 with one line per problem otherwise.
 set -u
 
 self_test=0
-if [ "${1:-}" = "--self-test" ]; then
-    self_test=1
-    shift
-fi
+walk=
+while :; do
+    case ${1:-} in
+    --self-test) self_test=1; shift ;;
+    --walk) walk=${2:-}; shift 2 ;;
+    *) break ;;
+    esac
+done
 dir=${1:-}
 bin=${2:-}
 if [ -z "$dir" ] || [ -z "$bin" ] || [ ! -x "$bin" ]; then
@@ -132,6 +140,34 @@ check() {
 
 check "$dir" || exit 1
 echo "check_results: $dir: $(printf '%s\n' "$names" | wc -l | tr -d ' ') conditions, tables and figures consistent"
+
+if [ -n "$walk" ]; then
+    awk -v csv="$dir/results.csv" '
+        function fail(msg) { print "check_results: FAIL: --walk: " msg; bad = 1 }
+        function near(name, a, b, tol) {
+            if (a == "" || b == "" || a - b > tol || b - a > tol)
+                fail(name ": walk " a ", results " b)
+            n++
+        }
+        # the first number on a line of walk'"'"'s summary
+        function first(   k) { for (k = 1; k <= NF; k++) if ($k ~ /^[0-9.]+$/) return $k; return "" }
+        FILENAME != csv && /^  speed, strides/ { w["speed"] = first() }
+        FILENAME != csv && /^  stride length/ { w["stride"] = first() }
+        FILENAME != csv && /^  cadence/ { w["cadence"] = first() }
+        FILENAME != csv && /^  stance, R touching/ { w["stance"] = first() }
+        FILENAME != csv && /^    \+ basal, strides/ { w["met"] = first() }
+        FILENAME == csv && /^level,/ { split($0, v, ","); have = 1 }
+        END {
+            if (!have) fail("no level row in " csv)
+            near("speed", w["speed"], v[9], 0.0006)
+            near("stride length", w["stride"], v[10], 0.0006)
+            near("cadence", w["cadence"], v[12], 0.06)
+            near("stance", w["stance"], v[14], 0.06)
+            near("metabolic with basal", w["met"], v[16], 0.0006)
+            if (!bad) print "check_results: --walk: level agrees with walk in " n " figures"
+            exit bad
+        }' "$walk" "$dir/results.csv" || exit 1
+fi
 
 if [ "$self_test" = 1 ]; then
     tmp=$dir/.self-test
