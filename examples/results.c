@@ -834,17 +834,18 @@ static int write_metabolic_svg(const char *path, const series *ls, const series 
         if (fabs(is->c[k]->incline_deg) < 1e-9) level = is->c[k];
     p.x0 = 860.0;
     {
-        double x[MAX_COND], y[MAX_COND], lo = 0.0, hi = SILDER_MET_INCREASE_PCT, xl = 0.0;
+        double x[MAX_COND], y[MAX_COND], lo = 0.0, top = SILDER_MET_INCREASE_PCT, xl = 0.0;
         double xh = 20.0;
         int n;
+        /* muscles only spans the widest range: basal shrinks every relative change */
         for (k = 0; k < is->n && level; k++) {
             lo = fmin(lo, 100.0 * (is->c[k]->s.met_kg / level->s.met_kg - 1.0));
-            hi = fmax(hi, 100.0 * (is->c[k]->s.met_kg / level->s.met_kg - 1.0));
+            top = fmax(top, 100.0 * (is->c[k]->s.met_kg / level->s.met_kg - 1.0));
             xl = fmin(xl, is->c[k]->incline_deg);
             xh = fmax(xh, is->c[k]->incline_deg);
         }
         axis_fit(&p.xa, xl, xh);
-        axis_fit(&p.ya, lo, hi * 1.05);
+        axis_fit(&p.ya, lo, top * 1.05);
         svg_axes(f, &p, "Increase over level (incline)", "% of level", "incline (deg)");
         for (w = 1; w >= 0 && level; w--) {
             for (k = 0, n = 0; k < is->n; k++) {
