@@ -8,7 +8,9 @@
  *
  *   # comment
  *   run NAME START GENERATIONS EVALUATIONS BEST BEST_GEN BEST_WINDOW WALL_S STOP...
- *   log NAME TEXT...                        (the optimiser's header line)
+ *   cmd NAME COMMAND...                     (the optimiser's reproduce line)
+ *   polish NAME GENERATIONS EVALUATIONS BEST STOP...  (reproduce.sh's DOPRI5
+ *                                           polish, when the search's best needed one)
  *
  * BEST is the best objective, reached at generation BEST_GEN; BEST_WINDOW the
  * best WINDOW_GENS generations before the last (how flat the end was); WALL_S
@@ -19,7 +21,7 @@
 #ifndef GAIT_EXAMPLES_RESULTS_EXPERIMENTS_H
 #define GAIT_EXAMPLES_RESULTS_EXPERIMENTS_H
 
-#define WINDOW_GENS 100
+#define WINDOW_GENS 60
 #define MAX_RUNS 32
 
 /* The chains of examples/reproduce.sh, in order: each starts from the one before. */
@@ -37,24 +39,36 @@ typedef struct run_record {
     long gens, evals, best_gen;
     double best, best_window, wall;   /* wall < 0: unknown */
     char stop[200];
-    char log[300];
+    char cmd[600];                    /* the optimiser's own reproduce line */
+    long polish_gens;                 /* DOPRI5 polish: 0 none */
+    double polish_best;
+    char polish_stop[200];
 } run_record;
 
 /* ------------------------------------------ --summarise-runs DIR */
 
-static int summarise_one(const char *dir, const char *name, const char *start)
+/* What one optimiser run left behind: its log (STEM.csv) and its terminal
+ * output (STEM.out). */
+typedef struct run_files {
+    long gens, evals, best_gen;
+    double best, best_window, elapsed; /* elapsed < 0: unknown */
+    char stop[200], cmd[600];
+} run_files;
+
+/* Reads DIR/STEM.csv and DIR/STEM.out into rf. Returns 0, 1 (no log) or -1. */
+static int read_run_files(const char *dir, const char *stem, run_files *rf)
 {
-    char path[PATH_CAP], *text, *line, *save = NULL, stop[200] = "", head[300] = "";
-    double best = NAN, wall = 0.0, elapsed = -1.0;
+    char path[PATH_CAP], *text, *line, *save = NULL;
     double *bests = NULL;
-    long gens = 0, evals = 0, best_gen = 0, nb = 0, cap = 0, k;
-    int have_wall = 0;
+    long nb = 0, cap = 0;
     size_t len;
-    if (out_path(path, sizeof path, dir, name) ||
-        strlen(path) + 5 >= sizeof path) return -1;
+    memset(rf, 0, sizeof *rf);
+    rf->best = NAN;
+    rf->elapsed = -1.0;
+    if (out_path(path, sizeof path, dir, stem) || strlen(path) + 5 >= sizeof path) return -1;
     strcat(path, ".csv");
     text = read_file(path, &len);
-    if (!text) return 1; /* condition not run */
+    if (!text) return 1;
     for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
         long g, e;
         double b;
@@ -66,7 +80,7 @@ static int summarise_one(const char *dir, const char *name, const char *start)
             q = strchr(q, ',');
             if (q) q++;
         }
-        if (q) elapsed = strtod(q, NULL);
+        if (q) rf->elapsed = strtod(q, NULL);
         if (nb == cap) {
             double *nbuf;
             cap = cap ? 2 * cap : 1024;
@@ -75,16 +89,51 @@ static int summarise_one(const char *dir, const char *name, const char *start)
             bests = nbuf;
         }
         bests[nb++] = b;
-        if (!(b >= best)) best_gen = g; /* new best (or first) */
-        best = b;
-        gens = g;
-        evals = e;
+        /* a new best (or the first); with --speed-band the best's objective
+         * may also rise (a walker in the band ranks ahead of one outside) */
+        if (b != rf->best) rf->best_gen = g;
+        rf->best = b;
+        rf->gens = g;
+        rf->evals = e;
     }
     free(text);
     if (nb == 0) {
         free(bests);
         return 1;
     }
+    rf->best_window = bests[nb > WINDOW_GENS ? nb - 1 - WINDOW_GENS : 0];
+    free(bests);
+    /* the stop reason (the last one, after resumes) and the reproduce line */
+    if (!out_path(path, sizeof path, dir, stem) && strlen(path) + 5 < sizeof path) {
+        strcat(path, ".out");
+        text = read_file(path, &len);
+        if (text) {
+            save = NULL;
+            for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+                if (!strncmp(line, "stop: ", 6)) {
+                    char *paren = strstr(line, " (generation");
+                    if (paren) *paren = '\0';
+                    snprintf(rf->stop, sizeof rf->stop, "%s", line + 6);
+                }
+                if (!strncmp(line, "reproduce", 9) && !rf->cmd[0] && strstr(line, ": "))
+                    snprintf(rf->cmd, sizeof rf->cmd, "%s", strstr(line, ": ") + 2);
+            }
+            free(text);
+        }
+    }
+    if (!rf->stop[0]) snprintf(rf->stop, sizeof rf->stop, "not finished when summarised");
+    return 0;
+}
+
+static int summarise_one(const char *dir, const char *name, const char *start)
+{
+    char path[PATH_CAP], stem[NAME_CAP + 8], *text;
+    double wall = 0.0;
+    int have_wall = 0, st;
+    size_t len;
+    run_files rf, pf;
+    st = read_run_files(dir, name, &rf);
+    if (st) return st;
     /* the .time file has one line per (resumed) run of the condition */
     if (!out_path(path, sizeof path, dir, name) && strlen(path) + 6 < sizeof path) {
         strcat(path, ".time");
@@ -102,37 +151,17 @@ static int summarise_one(const char *dir, const char *name, const char *start)
             free(text);
         }
     }
-    if (!out_path(path, sizeof path, dir, name) && strlen(path) + 5 < sizeof path) {
-        strcat(path, ".out");
-        text = read_file(path, &len);
-        if (text) {
-            char *first = text;
-            save = NULL;
-            for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
-                if (line == first) snprintf(head, sizeof head, "%s", line);
-                if (!strncmp(line, "start: ", 7) && strlen(head) + strlen(line) + 3 < sizeof head) {
-                    strcat(head, "; ");
-                    strcat(head, line);
-                }
-                if (!strncmp(line, "stop: ", 6)) {
-                    char *paren = strstr(line, " (generation");
-                    if (paren) *paren = '\0';
-                    snprintf(stop, sizeof stop, "%s", line + 6);
-                }
-            }
-            free(text);
-        }
-    }
-    if (!stop[0]) snprintf(stop, sizeof stop, "not finished when summarised");
-    k = nb > WINDOW_GENS ? nb - 1 - WINDOW_GENS : 0;
-    printf("run %s %s %ld %ld %.10g %ld %.10g ", name, start, gens, evals, best, best_gen,
-           bests[k]);
+    printf("run %s %s %ld %ld %.10g %ld %.10g ", name, start, rf.gens, rf.evals, rf.best,
+           rf.best_gen, rf.best_window);
     if (have_wall) printf("%.0f", wall);
-    else if (elapsed >= 0.0) printf("%.0f", elapsed); /* not finished: the log's clock */
+    else if (rf.elapsed >= 0.0) printf("%.0f", rf.elapsed); /* not finished: the log's clock */
     else printf("-");
-    printf(" %s\n", stop);
-    if (head[0]) printf("log %s %s\n", name, head);
-    free(bests);
+    printf(" %s\n", rf.stop);
+    if (rf.cmd[0]) printf("cmd %s %s\n", name, rf.cmd);
+    /* examples/reproduce.sh's DOPRI5 polish, if the search's best needed one */
+    snprintf(stem, sizeof stem, "%s.polish", name);
+    if (read_run_files(dir, stem, &pf) == 0)
+        printf("polish %s %ld %ld %.10g %s\n", name, pf.gens, pf.evals, pf.best, pf.stop);
     return 0;
 }
 
@@ -167,10 +196,26 @@ static int read_runs(const char *path, run_record *r, int *n)
         char name[NAME_CAP];
         int used = 0, i;
         lineno++;
-        if (!strncmp(line, "log ", 4) && sscanf(line + 4, "%47s %n", name, &used) == 1) {
+        if (!strncmp(line, "cmd ", 4) && sscanf(line + 4, "%47s %n", name, &used) == 1) {
             for (i = 0; i < *n; i++)
                 if (!strcmp(r[i].name, name))
-                    snprintf(r[i].log, sizeof r[i].log, "%s", line + 4 + used);
+                    snprintf(r[i].cmd, sizeof r[i].cmd, "%s", line + 4 + used);
+            continue;
+        }
+        if (!strncmp(line, "polish ", 7)) {
+            long g, e;
+            double b;
+            if (sscanf(line + 7, "%47s %ld %ld %lf %n", name, &g, &e, &b, &used) < 4) {
+                fprintf(stderr, "results: %s: line %d: bad polish line\n", path, lineno);
+                continue;
+            }
+            for (i = 0; i < *n; i++)
+                if (!strcmp(r[i].name, name)) {
+                    r[i].polish_gens = g > 0 ? g : 1;
+                    r[i].polish_best = b;
+                    snprintf(r[i].polish_stop, sizeof r[i].polish_stop, "%s",
+                             used ? line + 7 + used : "");
+                }
             continue;
         }
         if (strncmp(line, "run ", 4)) continue;
@@ -233,71 +278,86 @@ static int write_experiments(const char *path, const char *runs, const condition
             "solution: level -> load8 -> load16 -> load24 -> load32 and level -> incline5 -> "
             "incline10 -> incline15 -> incline20 (`examples/reproduce.sh`, `make reproduce`; "
             "the two chains run at once, one core each).\n"
-            "- **Search.** CMA-ES (`examples/optimize.c`, docs/optimize.md) over the design "
-            "variables, one thread per chain. The defaults of examples/reproduce.sh are a "
-            "population of 16, an initial step of 0.03 of each variable's range (`--sigma-rel`) "
-            "and at most 600 generations; the optimiser's header line per run (below) says what "
-            "was used.\n"
-            "- **Stop rule.** With the defaults of examples/reproduce.sh, a condition stops once "
-            "its best objective has not improved by more than a relative 1e-4 for 100 "
-            "generations (`--patience 100 --patience-tol 1e-4`), or at the generation cap; the "
-            "column \"stop\" gives the rule that ended each run. The paper stopped "
-            "after about %d generations without improvement; the shorter patience is a choice "
-            "for this machine. The column \"last %d gens\" shows how flat the end was: the "
-            "relative improvement of the best over the last %d generations.\n"
             "- **Same objective everywhere.** Every condition is scored by the same objective "
             "with the same weights, R = 500000 J_fail + 50 J_vel + 25 J_head + J_effort "
             "(model.md sec. 11; J_effort per kg of body + load), 10 s simulated, target speed "
-            "1.5 m/s, default integrator settings. Only the environment (incline, load) and the "
-            "starting vector change between conditions; nothing else is tuned per condition.\n"
-            "- **Presets.** The best vector of each condition is shipped as a library preset "
+            "1.5 m/s. Only the environment (incline, load) and the starting vector change "
+            "between conditions; nothing else is tuned per condition.\n"
+            "- **Search** (the defaults of examples/reproduce.sh; each run's own command is "
+            "listed below). CMA-ES (`examples/optimize.c`, docs/optimize.md), population 16, "
+            "initial step 0.03 of each variable's range (`--sigma-rel`), one thread per chain. "
+            "It simulates with the RKC integrator at rtol 1e-4 (`--env integrator=rkc --env "
+            "rtol=1e-4`, about 4x fewer derivative calls than DOPRI5 at the same accuracy; "
+            "docs/performance.md), and ranks with `--speed-band 1.45:1.55`: a walker outside "
+            "the paper's speed band ranks behind every walker inside it, and a faller behind "
+            "every walker. The band orders candidates; it does not change R.\n"
+            "- **Stop rule.** A condition stops once its best has not improved by more than a "
+            "relative 1e-4 for 60 generations (`--patience 60 --patience-tol 1e-4`), or at the "
+            "generation cap (250); the column \"stop\" gives the rule that ended each run. The "
+            "paper stopped after about %d generations without improvement; the shorter "
+            "patience is a choice for this machine. The column \"last %d gens\" shows how flat "
+            "the end was: the relative change of the best over the last %d generations (it "
+            "can be negative when the speed band reorders the best).\n"
+            "- **Verification.** Each condition's best is re-evaluated with gait_eval's "
+            "default integrator (DOPRI5, rtol 1e-5), the one the presets and docs/results.md "
+            "use. If it falls there or leaves the band, a short DOPRI5 polish (sigma-rel 0.01, "
+            "at most 60 generations, patience 20) from it finds a nearby vector that walks "
+            "under both; that vector is the condition's result (column \"DOPRI5 polish\").\n"
+            "- **Presets.** The result of each condition is shipped as a library preset "
             "(`gait_preset`, src/presets.c); docs/results.md evaluates them.\n\n",
             DORN_PATIENCE_GENERATIONS, WINDOW_GENS, WINDOW_GENS);
 
     fprintf(f, "## The runs\n\n<!-- table: runs -->\n"
             "| condition | started from | generations | evaluations | best objective (generation) "
-            "| last %d gens | wall time | stop | preset objective now |\n"
-            "|---|---|---|---|---|---|---|---|---|\n", WINDOW_GENS);
+            "| last %d gens | stop | DOPRI5 polish | wall time | objective now (DOPRI5) |\n"
+            "|---|---|---|---|---|---|---|---|---|---|\n", WINDOW_GENS);
     for (i = 0; i < NCHAIN; i++) {
         const run_record *q = NULL;
         const condition *p = NULL;
-        char w[48], po[64];
+        char w[48], po[64], pol[260];
         double rel;
         for (j = 0; j < nr; j++)
             if (!strcmp(r[j].name, chain[i].name)) q = &r[j];
         for (j = 0; j < n; j++)
             if (!strcmp(c[j].name, chain[i].name) && c[j].evaluated) p = &c[j];
         if (p) {
-            int same = q && fabs(p->res.objective - q->best) <= 1e-9 * fabs(q->best);
-            snprintf(po, sizeof po, "%.6g%s", p->res.objective,
-                     q ? (same ? " (= best)" : " (differs from best)") : "");
-        } else snprintf(po, sizeof po, "no such preset");
+            double ref = q && q->polish_gens ? q->polish_best : q ? q->best : 0.0;
+            int same = q && fabs(p->res.objective - ref) <= 1e-9 * fabs(ref);
+            snprintf(po, sizeof po, "%.6g%s", p->res.objective, same ? " (= best)" : "");
+        } else snprintf(po, sizeof po, "not evaluated");
         if (!q) {
             fprintf(f, "| %s | %s | **TO FILL** | **TO FILL** | **TO FILL** | **TO FILL** | "
-                    "**TO FILL** | **TO FILL** | %s |\n", chain[i].name, chain[i].start, po);
+                    "**TO FILL** | **TO FILL** | **TO FILL** | %s |\n", chain[i].name,
+                    chain[i].start, po);
             continue;
         }
         fmt_wall(q->wall, w, sizeof w);
         if (q->wall > 0.0) total += q->wall;
         rel = q->best_window != 0.0 ? 100.0 * (q->best_window - q->best) / fabs(q->best_window)
                                     : 0.0;
-        fprintf(f, "| %s | %s | %ld | %ld | %.6g (%ld) | %.*g %% | %s | %s | %s |\n", q->name,
-                q->start, q->gens, q->evals, q->best, q->best_gen, rel >= 1.0 ? 3 : 2, rel, w,
-                q->stop, po);
+        if (q->polish_gens)
+            snprintf(pol, sizeof pol, "%ld gens, best %.6g (%s)", q->polish_gens, q->polish_best,
+                     q->polish_stop);
+        else snprintf(pol, sizeof pol, "none");
+        fprintf(f, "| %s | %s | %ld | %ld | %.6g (%ld) | %.*g %% | %s | %s | %s | %s |\n",
+                q->name, q->start, q->gens, q->evals, q->best, q->best_gen,
+                fabs(rel) >= 1.0 ? 3 : 2, rel, q->stop, pol, w, po);
     }
     fprintf(f, "\n");
     if (have) {
         char w[48];
         fmt_wall(total, w, sizeof w);
         fprintf(f, "Total wall time of the runs with a known time: %s (the two chains ran at "
-                "the same time, so the elapsed time is about the longer chain's). \"Preset "
-                "objective now\": the shipped preset evaluated by this program at its own "
-                "environment%s; \"= best\" if it is the run's best to 9 digits.\n\n", w,
+                "the same time, so the elapsed time is about the longer chain's). \"Objective "
+                "now\": the condition of that name evaluated by this program at its own "
+                "environment (DOPRI5)%s; \"= best\" if it equals the run's result (the "
+                "polish's best, else the search's) to 9 digits; the search's own objectives are "
+                "under RKC, so they differ slightly.\n\n", w,
                 n && c[0].env.duration != 10.0 ? " (at a shortened duration, so not comparable)"
                 : "");
-        fprintf(f, "Optimiser header lines:\n\n");
+        fprintf(f, "The optimiser's command of each search (its \"reproduce\" line):\n\n");
         for (j = 0; j < nr; j++)
-            if (r[j].log[0]) fprintf(f, "- %s: `%s`\n", r[j].name, r[j].log);
+            if (r[j].cmd[0]) fprintf(f, "- %s: `%s`\n", r[j].name, r[j].cmd);
         fprintf(f, "\n");
     }
     fprintf(f, "## Filling in the record\n\n"
@@ -305,7 +365,8 @@ static int write_experiments(const char *path, const char *runs, const condition
             "```sh\nbuild/results --summarise-runs build/reproduce > docs/experiments.txt\n"
             "make results     # reads docs/experiments.txt if it exists\n```\n\n"
             "`--summarise-runs` reads NAME.csv (the optimiser's log), NAME.time (wall seconds, "
-            "one line per resumed run) and NAME.out (the stop reason) of each condition. The "
+            "one line per resumed run; the polish included), NAME.out (the stop reason and "
+            "the command) and NAME.polish.csv / .out of each condition. The "
             "wall times are this machine's; see docs/performance.md for its speed.\n");
     free(r);
     return fclose(f) ? -1 : 0;
