@@ -1174,7 +1174,7 @@ static void sentences_incline(FILE *f, const series *all, const condition *conds
         any = 1;
     }
     fprintf(f, "%s (stance peaks of hip flexion / knee flexion / ankle dorsiflexion).\n",
-            any ? "" : "; no condition at 15\u00b0 or more walks");
+            any ? "" : "; no walking condition at 15\u00b0 or more among those evaluated");
     /* stride and cadence */
     fprintf(f, "- **Stride and cadence with incline** (paper: shorter strides and higher "
             "cadence as the incline rises; people (Lay et al.) keep them): stride length ");
@@ -1213,7 +1213,8 @@ static void sentences_incline(FILE *f, const series *all, const condition *conds
         for (j = 0; j < 2; j++) {
             const condition *c = find(conds, nc, deg[j], 0.0);
             if (!c) {
-                fprintf(f, " At %.0f\u00b0: no condition that walks.", deg[j]);
+                fprintf(f, " At %.0f\u00b0: no walking condition among those evaluated.",
+                        deg[j]);
                 continue;
             }
             inc = 100.0 * (g_met(c) / g_met(level) - 1.0);
