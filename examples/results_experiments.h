@@ -61,6 +61,7 @@ static int read_run_files(const char *dir, const char *stem, run_files *rf)
     char path[PATH_CAP], *text, *line, *save = NULL;
     double *bests = NULL;
     long nb = 0, cap = 0;
+    int have_out = 0;
     size_t len;
     memset(rf, 0, sizeof *rf);
     rf->best = NAN;
@@ -107,6 +108,7 @@ static int read_run_files(const char *dir, const char *stem, run_files *rf)
     if (!out_path(path, sizeof path, dir, stem) && strlen(path) + 5 < sizeof path) {
         strcat(path, ".out");
         text = read_file(path, &len);
+        have_out = text != NULL;
         if (text) {
             save = NULL;
             for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
@@ -121,7 +123,9 @@ static int read_run_files(const char *dir, const char *stem, run_files *rf)
             free(text);
         }
     }
-    if (!rf->stop[0]) snprintf(rf->stop, sizeof rf->stop, "not finished when summarised");
+    if (!rf->stop[0])
+        snprintf(rf->stop, sizeof rf->stop, "%s", have_out ? "not finished when summarised"
+                                                           : "unknown (no .out file)");
     return 0;
 }
 
