@@ -5,6 +5,7 @@
 #   make check            -Werror rebuild, ASan+UBSan, header as C++, valgrind
 #   make run              the main job: the shipped walking gait's summary
 #   make bench            speed, accuracy and memory figures
+#   make web              the page build/web/gait.html (docs/web.md)
 #   make install          PREFIX=/usr/local, DESTDIR honoured
 #   make clean
 #
@@ -147,6 +148,7 @@ check:
 	$(MAKE) check-asan
 	$(MAKE) check-cxx
 	$(MAKE) check-valgrind
+	$(MAKE) check-web
 
 check-werror:
 	$(MAKE) BUILD=$(BUILD)/werror XCFLAGS=-Werror all test
@@ -183,6 +185,9 @@ bench: $(BUILD)/bench
 
 # libFuzzer targets: make fuzz, make fuzz-build (docs/hardening.md).
 include tests/fuzz/fuzz.mk
+
+# The browser page: make web, make check-web (examples/web/web.mk, docs/web.md).
+include examples/web/web.mk
 
 # ---------------------------------------------------------------- install
 

@@ -1,0 +1,396 @@
+/*
+ * web.c - the WebAssembly face of gait for the browser page (examples/web/).
+ *
+ * A thin shim over the step API: set a run up (preset or pasted parameter
+ * file, incline, load, target speed), advance it by a chunk of simulated
+ * time, and read one flat array of doubles (the "frame") with what the page
+ * draws and prints. While it advances it records the right leg's joint
+ * angles and moments after every accepted step and, stride by stride, builds
+ * the mean gait cycle as examples/walk.c does: right heel strike to the next
+ * right heel strike, the first two strides skipped, each stride resampled to
+ * 101 points by linear interpolation in time, mean and SD across strides.
+ *
+ * Unlike the library this file keeps its state in static storage: one page,
+ * one run. It uses no libc beyond what the library does, so the module
+ * imports nothing that matters from WASI (the page stubs the few imports).
+ * It also compiles natively (tests/web/native.c drives it the page's way), so
+ * the numbers of both builds can be compared.
+ *
+ * Exported functions are named web_*; JavaScript reads the arrays through
+ * the pointers web_frame() and web_cycle() and writes pasted text
+ * into web_text(). Offsets are the enums below (mirrored in gait.js).
+ */
+#include <math.h>
+#include <string.h>
+
+#include "../../gait.h"
+#include "../bovi2011_medium.h"
+
+#if defined(__wasm__)
+#define WEB_EXPORT(name) __attribute__((export_name(#name)))
+#else
+#define WEB_EXPORT(name)
+#endif
+
+#define WEB_PI 3.14159265358979323846
+#define RAD2DEG (180.0 / WEB_PI)
+#define BODY_MASS 80.0          /* kg, moments per kg of the body without load */
+#define NPT 101                 /* points per resampled stride */
+#define SKIP_STRIDES 2          /* transient strides left out (model.md sec. 12) */
+#define MAX_STRIDE_S 5.0        /* s, a longer "stride" is standing, not walking */
+#define MAX_SAMPLES 65536       /* frames buffered per stride (~11 s of steps) */
+#define TEXT_CAP 65536          /* bytes of a pasted parameter file */
+
+/* Backpack position in the trunk frame (src/model.c, model.md sec. 3); used
+ * only to draw the load. */
+static const double load_local[2] = {-0.10, 0.35};
+
+/* ------------------------------------------------------------ the frame */
+
+/* Drawn points, in this order, x then y (world, m). */
+enum {
+    PT_HEAD = 0, PT_HIP, PT_KNEE_R, PT_ANKLE_R, PT_HEEL_R, PT_BALL_R,
+    PT_KNEE_L, PT_ANKLE_L, PT_HEEL_L, PT_BALL_L, PT_LOAD, NPT_DRAW
+};
+
+/* Offsets into web_frame(). Objective terms and counts are the run's so far
+ * (gait_sim_result), final once done. */
+enum {
+    F_T = 0, F_DONE, F_END_REASON, F_END_STATUS,
+    F_OBJ, F_JFAIL, F_JVEL, F_JHEAD, F_JEFFORT,
+    F_SPEED, F_DIST, F_HS_R, F_HS_L, F_MET_MEAN, F_MET_NOW,
+    F_TFALL, F_STEPS, F_REJECTED, F_EVALS,
+    F_INCLINE, F_LOAD, F_TARGET, F_DURATION, F_COM_X, F_COM_Y, F_COM_VX,
+    F_TOUCH_R, F_TOUCH_L, F_MODE_R, F_MODE_L,
+    F_GRF = 32,                 /* per foot: forward, normal (N), point x, y */
+    F_PTS = F_GRF + 8,          /* NPT_DRAW points, x and y */
+    F_Q = F_PTS + 2 * NPT_DRAW, /* GAIT_NQ coordinates */
+    F_MOMENT = F_Q + GAIT_NQ,   /* 6 joint moments, N m */
+    F_SIZE = F_MOMENT + 6
+};
+
+/* ------------------------------------------------------- the gait cycle */
+
+/* Recorded variables: right hip, knee, ankle angle (deg), moment (N m/kg). */
+#define NVAR 6
+
+/* web_cycle() layout: a header, then per variable NPT means, NPT SDs, NPT
+ * experimental means (ankle +20 deg), NPT experimental SDs. */
+enum {
+    C_STRIDES = 0, C_ALL_STRIDES, C_DISCARDED, C_TOE_OFF, C_STRIDE_T, C_STRIDE_L,
+    C_EXP_TOE_OFF,              /* % of the cycle, Bovi 2011 */
+    C_PCT = 8,                  /* NVAR: % of points within experiment +/- 1 SD */
+    C_DATA = 16,
+    C_SIZE = C_DATA + NVAR * 4 * NPT
+};
+
+typedef struct stat {
+    long n;
+    double mean, m2;
+} stat;
+
+typedef struct sample {
+    double t, xf;
+    double v[NVAR];
+} sample;
+
+typedef struct recorder {
+    sample buf[MAX_SAMPLES];   /* frames of the open stride */
+    long n;
+    int open, strides, discarded;
+    int prev_mode[2], prev_touch;
+    double t_lift, t_toe_off;
+    stat cyc[NVAR][NPT];
+    stat toe_off, stride_time, stride_len;
+} recorder;
+
+static gait_sim sim;
+static recorder rec;
+static double frame_out[F_SIZE];
+static double cycle_out[C_SIZE];
+static double params[GAIT_NPARAM];
+static char text_in[TEXT_CAP];
+static int parse_line;
+
+static void stat_add(stat *s, double x)
+{
+    double d = x - s->mean;
+    s->n++;
+    s->mean += d / (double)s->n;
+    s->m2 += d * (x - s->mean);
+}
+
+static double stat_sd(const stat *s)
+{
+    return s->n > 1 ? sqrt(s->m2 / (double)(s->n - 1)) : 0.0;
+}
+
+static double exp_mean(int v, int i)
+{
+    double m = bovi2011_medium[i][2 * v];
+    return v == BOVI_ANKLE_DORSI_DEG ? m + BOVI_ANKLE_OFFSET_DEG : m;
+}
+
+static void sample_from_frame(const gait_frame *f, double incline, sample *s)
+{
+    s->t = f->t;
+    s->xf = f->com[0] * cos(incline) + f->com[1] * sin(incline);
+    s->v[0] = f->q[GAIT_Q_HIP_R] * RAD2DEG;
+    s->v[1] = f->q[GAIT_Q_KNEE_R] * RAD2DEG;
+    s->v[2] = f->q[GAIT_Q_ANKLE_R] * RAD2DEG;
+    s->v[3] = f->moment[0] / BODY_MASS;
+    s->v[4] = f->moment[1] / BODY_MASS;
+    s->v[5] = f->moment[2] / BODY_MASS;
+}
+
+/* Resamples the closed stride buf[0..n-1] to NPT points into the statistics. */
+static void analyse_stride(recorder *r)
+{
+    const sample *b = r->buf;
+    double t0 = b[0].t, t1 = b[r->n - 1].t, T = t1 - t0;
+    long j = 0;
+    int i, v;
+    if (r->n < 2 || !(T > 0.0)) return;
+    for (i = 0; i < NPT; i++) {
+        double t = i == NPT - 1 ? t1 : t0 + T * (double)i / (NPT - 1), w;
+        while (j + 2 < r->n && b[j + 1].t <= t) j++;
+        w = b[j + 1].t > b[j].t ? (t - b[j].t) / (b[j + 1].t - b[j].t) : 1.0;
+        w = w < 0.0 ? 0.0 : w > 1.0 ? 1.0 : w;
+        for (v = 0; v < NVAR; v++)
+            stat_add(&r->cyc[v][i], b[j].v[v] + w * (b[j + 1].v[v] - b[j].v[v]));
+    }
+    stat_add(&r->stride_time, T);
+    stat_add(&r->stride_len, b[r->n - 1].xf - b[0].xf);
+    if (r->t_toe_off >= 0.0) stat_add(&r->toe_off, 100.0 * (r->t_toe_off - t0) / T);
+}
+
+static void push_sample(recorder *r, const sample *s)
+{
+    if (r->n < MAX_SAMPLES) r->buf[r->n++] = *s;
+    else r->open = 0; /* too long to be a stride */
+}
+
+/* Feeds one frame (after an accepted step) to the recorder; the events are
+ * those of walk.c (mode changes for heel strike and toe-off, the last
+ * lift-off of the right foot as the toe-off time). */
+static void recorder_add(recorder *r, const gait_frame *f, double incline)
+{
+    sample s;
+    int hs_r = r->prev_mode[0] != GAIT_MODE_STANCE && f->mode[0] == GAIT_MODE_STANCE;
+    int to_r = r->prev_mode[0] == GAIT_MODE_STANCE && f->mode[0] != GAIT_MODE_STANCE;
+    r->prev_mode[0] = f->mode[0];
+    r->prev_mode[1] = f->mode[1];
+    sample_from_frame(f, incline, &s);
+    if (r->open && r->prev_touch && !f->touch[0]) r->t_lift = s.t;
+    r->prev_touch = f->touch[0];
+    if (to_r && r->open && r->t_toe_off < 0.0) r->t_toe_off = r->t_lift;
+    if (r->open) push_sample(r, &s);
+    if (r->open && !hs_r && s.t - r->buf[0].t > MAX_STRIDE_S) {
+        r->strides++;
+        r->discarded++;
+        r->open = 0;
+    }
+    if (!hs_r) return;
+    if (r->open) {
+        r->strides++;
+        if (r->strides > SKIP_STRIDES) analyse_stride(r);
+    }
+    r->n = 0;
+    r->open = 1;
+    r->t_lift = r->t_toe_off = -1.0;
+    push_sample(r, &s);
+}
+
+/* ------------------------------------------------------------ the frame */
+
+static void put_point(int k, const double p[2])
+{
+    frame_out[F_PTS + 2 * k] = p[0];
+    frame_out[F_PTS + 2 * k + 1] = p[1];
+}
+
+static void fill_frame(const gait_frame *f)
+{
+    static const int lib_pt[PT_LOAD] = {
+        GAIT_PT_HEAD, GAIT_PT_HIP, GAIT_PT_KNEE_R, GAIT_PT_ANKLE_R, GAIT_PT_HEEL_R,
+        GAIT_PT_BALL_R, GAIT_PT_KNEE_L, GAIT_PT_ANKLE_L, GAIT_PT_HEEL_L, GAIT_PT_BALL_L};
+    const gait_model *m = &sim.model;
+    gait_result r;
+    double force[GAIT_NSPHERE][2], point[GAIT_NSPHERE][2], p[2];
+    int k, L;
+
+    gait_sim_result(&sim, &r);
+    frame_out[F_T] = f->t;
+    frame_out[F_DONE] = gait_sim_done(&sim);
+    frame_out[F_END_REASON] = r.end_reason;
+    frame_out[F_END_STATUS] = r.end_status;
+    frame_out[F_OBJ] = r.objective;
+    frame_out[F_JFAIL] = r.j_fail;
+    frame_out[F_JVEL] = r.j_vel;
+    frame_out[F_JHEAD] = r.j_head;
+    frame_out[F_JEFFORT] = r.j_effort;
+    frame_out[F_SPEED] = r.speed;
+    frame_out[F_DIST] = r.distance;
+    frame_out[F_HS_R] = r.heel_strikes_leg[0];
+    frame_out[F_HS_L] = r.heel_strikes_leg[1];
+    frame_out[F_MET_MEAN] = r.metabolic;
+    frame_out[F_MET_NOW] = f->metabolic;
+    frame_out[F_TFALL] = r.t_fall;
+    frame_out[F_STEPS] = (double)r.steps;
+    frame_out[F_REJECTED] = (double)r.rejected;
+    frame_out[F_EVALS] = (double)r.evals;
+    frame_out[F_INCLINE] = sim.env.incline;
+    frame_out[F_LOAD] = sim.env.load;
+    frame_out[F_TARGET] = sim.env.target_speed;
+    frame_out[F_DURATION] = sim.env.duration;
+    frame_out[F_COM_X] = f->com[0];
+    frame_out[F_COM_Y] = f->com[1];
+    frame_out[F_COM_VX] = f->com_vel[0];
+    for (L = 0; L < 2; L++) {
+        frame_out[F_TOUCH_R + L] = f->touch[L];
+        frame_out[F_MODE_R + L] = f->mode[L];
+    }
+
+    /* GRF per foot, drawn from the force-weighted mean of its contact points */
+    gait_contact(m, f->q, f->qd, force, point);
+    for (L = 0; L < 2; L++) {
+        double w0 = force[2 * L][1], w1 = force[2 * L + 1][1], w = w0 + w1;
+        double *g = frame_out + F_GRF + 4 * L;
+        g[0] = f->grf[L][0];
+        g[1] = f->grf[L][1];
+        g[2] = w > 0.0 ? (w0 * point[2 * L][0] + w1 * point[2 * L + 1][0]) / w : 0.0;
+        g[3] = w > 0.0 ? (w0 * point[2 * L][1] + w1 * point[2 * L + 1][1]) / w : 0.0;
+    }
+    for (k = 0; k < PT_LOAD; k++) {
+        gait_point(m, f->q, NULL, lib_pt[k], p, NULL);
+        put_point(k, p);
+    }
+    gait_body_point(m, f->q, NULL, GAIT_BODY_TRUNK, load_local, p, NULL);
+    put_point(PT_LOAD, p);
+    memcpy(frame_out + F_Q, f->q, sizeof f->q);
+    memcpy(frame_out + F_MOMENT, f->moment, sizeof f->moment);
+}
+
+/* ------------------------------------------------------------- exports */
+
+WEB_EXPORT(web_frame) double *web_frame(void) { return frame_out; }
+WEB_EXPORT(web_frame_size) int web_frame_size(void) { return F_SIZE; }
+WEB_EXPORT(web_text) char *web_text(void) { return text_in; }
+WEB_EXPORT(web_text_cap) int web_text_cap(void) { return TEXT_CAP; }
+WEB_EXPORT(web_parse_line) int web_parse_line(void) { return parse_line; }
+WEB_EXPORT(web_version) const char *web_version(void) { return gait_version(); }
+WEB_EXPORT(web_status_string) const char *web_status_string(int st)
+{
+    return gait_status_string(st);
+}
+WEB_EXPORT(web_preset_count) int web_preset_count(void) { return gait_preset_count(); }
+WEB_EXPORT(web_preset_name) const char *web_preset_name(int i) { return gait_preset_name(i); }
+WEB_EXPORT(web_preset_description) const char *web_preset_description(int i)
+{
+    return gait_preset_description(i);
+}
+
+/* Preset i's environment values, for the page's inputs: incline (rad), load,
+ * target speed; GAIT_EINVAL for i out of range. */
+WEB_EXPORT(web_preset_env) int web_preset_env(int i)
+{
+    gait_env env;
+    if (gait_preset(i, NULL, &env) != GAIT_OK) return GAIT_EINVAL;
+    frame_out[F_INCLINE] = env.incline;
+    frame_out[F_LOAD] = env.load;
+    frame_out[F_TARGET] = env.target_speed;
+    frame_out[F_DURATION] = env.duration;
+    return GAIT_OK;
+}
+
+/* Sets a run up: preset i's design vector, then text_len bytes of web_text()
+ * parsed over it (0 = none), in preset i's environment with incline (rad),
+ * load (kg), target speed (m/s) and duration (s) replaced. Returns GAIT_OK,
+ * GAIT_EPARSE (line in web_parse_line()) or GAIT_EINVAL; on error no run is
+ * set up (web_advance then reports done). */
+WEB_EXPORT(web_setup) int web_setup(int preset, int text_len, double incline, double load,
+                                    double target_speed, double duration)
+{
+    gait_env env;
+    gait_frame f;
+    int st;
+    memset(&rec, 0, sizeof rec);
+    memset(cycle_out, 0, sizeof cycle_out);
+    parse_line = 0;
+    gait_sim_init(&sim, NULL, NULL); /* a finished state until set up */
+    if (gait_preset(preset, params, &env) != GAIT_OK) return GAIT_EINVAL;
+    if (text_len < 0 || text_len > TEXT_CAP) return GAIT_EINVAL;
+    if (text_len > 0) {
+        st = gait_params_parse(text_in, (size_t)text_len, params, &parse_line);
+        if (st != GAIT_OK) return st;
+    }
+    env.incline = incline;
+    env.load = load;
+    env.target_speed = target_speed;
+    env.duration = duration;
+    st = gait_sim_init(&sim, params, &env);
+    if (st != GAIT_OK) return st;
+    gait_sim_frame(&sim, &f);
+    rec.prev_mode[0] = f.mode[0];
+    rec.prev_mode[1] = f.mode[1];
+    rec.prev_touch = f.touch[0];
+    fill_frame(&f);
+    return GAIT_OK;
+}
+
+/* Advances the run by dt (s) of simulated time or to its end, recording the
+ * gait cycle, and refreshes web_frame(). Returns 1 once the run has ended. */
+WEB_EXPORT(web_advance) int web_advance(double dt)
+{
+    gait_frame f;
+    double t_stop = gait_sim_time(&sim) + dt, t_last = gait_sim_time(&sim);
+    int st = gait_sim_done(&sim) ? GAIT_EDONE : GAIT_OK;
+    while (st == GAIT_OK && gait_sim_time(&sim) < t_stop) {
+        st = gait_sim_step(&sim);
+        if (gait_sim_time(&sim) > t_last) {
+            gait_sim_frame(&sim, &f);
+            recorder_add(&rec, &f, sim.env.incline);
+            t_last = f.t;
+        }
+    }
+    gait_sim_frame(&sim, &f);
+    fill_frame(&f);
+    return gait_sim_done(&sim);
+}
+
+/* Fills web_cycle() from the strides analysed so far and returns it. */
+WEB_EXPORT(web_cycle) const double *web_cycle(void)
+{
+    int v, i;
+    cycle_out[C_STRIDES] = (double)rec.stride_time.n;
+    cycle_out[C_ALL_STRIDES] = rec.strides;
+    cycle_out[C_DISCARDED] = rec.discarded;
+    cycle_out[C_TOE_OFF] = rec.toe_off.n > 0 ? rec.toe_off.mean : -1.0;
+    cycle_out[C_STRIDE_T] = rec.stride_time.mean;
+    cycle_out[C_STRIDE_L] = rec.stride_len.mean;
+    cycle_out[C_EXP_TOE_OFF] = BOVI_FOOT_OFF_PCT_MEAN;
+    for (v = 0; v < NVAR; v++) {
+        double *d = cycle_out + C_DATA + v * 4 * NPT;
+        int in = 0;
+        for (i = 0; i < NPT; i++) {
+            d[i] = rec.cyc[v][i].mean;
+            d[NPT + i] = stat_sd(&rec.cyc[v][i]);
+            d[2 * NPT + i] = exp_mean(v, i);
+            d[3 * NPT + i] = bovi2011_medium[i][2 * v + 1];
+            if (fabs(d[i] - d[2 * NPT + i]) <= d[3 * NPT + i]) in++;
+        }
+        cycle_out[C_PCT + v] = rec.stride_time.n > 0 ? 100.0 * in / NPT : -1.0;
+    }
+    return cycle_out;
+}
+
+/* One whole evaluation of the default gait (gait_eval), for timing and the
+ * objective's bits; the run set up by web_setup is left alone. */
+WEB_EXPORT(web_eval_default) double web_eval_default(void)
+{
+    double p[GAIT_NPARAM];
+    gait_result r;
+    gait_params_default(p);
+    gait_eval(p, NULL, &r);
+    return r.objective;
+}

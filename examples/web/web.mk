@@ -1,0 +1,62 @@
+# examples/web/web.mk - the browser page (docs/web.md); included from the
+# Makefile (GNU make).
+#
+#   make web          $(BUILD)/web/gait.html: one self-contained page (module
+#                     embedded in base64, script inline); open it from disk
+#   make check-web    headless Chromium runs the page (tests/web/check_web.py;
+#                     skipped without chromium or python3)
+#
+# The module is the library's sources and examples/web/web.c compiled for
+# wasm32-wasi by clang with the wasi-libc sysroot and lld (Debian: clang-14,
+# lld-14, wasi-libc, libclang-rt-14-dev-wasm32). It is a WASI "reactor" (no
+# main) that imports nothing. $(BUILD)/web/native is the same shim built
+# natively; its objective bits go into the page and are compared by the test.
+
+WEB_CC ?= clang-14
+WEB_CFLAGS ?= -O3
+WEB_FLAGS = --target=wasm32-wasi -mexec-model=reactor -std=c99 -pedantic -Wall -Wextra \
+            -ffp-contract=off $(XCFLAGS) -I. -Wl,--strip-all
+WEB_SRC := $(sort $(wildcard src/*.c)) examples/web/web.c
+WEB_DEPS := $(HEADERS) examples/bovi2011_medium.h
+WEB_DIR = $(BUILD)/web
+CHROMIUM ?= chromium
+PYTHON ?= python3
+
+.PHONY: web check-web
+
+web: $(WEB_DIR)/gait.html
+
+$(WEB_DIR)/gait.wasm: $(WEB_SRC) $(WEB_DEPS)
+	@mkdir -p $(@D)
+	$(WEB_CC) $(WEB_CFLAGS) $(WEB_FLAGS) -o $@ $(WEB_SRC)
+
+$(WEB_DIR)/native: tests/web/native.c examples/web/web.c $(LIB_A) $(WEB_DEPS) $(FLAGS_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/web/native.c \
+	    examples/web/web.c $(LIB_A) $(LDLIBS) -lm
+
+$(WEB_DIR)/native.txt: $(WEB_DIR)/native
+	$(WEB_DIR)/native > $@
+
+# The page: page.html with the module (base64), gait.js and the native bits
+# put in (sed's r command reads a file in place of the placeholder line).
+$(WEB_DIR)/gait.html: examples/web/page.html examples/web/gait.js $(WEB_DIR)/gait.wasm \
+                      $(WEB_DIR)/native.txt
+	base64 -w0 $(WEB_DIR)/gait.wasm > $(WEB_DIR)/gait.b64
+	hex=$$(sed -n 's/^objective_hex //p' $(WEB_DIR)/native.txt); \
+	sed -e '/^@GAIT_WASM_BASE64@$$/{r $(WEB_DIR)/gait.b64' -e 'd' -e '}' \
+	    -e '/^@GAIT_JS@$$/{r examples/web/gait.js' -e 'd' -e '}' \
+	    -e "s/@GAIT_NATIVE_HEX@/$$hex/" examples/web/page.html > $@
+	@echo "web: $@ ($$(wc -c < $@) bytes; module $$(wc -c < $(WEB_DIR)/gait.wasm) bytes)"
+
+check-web:
+	@if ! command -v $(CHROMIUM) >/dev/null 2>&1; then \
+	    echo "check-web: $(CHROMIUM) not installed, skipped"; \
+	elif ! command -v $(PYTHON) >/dev/null 2>&1; then \
+	    echo "check-web: $(PYTHON) not installed, skipped"; \
+	else \
+	    set -e; $(MAKE) $(WEB_DIR)/gait.html $(LIB_A); \
+	    $(PYTHON) tests/web/check_web.py --chromium '$(CHROMIUM)' --nm '$(NM)' \
+	        --page $(WEB_DIR)/gait.html --native $(WEB_DIR)/native.txt \
+	        --lib $(LIB_A) --out $(BUILD); \
+	fi
