@@ -235,7 +235,7 @@
   function draw() {
     const cv = $('walker'), g = cv.getContext('2d');
     const f = frame();
-    const W = cv.width, H = cv.height, s = 170;            /* px per m */
+    const W = cv.width, H = cv.height, s = 150;            /* px per m */
     const pt = (k) => [f[F.PTS + 2 * k], f[F.PTS + 2 * k + 1]];
     const hip = pt(P.HIP), inc = f[F.INCLINE];
     const ct = Math.cos(inc), st = Math.sin(inc);
@@ -243,7 +243,7 @@
     const along = hip[0] * ct + hip[1] * st;
     const cx = along * ct, cy = along * st;
     const X = (x) => W / 2 + (x - cx) * s;
-    const Y = (y) => H * 0.80 - (y - cy) * s;
+    const Y = (y) => H * 0.86 - (y - cy) * s;
 
     g.clearRect(0, 0, W, H);
     g.fillStyle = '#fbfbf8';
@@ -335,7 +335,7 @@
     g.fillStyle = '#222';
     g.font = '13px Helvetica, Arial, sans-serif';
     g.fillText('t = ' + f[F.T].toFixed(2) + ' s   incline ' + (inc * 180 / Math.PI).toFixed(1) +
-      '\u00b0   load ' + f[F.LOAD] + ' kg   speed ' + f[F.COM_VX].toFixed(2) + ' m/s', 10, 20);
+      '\u00b0   load ' + f[F.LOAD] + ' kg   COM velocity ' + f[F.COM_VX].toFixed(2) + ' m/s', 10, 20);
     g.fillStyle = '#c0392b';
     g.fillText('\u2192 GRF right', 10, 38);
     g.fillStyle = '#e08b2f';
@@ -401,7 +401,8 @@
       ? '(' + n + ' strides after the first 2; stride ' + c[C.STRIDE_L].toFixed(2) + ' m in ' +
         c[C.STRIDE_T].toFixed(3) + ' s; toe-off at ' + c[C.TOE_OFF].toFixed(1) + ' %)'
       : '(no stride left after skipping the first 2: experimental data only)';
-    PANELS.forEach((p, k) => panel(g, c, p, 20 + 315 * (k % 3), 30 + 255 * Math.floor(k / 3),
+    legend(g, 20, 16);
+    PANELS.forEach((p, k) => panel(g, c, p, 20 + 315 * (k % 3), 52 + 250 * Math.floor(k / 3),
       n > 0));
   }
 
@@ -421,7 +422,7 @@
     const Y = (y) => top + h - h * (y - lo) / (hi - lo);
     g.fillStyle = '#222';
     g.font = 'bold 13px Helvetica, Arial, sans-serif';
-    g.fillText(p.title + (p.v === 2 ? ' (data +20\u00b0)' : ''), x0, y0);
+    g.fillText(p.title + ', ' + p.unit + (p.v === 2 ? ' (data +20\u00b0)' : ''), x0, y0);
     g.font = '11px Helvetica, Arial, sans-serif';
     if (have) {
       g.fillStyle = '#1f4e89';
@@ -438,7 +439,7 @@
       g.fillText(+y.toFixed(6) + '', x0, Y(y) + 4);
     }
     for (let q = 0; q <= 100; q += 25) g.fillText(q + '', X(q) - 6, top + h + 13);
-    g.fillText('% gait cycle (' + p.unit + ')', X(30), top + h + 26);
+    g.fillText('% gait cycle', X(38), top + h + 26);
     if (lo < 0 && hi > 0) {
       g.strokeStyle = '#ddd';
       g.beginPath(); g.moveTo(X(0), Y(0)); g.lineTo(X(100), Y(0)); g.stroke();
@@ -450,6 +451,26 @@
     band(g, X, Y, sm, ss, 'rgba(31,78,137,0.18)');
     line(g, X, Y, sm, '#1f4e89', 2.2, []);
     if (c[C.TOE_OFF] >= 0) vline(g, X(c[C.TOE_OFF]), top, h, '#1f4e89');
+  }
+
+  function legend(g, x, y) {
+    g.font = '12px Helvetica, Arial, sans-serif';
+    g.fillStyle = 'rgba(120,120,120,0.30)';
+    g.fillRect(x, y - 9, 26, 12);
+    line(g, (i) => x + 26 * i, () => y - 3, [0, 1], '#555', 1.3, [5, 3]);
+    g.fillStyle = '#222';
+    g.fillText('Bovi et al. 2011, mean \u00b1 1 SD', x + 32, y);
+    x += 230;
+    g.fillStyle = 'rgba(31,78,137,0.18)';
+    g.fillRect(x, y - 9, 26, 12);
+    line(g, (i) => x + 26 * i, () => y - 3, [0, 1], '#1f4e89', 2.2, []);
+    g.fillStyle = '#222';
+    g.fillText('simulation, mean \u00b1 1 SD across strides', x + 32, y);
+    x += 290;
+    vline(g, x + 4, y - 11, 14, '#555');
+    vline(g, x + 12, y - 11, 14, '#1f4e89');
+    g.fillStyle = '#222';
+    g.fillText('toe-off (experiment, simulation)', x + 20, y);
   }
 
   function niceStep(x) {

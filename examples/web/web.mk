@@ -5,6 +5,8 @@
 #                     embedded in base64, script inline); open it from disk
 #   make check-web    headless Chromium runs the page (tests/web/check_web.py;
 #                     skipped without chromium or python3)
+#   make web-docs     check-web, then copies the page and a screenshot of it
+#                     to docs/ (the committed snapshot; docs/web.md)
 #
 # The module is the library's sources and examples/web/web.c compiled for
 # wasm32-wasi by clang with the wasi-libc sysroot and lld (Debian: clang-14,
@@ -14,15 +16,19 @@
 
 WEB_CC ?= clang-14
 WEB_CFLAGS ?= -O3
+# A 1 MiB stack placed first in memory (gait_eval needs about 38 kB; wasm has
+# no guard page, and a stack in front of the data traps on overflow instead of
+# overwriting it).
 WEB_FLAGS = --target=wasm32-wasi -mexec-model=reactor -std=c99 -pedantic -Wall -Wextra \
-            -ffp-contract=off $(XCFLAGS) -I. -Wl,--strip-all
+            -ffp-contract=off $(XCFLAGS) -I. -Wl,--strip-all -Wl,-z,stack-size=1048576 \
+            -Wl,--stack-first
 WEB_SRC := $(sort $(wildcard src/*.c)) examples/web/web.c
-WEB_DEPS := $(HEADERS) examples/bovi2011_medium.h
+WEB_DEPS := $(HEADERS) examples/bovi2011_medium.h examples/web/web.mk
 WEB_DIR = $(BUILD)/web
 CHROMIUM ?= chromium
 PYTHON ?= python3
 
-.PHONY: web check-web
+.PHONY: web check-web web-docs
 
 web: $(WEB_DIR)/gait.html
 
@@ -58,5 +64,9 @@ check-web:
 	    set -e; $(MAKE) $(WEB_DIR)/gait.html $(LIB_A); \
 	    $(PYTHON) tests/web/check_web.py --chromium '$(CHROMIUM)' --nm '$(NM)' \
 	        --page $(WEB_DIR)/gait.html --native $(WEB_DIR)/native.txt \
-	        --lib $(LIB_A) --out $(BUILD); \
+	        --lib $(LIB_A) --out $(BUILD) $(WEB_CHECK_ARGS); \
 	fi
+
+web-docs:
+	$(MAKE) check-web WEB_CHECK_ARGS='--docs docs'
+	@test -f docs/gait.html || { echo "web-docs: needs chromium and python3" >&2; exit 1; }

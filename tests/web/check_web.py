@@ -219,6 +219,15 @@ def undefined_libm(nm, lib):
     return sorted(LIBM & names)
 
 
+def run_with(page, text, load):
+    """Runs the page with a parameter file and load; returns the final status line."""
+    page.js("(() => { const s = (id, v) => { document.getElementById(id).value = v; };"
+            " s('paramtext', %s); s('load', %s); s('scale', '0');"
+            " document.getElementById('run').click(); })()" % (json.dumps(text), json.dumps(load)))
+    page.wait("['ok','bad'].includes(document.getElementById('status').className)", RUN_TIMEOUT_S)
+    return page.js("document.getElementById('status').textContent")
+
+
 def bits_to_double(h):
     return struct.unpack(">d", bytes.fromhex(h))[0]
 
@@ -231,6 +240,7 @@ def main():
     ap.add_argument("--native", required=True)
     ap.add_argument("--lib", required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--docs", help="also copy the page and a smaller screenshot here (make web-docs)")
     a = ap.parse_args()
 
     chromium = shutil.which(a.chromium)
@@ -280,6 +290,12 @@ def main():
         shot_path = pathlib.Path(a.out) / "web_screenshot.png"
         shot_path.write_bytes(shot)
         img = decode_png(shot)
+        if a.docs:
+            small = page.send("Page.captureScreenshot", {"format": "png", "clip": {
+                "x": 0, "y": 0, "width": VIEW_W, "height": VIEW_H, "scale": 0.7}}, timeout=120)["data"]
+            pathlib.Path(a.docs, "web_screenshot.png").write_bytes(base64.b64decode(small))
+            shutil.copyfile(a.page, pathlib.Path(a.docs, "gait.html"))
+            print("docs: wrote %s/gait.html and %s/web_screenshot.png" % (a.docs, a.docs))
         print("screenshot: %s (%d x %d)" % (shot_path, img[0], img[1]))
         for name in ("walker", "plots"):
             r = dom[name]
@@ -312,6 +328,13 @@ def main():
         else:
             check(False, "objective bits: wasm %s != native %s although libgait.a calls no platform "
                   "elementary function (the same-bits build should make them equal)" % (run_hex, nat))
+
+        # the status line for bad input and for a fall (no vasti: the knees give way)
+        for text, load, expect, what in (("NOT_A_PARAM 1", "0", "line 1", "unknown parameter name"),
+                                         ("", "-5", "Bad input", "negative load"),
+                                         ("# vasti off\nG_VAS 0\n", "0", "Fell at", "a parameter file that falls")):
+            status = run_with(page, text, load)
+            check(expect in status, "%s: status '%s'" % (what, status))
         errs = page.errors()
         check(not errs, "no JavaScript errors" + (": " + "; ".join(errs) if errs else ""))
     finally:
