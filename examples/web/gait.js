@@ -12,7 +12,7 @@
     JEFFORT: 8, SPEED: 9, DIST: 10, HS_R: 11, HS_L: 12, MET_MEAN: 13, MET_NOW: 14,
     TFALL: 15, STEPS: 16, REJECTED: 17, EVALS: 18, INCLINE: 19, LOAD: 20, TARGET: 21,
     DURATION: 22, COM_X: 23, COM_Y: 24, COM_VX: 25, TOUCH_R: 26, TOUCH_L: 27,
-    MODE_R: 28, MODE_L: 29, GRF: 32, PTS: 40
+    MODE_R: 28, MODE_L: 29, INTEGRATOR: 30, GRF: 32, PTS: 40
   };
   const P = { HEAD: 0, HIP: 1, KNEE_R: 2, ANKLE_R: 3, HEEL_R: 4, BALL_R: 5, KNEE_L: 6,
               ANKLE_L: 7, HEEL_L: 8, BALL_L: 9, LOAD: 10 };
@@ -69,7 +69,7 @@
     sel.addEventListener('change', presetChanged);
     ex.web_preset_env(0);
     const f = frame();
-    defaultEnv = [f[F.INCLINE], f[F.LOAD], f[F.TARGET], f[F.DURATION]];
+    defaultEnv = [f[F.INCLINE], f[F.LOAD], f[F.TARGET], f[F.DURATION], f[F.INTEGRATOR]];
     presetChanged();
   }
 
@@ -82,6 +82,7 @@
     $('load').value = String(f[F.LOAD]);
     $('speed').value = String(f[F.TARGET]);
     $('duration').value = String(f[F.DURATION]);
+    $('integrator').value = String(f[F.INTEGRATOR]);
   }
 
   /* Reads a number input; null if it is not a finite number. */
@@ -117,7 +118,8 @@
     }
     new Uint8Array(ex.memory.buffer, ex.web_text(), text.length).set(text);
     const incline = v.incline * Math.PI / 180;
-    const st = ex.web_setup(preset, text.length, incline, v.load, v.speed, v.duration);
+    const integrator = Number($('integrator').value);
+    const st = ex.web_setup(preset, text.length, incline, v.load, v.speed, v.duration, integrator);
     if (st !== ST.OK) {
       let why = statusString(st);
       if (st === ST.EPARSE) why = 'the parameter file, line ' + ex.web_parse_line() + ': ' + why;
@@ -129,7 +131,7 @@
     const f = frame();
     run = {
       isDefault: preset === 0 && text.length === 0 &&
-        [incline, v.load, v.speed, v.duration].every((x, k) => x === defaultEnv[k]),
+        [incline, v.load, v.speed, v.duration, integrator].every((x, k) => x === defaultEnv[k]),
       simTarget: 0, lastTs: null, computeMs: 0, done: false,
       label: cstr(ex.web_preset_name(preset)) + (text.length ? ' + parameter file' : ''),
       x0: f[F.PTS + 2 * P.HIP]
@@ -514,7 +516,7 @@
     $('run').addEventListener('click', start);
     $('stop').addEventListener('click', () => stop(true));
     $('bench').addEventListener('click', bench);
-    ex.web_setup(0, 0, defaultEnv[0], defaultEnv[1], defaultEnv[2], defaultEnv[3]);
+    ex.web_setup(0, 0, ...defaultEnv);
     draw();
     drawCycle();
     $('cycle-note').textContent = '(after the run)';

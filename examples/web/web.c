@@ -61,7 +61,7 @@ enum {
     F_SPEED, F_DIST, F_HS_R, F_HS_L, F_MET_MEAN, F_MET_NOW,
     F_TFALL, F_STEPS, F_REJECTED, F_EVALS,
     F_INCLINE, F_LOAD, F_TARGET, F_DURATION, F_COM_X, F_COM_Y, F_COM_VX,
-    F_TOUCH_R, F_TOUCH_L, F_MODE_R, F_MODE_L,
+    F_TOUCH_R, F_TOUCH_L, F_MODE_R, F_MODE_L, F_INTEGRATOR,
     F_GRF = 32,                 /* per foot: forward, normal (N), point x, y */
     F_PTS = F_GRF + 8,          /* NPT_DRAW points, x and y */
     F_Q = F_PTS + 2 * NPT_DRAW, /* GAIT_NQ coordinates */
@@ -243,6 +243,7 @@ static void fill_frame(const gait_frame *f)
     frame_out[F_LOAD] = sim.env.load;
     frame_out[F_TARGET] = sim.env.target_speed;
     frame_out[F_DURATION] = sim.env.duration;
+    frame_out[F_INTEGRATOR] = (double)sim.env.integrator;
     frame_out[F_COM_X] = f->com[0];
     frame_out[F_COM_Y] = f->com[1];
     frame_out[F_COM_VX] = f->com_vel[0];
@@ -300,16 +301,18 @@ WEB_EXPORT(web_preset_env) int web_preset_env(int i)
     frame_out[F_LOAD] = env.load;
     frame_out[F_TARGET] = env.target_speed;
     frame_out[F_DURATION] = env.duration;
+    frame_out[F_INTEGRATOR] = (double)env.integrator;
     return GAIT_OK;
 }
 
 /* Sets a run up: preset i's design vector, then text_len bytes of web_text()
  * parsed over it (0 = none), in preset i's environment with incline (rad),
- * load (kg), target speed (m/s) and duration (s) replaced. Returns GAIT_OK,
+ * load (kg), target speed (m/s), duration (s) and integrator (GAIT_ODE_DOPRI5
+ * or GAIT_ODE_RKC) replaced. Returns GAIT_OK,
  * GAIT_EPARSE (line in web_parse_line()) or GAIT_EINVAL; on error no run is
  * set up (web_advance then reports done). */
 WEB_EXPORT(web_setup) int web_setup(int preset, int text_len, double incline, double load,
-                                    double target_speed, double duration)
+                                    double target_speed, double duration, int integrator)
 {
     gait_env env;
     gait_frame f;
@@ -328,6 +331,7 @@ WEB_EXPORT(web_setup) int web_setup(int preset, int text_len, double incline, do
     env.load = load;
     env.target_speed = target_speed;
     env.duration = duration;
+    env.integrator = integrator;
     st = gait_sim_init(&sim, params, &env);
     if (st != GAIT_OK) return st;
     gait_sim_frame(&sim, &f);

@@ -20,14 +20,14 @@
 /* The shim's exports (examples/web/web.c; offsets as there). */
 double *web_frame(void);
 int web_setup(int preset, int text_len, double incline, double load, double target_speed,
-              double duration);
+              double duration, int integrator);
 int web_advance(double dt);
 const double *web_cycle(void);
 double web_eval_default(void);
 int web_preset_env(int i);
 
 enum { F_END_REASON = 2, F_OBJ = 4, F_HS_R = 11, F_HS_L = 12, F_INCLINE = 19, F_LOAD,
-       F_TARGET, F_DURATION };
+       F_TARGET, F_DURATION, F_INTEGRATOR = 30 };
 enum { C_STRIDES = 0, C_PCT = 8 };
 
 static unsigned long long bits(double x)
@@ -52,7 +52,8 @@ int main(void)
     int st, v;
 
     web_preset_env(0);
-    st = web_setup(0, 0, f[F_INCLINE], f[F_LOAD], f[F_TARGET], f[F_DURATION]);
+    st = web_setup(0, 0, f[F_INCLINE], f[F_LOAD], f[F_TARGET], f[F_DURATION],
+                   (int)f[F_INTEGRATOR]);
     if (st != GAIT_OK) {
         fprintf(stderr, "native: web_setup: %s\n", gait_status_string(st));
         return 1;
