@@ -128,19 +128,18 @@
       setStatus('Bad input: ' + why + '. Nothing was run.', 'bad');
       return;
     }
-    const f = frame();
     run = {
       isDefault: preset === 0 && text.length === 0 &&
         [incline, v.load, v.speed, v.duration, integrator].every((x, k) => x === defaultEnv[k]),
       simTarget: 0, lastTs: null, computeMs: 0, done: false,
-      label: cstr(ex.web_preset_name(preset)) + (text.length ? ' + parameter file' : ''),
-      x0: f[F.PTS + 2 * P.HIP]
+      label: cstr(ex.web_preset_name(preset)) + (text.length ? ' + parameter file' : '')
     };
-    $('cycle-note').textContent = '(after the run)';
-    clearCycle();
+    drawCycle();
+    $('cycle-note').textContent = '(the simulation\'s curves when the run ends)';
     setStatus('Running ' + run.label + '...', 'run');
     draw();
-    schedule(tick);
+    const r = run;
+    schedule((ts) => tick(r, ts));
   }
 
   function stop(byUser) {
@@ -155,8 +154,10 @@
     else requestAnimationFrame(cb);
   }
 
-  function tick(ts) {
-    if (!run || run.done) return;
+  /* One displayed frame of run r (a tick of a run that was replaced or stopped
+   * does nothing). */
+  function tick(r, ts) {
+    if (r !== run || r.done) return;
     const scale = Number($('scale').value);
     const t0 = performance.now();
     let done;
@@ -165,18 +166,18 @@
       do done = ex.web_advance(0.02); while (!done && performance.now() - t0 < 40);
     } else {
       /* at most 0.1 s of wall time per frame, so a stall is not caught up in one go */
-      const dtWall = run.lastTs === null ? 0 : Math.min(ts - run.lastTs, 100) / 1000;
-      run.simTarget += dtWall * scale;
-      done = ex.web_advance(Math.max(run.simTarget - frame()[F.T], 0));
+      const dtWall = r.lastTs === null ? 0 : Math.min(ts - r.lastTs, 100) / 1000;
+      r.simTarget += dtWall * scale;
+      done = ex.web_advance(Math.max(r.simTarget - frame()[F.T], 0));
     }
-    run.computeMs += performance.now() - t0;
-    run.lastTs = ts;
+    r.computeMs += performance.now() - t0;
+    r.lastTs = ts;
     draw();
     if (done) {
-      run.done = true;
+      r.done = true;
       finish(false);
     } else {
-      schedule(tick);
+      schedule((t) => tick(r, t));
     }
   }
 
@@ -237,7 +238,7 @@
   function draw() {
     const cv = $('walker'), g = cv.getContext('2d');
     const f = frame();
-    const W = cv.width, H = cv.height, s = 150;            /* px per m */
+    const W = cv.width, H = cv.height, s = 140;            /* px per m */
     const pt = (k) => [f[F.PTS + 2 * k], f[F.PTS + 2 * k + 1]];
     const hip = pt(P.HIP), inc = f[F.INCLINE];
     const ct = Math.cos(inc), st = Math.sin(inc);
@@ -245,7 +246,7 @@
     const along = hip[0] * ct + hip[1] * st;
     const cx = along * ct, cy = along * st;
     const X = (x) => W / 2 + (x - cx) * s;
-    const Y = (y) => H * 0.86 - (y - cy) * s;
+    const Y = (y) => H * 0.88 - (y - cy) * s;
 
     g.clearRect(0, 0, W, H);
     g.fillStyle = '#fbfbf8';
@@ -389,11 +390,6 @@
     { v: 5, title: 'Ankle plantarflexor moment', unit: 'N m/kg' }
   ];
 
-  function clearCycle() {
-    const cv = $('cycle'), g = cv.getContext('2d');
-    g.clearRect(0, 0, cv.width, cv.height);
-  }
-
   function drawCycle() {
     const c = new Float64Array(ex.memory.buffer, ex.web_cycle(), C.DATA + C.NVAR * 4 * C.NPT);
     const n = c[C.STRIDES], cv = $('cycle'), g = cv.getContext('2d');
@@ -522,8 +518,9 @@
     $('cycle-note').textContent = '(after the run)';
     setStatus('Ready: choose a gait and press Run.', 'run');
     document.body.dataset.ready = '1';
-    /* gait.html#run starts the default gait at once (as fast as possible with #fast) */
+    /* The default gait starts at once, in real time; gait.html#fast runs it as
+     * fast as possible, gait.html#idle waits for Run. */
     if (location.hash.indexOf('fast') >= 0) $('scale').value = '0';
-    if (location.hash.indexOf('run') >= 0) start();
+    if (location.hash.indexOf('idle') < 0) start();
   }, (err) => setStatus('Error: the WebAssembly module did not load (' + err + ').', 'bad'));
 })();

@@ -248,7 +248,7 @@ def main():
         print("check_web: %s not installed, skipped" % a.chromium)
         return 0
     native = dict(line.split(" ", 1) for line in pathlib.Path(a.native).read_text().splitlines())
-    url = pathlib.Path(a.page).resolve().as_uri() + "#run,fast"
+    url = pathlib.Path(a.page).resolve().as_uri() + "#fast"
     profile = tempfile.mkdtemp(prefix="gait-chromium-")
     browser = None
     try:
