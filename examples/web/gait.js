@@ -148,9 +148,12 @@
     if (byUser) finish(true);
   }
 
-  /* requestAnimationFrame, or a timer where the page is hidden (rAF pauses). */
+  /* The next tick: at the next display frame in real time (a timer where the
+   * page is hidden, as frames pause there); as fast as possible, at once
+   * (the browser still paints between ticks, without waiting for a frame). */
   function schedule(cb) {
-    if (document.hidden) setTimeout(() => cb(performance.now()), 16);
+    if (Number($('scale').value) === 0) setTimeout(() => cb(performance.now()), 0);
+    else if (document.hidden) setTimeout(() => cb(performance.now()), 16);
     else requestAnimationFrame(cb);
   }
 

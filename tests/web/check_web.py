@@ -173,13 +173,18 @@ def decode_png(data):
     raw = zlib.decompress(idat)
     stride = w * ch
     rows, prev = [], bytearray(stride)
+    m7 = int.from_bytes(b"\x7f" * stride, "big")
+    m8 = int.from_bytes(b"\x80" * stride, "big")
     for y in range(h):
         f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
         if f == 1:
             for i in range(ch, stride):
                 line[i] = (line[i] + line[i - ch]) & 255
         elif f == 2:
-            line = bytearray((a + b) & 255 for a, b in zip(line, prev))
+            # bytewise (line + prev) mod 256 on whole rows as integers: add the
+            # low 7 bits of each byte, then put the top bits in without carry
+            x, p = int.from_bytes(line, "big"), int.from_bytes(prev, "big")
+            line = bytearray((((x & m7) + (p & m7)) ^ ((x ^ p) & m8)).to_bytes(stride, "big"))
         elif f == 3:
             for i in range(stride):
                 left = line[i - ch] if i >= ch else 0
@@ -202,9 +207,9 @@ def region_stats(img, rect):
     x0, y0 = max(int(rect["x"]), 0), max(int(rect["y"]), 0)
     x1, y1 = min(int(rect["x"] + rect["w"]), w), min(int(rect["y"] + rect["h"]), h)
     counts = {}
-    for y in range(y0, y1, 2):
+    for y in range(y0, y1, 3):
         row = rows[y]
-        for x in range(x0, x1, 2):
+        for x in range(x0, x1, 3):
             px = bytes(row[x * ch:x * ch + 3])
             counts[px] = counts.get(px, 0) + 1
     total = sum(counts.values())
@@ -286,7 +291,10 @@ def main():
         print("simulated %s s in %s s of compute in the page" % (dom["t"], dom["compute"]))
 
         # screenshot at the end of the run
-        shot = base64.b64decode(page.send("Page.captureScreenshot", {"format": "png"}, timeout=120)["data"])
+        # (optimizeForSpeed: Chromium then filters every row with "Up", which
+        # decode_png undoes quickly)
+        shot = base64.b64decode(page.send("Page.captureScreenshot", {"format": "png", "optimizeForSpeed": True},
+                                          timeout=120)["data"])
         shot_path = pathlib.Path(a.out) / "web_screenshot.png"
         shot_path.write_bytes(shot)
         img = decode_png(shot)
@@ -310,7 +318,8 @@ def main():
         check(page.wait("!!document.getElementById('bench').dataset.ms", RUN_TIMEOUT_S), "timed one evaluation")
         eval_ms = page.js("document.getElementById('bench').dataset.ms")
         eval_hex = page.js("document.getElementById('bits-page').textContent").split()[0]
-        print("one evaluation of the default gait: %s ms in Chromium, %s ms native" % (eval_ms, native["eval_ms"]))
+        print("one evaluation of the default gait: %s ms in Chromium; native %s ms (%s ms CPU) when the page "
+              "was built" % (eval_ms, native["eval_ms"], native.get("eval_cpu_ms", "?")))
         check(run_hex == eval_hex, "wasm: chunked run %s == gait_eval %s" % (run_hex, eval_hex))
         check(native["objective_hex"] == native["eval_hex"], "native: chunked run == gait_eval")
         libm = undefined_libm(a.nm, a.lib)

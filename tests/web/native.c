@@ -7,7 +7,8 @@
  * tests/web/check_web.py compares with the page in Chromium:
  *   objective_hex   the objective's IEEE-754 bits, chunked step run
  *   eval_hex        the same from gait_eval (must be equal: exit 1 if not)
- *   objective, end_reason, heel_strikes, strides, pct_*, eval_ms
+ *   objective, end_reason, heel_strikes, strides, pct_*,
+ *   eval_ms, eval_cpu_ms  wall and CPU time of the gait_eval
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -47,7 +48,8 @@ static double now_ms(void)
 int main(void)
 {
     static const char *const var[6] = {"hip", "knee", "ankle", "mhip", "mknee", "mankle"};
-    double *f = web_frame(), obj, eval_obj, t0, eval_ms;
+    double *f = web_frame(), obj, eval_obj, t0, eval_ms, eval_cpu_ms;
+    clock_t c0;
     const double *c;
     int st, v;
 
@@ -67,9 +69,12 @@ int main(void)
     for (v = 0; v < 6; v++) printf("pct_%s %.0f\n", var[v], c[C_PCT + v]);
 
     t0 = now_ms();
+    c0 = clock();
     eval_obj = web_eval_default();
+    eval_cpu_ms = 1e3 * (double)(clock() - c0) / CLOCKS_PER_SEC;
     eval_ms = now_ms() - t0;
-    printf("eval_hex %016llx\neval_ms %.0f\n", bits(eval_obj), eval_ms);
+    printf("eval_hex %016llx\neval_ms %.0f\neval_cpu_ms %.0f\n", bits(eval_obj), eval_ms,
+           eval_cpu_ms);
     if (bits(eval_obj) != bits(obj)) {
         fprintf(stderr, "native: the chunked run and gait_eval differ\n");
         return 1;
