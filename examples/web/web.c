@@ -2,9 +2,9 @@
  * web.c - the WebAssembly face of gait for the browser page (examples/web/).
  *
  * A thin shim over the step API: set a run up (preset or pasted parameter
- * file, incline, load, target speed), advance it by a chunk of simulated
- * time, and read one flat array of doubles (the "frame") with what the page
- * draws and prints. While it advances it records the right leg's joint
+ * file, incline, load, target speed, duration, integrator), advance it by a
+ * chunk of simulated time, and read one flat array of doubles (the "frame")
+ * with what the page draws and prints. While it advances it records the right leg's joint
  * angles and moments after every accepted step and, stride by stride, builds
  * the mean gait cycle as examples/walk.c does: right heel strike to the next
  * right heel strike, the first two strides skipped, each stride resampled to
@@ -12,7 +12,7 @@
  *
  * Unlike the library this file keeps its state in static storage: one page,
  * one run. It uses no libc beyond what the library does, so the module
- * imports nothing that matters from WASI (the page stubs the few imports).
+ * imports nothing from WASI (the page still stubs any import).
  * It also compiles natively (tests/web/native.c drives it the page's way), so
  * the numbers of both builds can be compared.
  *
@@ -291,8 +291,9 @@ WEB_EXPORT(web_preset_description) const char *web_preset_description(int i)
     return gait_preset_description(i);
 }
 
-/* Preset i's environment values, for the page's inputs: incline (rad), load,
- * target speed; GAIT_EINVAL for i out of range. */
+/* Puts preset i's environment into web_frame(), for the page's inputs:
+ * incline (rad), load, target speed, duration, integrator; GAIT_EINVAL for i
+ * out of range. */
 WEB_EXPORT(web_preset_env) int web_preset_env(int i)
 {
     gait_env env;
@@ -308,9 +309,9 @@ WEB_EXPORT(web_preset_env) int web_preset_env(int i)
 /* Sets a run up: preset i's design vector, then text_len bytes of web_text()
  * parsed over it (0 = none), in preset i's environment with incline (rad),
  * load (kg), target speed (m/s), duration (s) and integrator (GAIT_ODE_DOPRI5
- * or GAIT_ODE_RKC) replaced. Returns GAIT_OK,
- * GAIT_EPARSE (line in web_parse_line()) or GAIT_EINVAL; on error no run is
- * set up (web_advance then reports done). */
+ * or GAIT_ODE_RKC) replaced. Returns GAIT_OK, GAIT_EPARSE (line in
+ * web_parse_line()) or GAIT_EINVAL; on error no run is set up (web_advance
+ * then reports done). */
 WEB_EXPORT(web_setup) int web_setup(int preset, int text_len, double incline, double load,
                                     double target_speed, double duration, int integrator)
 {
