@@ -4,11 +4,12 @@
  * A thin shim over the step API: set a run up (preset or pasted parameter
  * file, incline, load, target speed, duration, integrator), advance it by a
  * chunk of simulated time, and read one flat array of doubles (the "frame")
- * with what the page draws and prints. While it advances it records the right leg's joint
- * angles and moments after every accepted step and, stride by stride, builds
- * the mean gait cycle as examples/walk.c does: right heel strike to the next
- * right heel strike, the first two strides skipped, each stride resampled to
- * 101 points by linear interpolation in time, mean and SD across strides.
+ * with what the page draws and prints. While it advances it records the
+ * right leg's joint angles and moments after every accepted step and, stride
+ * by stride, builds the mean gait cycle as examples/walk.c does: right heel
+ * strike to the next right heel strike, the first two strides skipped, each
+ * stride resampled to 101 points by linear interpolation in time, mean and SD
+ * across strides.
  *
  * Unlike the library this file keeps its state in static storage: one page,
  * one run. It uses no libc beyond what the library does, so the module
