@@ -37,7 +37,11 @@ import zlib
 
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync",
-         "--hide-scrollbars", "--remote-debugging-pipe"]
+         "--hide-scrollbars", "--remote-debugging-pipe",
+         # keep the page's renderer at normal priority and its timers unthrottled
+         # (on a busy machine a backgrounded renderer is niced and starves)
+         "--disable-renderer-backgrounding", "--disable-background-timer-throttling",
+         "--disable-backgrounding-occluded-windows"]
 VIEW_W, VIEW_H = 1000, 1500
 RUN_TIMEOUT_S = 300
 # Elementary functions whose results differ between C libraries; sqrt, fabs,
@@ -120,7 +124,15 @@ class Browser:
 class Page:
     def __init__(self, browser):
         self.b = browser
-        target = browser.send("Target.createTarget", {"url": "about:blank"})["targetId"]
+        # the window's own tab (about:blank), which is in the foreground
+        pages = []
+        for _ in range(50):
+            pages = [t for t in browser.send("Target.getTargets")["targetInfos"] if t["type"] == "page"]
+            if pages:
+                break
+            time.sleep(0.1)
+        target = pages[0]["targetId"] if pages else \
+            browser.send("Target.createTarget", {"url": "about:blank"})["targetId"]
         self.s = browser.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
         for m in ("Runtime.enable", "Page.enable"):
             self.send(m)
