@@ -219,7 +219,7 @@
     const n = dv.getFloat64(0);
     $('bits-cmp').textContent = page === native ? ': the same bits.'
       : ': they differ, by ' + Math.abs(obj - n).toExponential(3) + ' (relative ' +
-        Math.abs((obj - n) / n).toExponential(2) + '); the library still uses each platform\'s libm.';
+        Math.abs((obj - n) / n).toExponential(2) + ') (docs/web.md).';
   }
 
   function bench() {

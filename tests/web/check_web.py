@@ -9,11 +9,13 @@ standard library only). It runs the default gait as fast as possible and checks:
   - the status line says the run ended without a fall; the objective is shown;
   - the objective's bits (hex) on the page, from the chunked run and from one
     gait_eval, are equal to each other, and compared with the native build's
-    (build/web/native.txt). Equality with native is required once the library
-    uses no platform elementary functions (nm finds no exp, pow, sin, ... among
-    libgait.a's undefined symbols): until then wasm (wasi-libc's libm) and
-    native (glibc's libm) differ slightly, the difference is reported and only
-    bounded (relative 1e-2, and the same heel strikes, no fall);
+    (build/web/native.txt). Where the library declares platform-independent
+    bits (tests/golden.h, from its own elementary functions) wasm, native and
+    the golden must be equal. Without that file the older rule applies: if
+    libgait.a calls the C library's exp, pow, sin, ... (nm), wasm (wasi-libc's
+    libm) and native (glibc's) differ slightly, and the difference is reported
+    and only bounded (relative 1e-2, and the same heel strikes, no fall);
+    equality is required otherwise;
   - a screenshot at the end of the run (saved as BUILD/web_screenshot.png) is
     not blank: the walker canvas and the gait-cycle canvas each show many
     colours and drawn pixels.
@@ -245,6 +247,19 @@ def run_with(page, text, load):
     return page.js("document.getElementById('status').textContent")
 
 
+def read_golden(path):
+    """GOLDEN_DEFAULT_OBJECTIVE of tests/golden.h as 16 hex digits, or None without one."""
+    try:
+        text = pathlib.Path(path).read_text()
+    except OSError:
+        return None
+    for line in text.splitlines():
+        f = line.split()
+        if len(f) >= 3 and f[0] == "#define" and f[1] == "GOLDEN_DEFAULT_OBJECTIVE":
+            return struct.pack(">d", float.fromhex(f[2])).hex()
+    return None
+
+
 def bits_to_double(h):
     return struct.unpack(">d", bytes.fromhex(h))[0]
 
@@ -257,6 +272,8 @@ def main():
     ap.add_argument("--native", required=True)
     ap.add_argument("--lib", required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--golden", default=str(pathlib.Path(__file__).resolve().parents[1] / "golden.h"),
+                    help="the golden objectives (tests/golden.h); without it the libm rule applies")
     ap.add_argument("--docs", help="also copy the page and a smaller screenshot here (make web-docs)")
     a = ap.parse_args()
 
@@ -336,7 +353,17 @@ def main():
         check(native["objective_hex"] == native["eval_hex"], "native: chunked run == gait_eval")
         libm = undefined_libm(a.nm, a.lib)
         nat = native["objective_hex"]
-        if run_hex == nat:
+        golden = read_golden(a.golden)
+        if golden is not None:
+            # the library declares platform-independent bits (tests/golden.h,
+            # docs/determinism.md): wasm, native and the golden must agree
+            check(run_hex == nat, "objective bits: wasm %s == native %s" % (run_hex, nat))
+            check(nat == golden, "objective bits: native %s == golden %s (tests/golden.h)" % (nat, golden))
+            if libm:
+                print("note: libgait.a still calls the C library's %s, off the default gait's path "
+                      "(it gives the same bits above); runs that use them may differ across platforms"
+                      % ", ".join(libm))
+        elif run_hex == nat:
             check(True, "objective bits: wasm %s == native %s (the same bits)" % (run_hex, nat))
         elif libm:
             x, y = bits_to_double(run_hex), bits_to_double(nat)
