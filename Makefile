@@ -6,6 +6,7 @@
 #   make run              the main job: the shipped walking gait's summary
 #   make bench            speed, accuracy and memory figures
 #   make results          regenerate docs/results.md, its figures, experiments.md
+#   make web              the page build/web/gait.html (docs/web.md)
 #   make install          PREFIX=/usr/local, DESTDIR honoured
 #   make clean
 #
@@ -149,6 +150,7 @@ check:
 	$(MAKE) check-asan
 	$(MAKE) check-cxx
 	$(MAKE) check-valgrind
+	$(MAKE) check-web
 
 check-werror:
 	$(MAKE) BUILD=$(BUILD)/werror XCFLAGS=-Werror all test
@@ -227,6 +229,9 @@ EXAMPLE_SMOKE += $(BUILD)/results --quiet --out $(BUILD)/results-smoke --duratio
 
 # libFuzzer targets: make fuzz, make fuzz-build (docs/hardening.md).
 include tests/fuzz/fuzz.mk
+
+# The browser page: make web, make check-web (examples/web/web.mk, docs/web.md).
+include examples/web/web.mk
 
 # ---------------------------------------------------------------- install
 
