@@ -204,3 +204,29 @@ clean:
 	rm -rf $(BUILD)
 
 FORCE:
+
+# ------------------------------------------------- the gait tool (issue 9)
+# build/gait (examples/gait.c) and its header-only writers (examples/*.h);
+# `make install` also installs it, with the optimiser and the gait-cycle
+# report it runs as gait-optimize and gait-walk. make test runs the CLI test,
+# and the Python test where python3 exists (not in sanitized builds: an
+# ASan libgait.so cannot be loaded into python).
+BINDIR ?= $(PREFIX)/bin
+EXAMPLE_HEADERS := $(wildcard examples/*.h)
+$(EXAMPLES) $(TEST_OBJ): $(EXAMPLE_HEADERS)
+EXAMPLE_SMOKE += sh tests/test_cli.sh $(BUILD);
+ifeq ($(findstring sanitize,$(XCFLAGS)),)
+EXAMPLE_SMOKE += sh tests/test_python.sh $(BUILD);
+endif
+VALGRIND_SUITES += export
+.PHONY: install-tools uninstall-tools
+install: install-tools
+uninstall: uninstall-tools
+install-tools: $(BUILD)/gait $(BUILD)/optimize $(BUILD)/walk
+	install -d $(DESTDIR)$(BINDIR)
+	install -m 755 $(BUILD)/gait $(DESTDIR)$(BINDIR)/gait
+	install -m 755 $(BUILD)/optimize $(DESTDIR)$(BINDIR)/gait-optimize
+	install -m 755 $(BUILD)/walk $(DESTDIR)$(BINDIR)/gait-walk
+uninstall-tools:
+	rm -f $(DESTDIR)$(BINDIR)/gait $(DESTDIR)$(BINDIR)/gait-optimize \
+	    $(DESTDIR)$(BINDIR)/gait-walk

@@ -1,0 +1,913 @@
+/*
+ * gait.c - the command-line tool: `gait VERB [options]`.
+ *
+ *   gait eval       objective, its terms and the gait summary of a gait
+ *   gait simulate   a trajectory: CSV, OpenSim .mot / .sto, animated SVG
+ *   gait presets    list the shipped gaits, show or evaluate them
+ *   gait optimize   CMA-ES (runs gait-optimize, the optimiser example)
+ *   gait report     gait-cycle comparison and figures (runs gait-walk)
+ *   gait version    library version and struct sizes
+ *
+ * Units on the command line: degrees for the incline, kg for the load, m/s
+ * for the target speed, seconds for times; files are in SI units except
+ * where a format says otherwise (docs/cli.md). Exit codes: 0 walked the whole
+ * duration, 1 the walker fell (or stopped at a joint range or the integrator
+ * gave up), 2 bad command line or environment, 3 a file could not be read,
+ * parsed or written, 127 a helper program was not found; `optimize` and
+ * `report` otherwise pass on the helper's own exit code.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "gait.h"
+#include "gait_export.h"
+
+#define EXIT_FELL 1
+#define EXIT_USAGE 2
+#define EXIT_FILE 3
+#define EXIT_NOTFOUND 127
+#define SKIP_STRIDES 2     /* transient strides left out of the stride figures */
+#define BASAL_W_PER_KG 1.51
+
+/* ================================================================ helpers */
+
+static const char *prog = "gait";
+
+static void errmsg(const char *verb, const char *fmt, const char *arg)
+{
+    fprintf(stderr, "%s %s: ", prog, verb);
+    fprintf(stderr, fmt, arg);
+    fputc('\n', stderr);
+}
+
+static int parse_double(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    *v = strtod(s, &end);
+    return end != s && *end == '\0' && errno != ERANGE && isfinite(*v) ? 0 : -1;
+}
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Reads a whole file ("-" = standard input) into a malloc'd buffer. */
+static char *slurp(const char *path, size_t *len)
+{
+    FILE *f = strcmp(path, "-") ? fopen(path, "rb") : stdin;
+    char *buf = NULL;
+    size_t n = 0, cap = 0;
+    if (!f) return NULL;
+    for (;;) {
+        size_t got;
+        if (n == cap) {
+            char *nb = realloc(buf, cap = cap ? 2 * cap : 4096);
+            if (!nb) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = nb;
+        }
+        got = fread(buf + n, 1, cap - n, f);
+        n += got;
+        if (got == 0) break;
+    }
+    if (buf && ferror(f)) {
+        free(buf);
+        buf = NULL;
+    }
+    if (f != stdin) fclose(f);
+    *len = n;
+    return buf;
+}
+
+static const char *end_name(int reason)
+{
+    switch (reason) {
+    case GAIT_END_TIME: return "time";
+    case GAIT_END_FALL: return "fall";
+    case GAIT_END_RANGE: return "range";
+    case GAIT_END_INTEGRATOR: return "integrator";
+    default: return "running";
+    }
+}
+
+static const char *end_text(const gait_result *r)
+{
+    switch (r->end_reason) {
+    case GAIT_END_TIME: return "reached the duration";
+    case GAIT_END_FALL: return "FELL: COM height below 0.7 m";
+    case GAIT_END_RANGE: return "FELL: a joint left its range (range stop)";
+    case GAIT_END_INTEGRATOR: return "FELL: the integrator gave up";
+    default: return "still running";
+    }
+}
+
+static int walked(const gait_result *r) { return r->end_reason == GAIT_END_TIME; }
+
+/* ===================================================== the common options */
+
+/* What gait to run and where: a preset or the default, a parameter file over
+ * it, then environment options in command-line order. */
+typedef struct gaitspec {
+    const char *preset;      /* NULL: gait_params_default at gait_env_default */
+    const char *params_file; /* "name value" lines over the preset / default */
+    const char *env_args[64][2]; /* (option, value) pairs, in order */
+    int nenv;
+} gaitspec;
+
+static const char common_help[] =
+"gait and environment (later options override earlier ones; the preset's\n"
+"environment is the base that the other options change):\n"
+"  --preset NAME      a shipped gait with its environment (gait presets)\n"
+"  --params FILE      \"name value\" lines over the preset or the default gait\n"
+"                     (gait presets --show NAME writes one); - = stdin\n"
+"  --incline DEG      ground slope in degrees, uphill + (default 0)\n"
+"  --load KG          backpack mass in kg (default 0)\n"
+"  --speed M/S        target speed of J_vel in m/s (default 1.5)\n"
+"  --duration S       simulated time in s (default 10)\n"
+"  --rtol X           integrator relative tolerance (default 1e-5)\n"
+"  --atol X           integrator absolute tolerance\n"
+"  --h-max S          largest integrator step in s (<= 0.005)\n"
+"  --max-evals N      budget of derivative calls\n"
+"  --env KEY=VALUE    any gait_env field in SI units (radians for incline)\n";
+
+/* Takes a common option at argv[*i] (advancing *i past its value). Returns
+ * 1 if taken, 0 if not a common option, -1 on a missing value. */
+static int common_option(const char *verb, int argc, char **argv, int *i, gaitspec *g)
+{
+    static const char *const envopt[] = {"--incline", "--load", "--speed", "--duration", "--rtol",
+                                         "--atol", "--h-max", "--max-evals", "--env"};
+    const char *a = argv[*i];
+    size_t k;
+    int is_env = 0;
+    for (k = 0; k < sizeof envopt / sizeof envopt[0]; k++)
+        if (!strcmp(a, envopt[k])) is_env = 1;
+    if (!is_env && strcmp(a, "--preset") && strcmp(a, "--params")) return 0;
+    if (*i + 1 >= argc) {
+        errmsg(verb, "option %s needs a value", a);
+        return -1;
+    }
+    (*i)++;
+    if (!strcmp(a, "--preset")) g->preset = argv[*i];
+    else if (!strcmp(a, "--params")) g->params_file = argv[*i];
+    else {
+        if (g->nenv == 64) {
+            errmsg(verb, "%s", "too many environment options");
+            return -1;
+        }
+        g->env_args[g->nenv][0] = a;
+        g->env_args[g->nenv][1] = argv[*i];
+        g->nenv++;
+    }
+    return 1;
+}
+
+/* One environment option into env. Returns 0 or EXIT_USAGE. */
+static int apply_env(const char *verb, const char *opt, const char *val, gait_env *env)
+{
+    static const char *const key[][2] = {{"--speed", "target_speed"}, {"--duration", "duration"},
+                                         {"--rtol", "rtol"}, {"--atol", "atol"},
+                                         {"--h-max", "h_max"}, {"--max-evals", "max_evals"}};
+    double d;
+    size_t k;
+    if (!strcmp(opt, "--env")) {
+        char name[64];
+        const char *eq = strchr(val, '=');
+        if (!eq || eq == val || (size_t)(eq - val) >= sizeof name) {
+            errmsg(verb, "--env needs KEY=VALUE, not '%s'", val);
+            return EXIT_USAGE;
+        }
+        memcpy(name, val, (size_t)(eq - val));
+        name[eq - val] = '\0';
+        if (gait_env_set(env, name, eq + 1) != GAIT_OK) {
+            errmsg(verb, "--env: cannot set '%s' (see gait_env in gait.h)", val);
+            return EXIT_USAGE;
+        }
+        return 0;
+    }
+    if (parse_double(val, &d)) {
+        fprintf(stderr, "%s %s: %s: not a finite number: '%s'\n", prog, verb, opt, val);
+        return EXIT_USAGE;
+    }
+    if (!strcmp(opt, "--incline")) {
+        env->incline = d / GX_DEG;
+        return 0;
+    }
+    if (!strcmp(opt, "--load")) {
+        env->load = d;
+        return 0;
+    }
+    for (k = 0; k < sizeof key / sizeof key[0]; k++)
+        if (!strcmp(opt, key[k][0])) {
+            if (gait_env_set(env, key[k][1], val) != GAIT_OK) {
+                errmsg(verb, "cannot set %s", opt);
+                return EXIT_USAGE;
+            }
+            return 0;
+        }
+    errmsg(verb, "unknown option %s", opt);
+    return EXIT_USAGE;
+}
+
+/* Builds the design vector and environment of a spec; *source describes it.
+ * Returns 0, EXIT_USAGE or EXIT_FILE (message printed). */
+static int make_gait(const char *verb, const gaitspec *g, double *p, gait_env *env,
+                     char *source, size_t cap)
+{
+    int k, st;
+    if (g->preset) {
+        int i = gait_preset_index(g->preset);
+        if (i < 0) {
+            errmsg(verb, "no preset '%s' (gait presets lists them)", g->preset);
+            return EXIT_USAGE;
+        }
+        gait_preset(i, p, env);
+        snprintf(source, cap, "preset %s", g->preset);
+    } else {
+        gait_params_default(p);
+        gait_env_default(env);
+        snprintf(source, cap, "the default gait");
+    }
+    if (g->params_file) {
+        size_t len;
+        int line = 0;
+        char *text = slurp(g->params_file, &len);
+        if (!text) {
+            fprintf(stderr, "%s %s: cannot read %s: %s\n", prog, verb, g->params_file, strerror(errno));
+            return EXIT_FILE;
+        }
+        st = gait_params_parse(text, len, p, &line);
+        free(text);
+        if (st != GAIT_OK) {
+            fprintf(stderr, "%s %s: %s:%d: %s\n", prog, verb, g->params_file, line, gait_status_string(st));
+            return EXIT_FILE;
+        }
+        snprintf(source, cap, "%s", g->params_file);
+    }
+    for (k = 0; k < g->nenv; k++)
+        if ((st = apply_env(verb, g->env_args[k][0], g->env_args[k][1], env)) != 0) return st;
+    if (gait_env_check(env) != GAIT_OK) {
+        fprintf(stderr, "%s %s: invalid environment: incline %g deg (in (-45, 45)), load %g kg "
+                        "(in [0, 1000]), duration %g s (in (0, 3600]), speed %g m/s (in [0, 10]), "
+                        "rtol %g, atol %g, h_max %g s (<= 0.005), max_evals %ld\n",
+                prog, verb, env->incline * GX_DEG, env->load, env->duration, env->target_speed,
+                env->rtol, env->atol, env->h_max, env->max_evals);
+        return EXIT_USAGE;
+    }
+    return 0;
+}
+
+static void print_env(FILE *f, const gait_env *env)
+{
+    fprintf(f, "incline %g deg, load %g kg, duration %g s, target %g m/s", env->incline * GX_DEG,
+            env->load, env->duration, env->target_speed);
+}
+
+/* Help asked for? */
+static int is_help(const char *a) { return !strcmp(a, "--help") || !strcmp(a, "-h"); }
+
+/* =================================================================== eval */
+
+/* Stride figures from right heel strike to right heel strike, the first
+ * SKIP_STRIDES strides left out. */
+typedef struct strides {
+    int n;
+    double length, time;   /* means: m, s */
+} strides;
+
+/* Runs a gait through the step API (the same result as gait_eval) and
+ * measures its strides. */
+static int run_gait(const double *p, const gait_env *env, gait_result *r, strides *sd, double *wall)
+{
+    gait_sim *sim = malloc(sizeof *sim);
+    double t_hs[64], x_hs[64], t0 = now_s();
+    int n_hs = 0, seen = 0, st, k;
+    if (!sim) return -1;
+    st = gait_sim_init(sim, p, env);
+    while (st == GAIT_OK && gait_sim_step(sim) == GAIT_OK) {
+        if (sim->heel_strikes[0] != seen && n_hs < 64) {
+            double c[2];
+            gait_com(&sim->model, sim->ode.y, NULL, c, NULL);
+            t_hs[n_hs] = sim->ode.t;
+            x_hs[n_hs] = c[0] * sim->model.ground_t[0] + c[1] * sim->model.ground_t[1];
+            n_hs++;
+        }
+        seen = sim->heel_strikes[0];
+    }
+    gait_sim_result(sim, r);
+    free(sim);
+    *wall = now_s() - t0;
+    memset(sd, 0, sizeof *sd);
+    for (k = SKIP_STRIDES; k + 1 < n_hs; k++) {
+        sd->length += x_hs[k + 1] - x_hs[k];
+        sd->time += t_hs[k + 1] - t_hs[k];
+        sd->n++;
+    }
+    if (sd->n) {
+        sd->length /= sd->n;
+        sd->time /= sd->n;
+    }
+    return st;
+}
+
+/* A JSON string (quotes, backslashes and control characters escaped). */
+static void json_str(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
+        else if (c < 0x20) fprintf(f, "\\u%04x", c);
+        else fputc(c, f);
+    }
+    fputc('"', f);
+}
+
+static void print_result_json(FILE *f, const char *source, const gait_env *env, const gait_result *r,
+                              const strides *sd)
+{
+    fprintf(f, "{\"source\": ");
+    json_str(f, source);
+    fprintf(f, ", \"incline_deg\": %.17g, \"load_kg\": %.17g, \"duration\": %.17g, "
+               "\"target_speed\": %.17g,\n", env->incline * GX_DEG, env->load, env->duration,
+            env->target_speed);
+    fprintf(f, " \"objective\": %.17g, \"j_fail\": %.17g, \"j_vel\": %.17g, \"j_head\": %.17g, "
+               "\"j_effort\": %.17g,\n", r->objective, r->j_fail, r->j_vel, r->j_head, r->j_effort);
+    fprintf(f, " \"end\": \"%s\", \"t_end\": %.17g, \"t_fall\": %.17g, \"distance\": %.17g, "
+               "\"speed\": %.17g,\n", end_name(r->end_reason), r->t_end, r->t_fall, r->distance, r->speed);
+    fprintf(f, " \"heel_strikes_right\": %d, \"heel_strikes_left\": %d, \"strides\": %d, "
+               "\"stride_length\": %.17g, \"stride_time\": %.17g,\n", r->heel_strikes_leg[0],
+            r->heel_strikes_leg[1], sd->n, sd->length, sd->time);
+    fprintf(f, " \"metabolic_w\": %.17g, \"metabolic_w_per_kg\": %.17g, \"steps\": %ld, "
+               "\"rejected\": %ld, \"evals\": %ld}\n", r->metabolic, r->metabolic / 80.0, r->steps,
+            r->rejected, r->evals);
+}
+
+static void print_result_text(FILE *f, const gait_result *r, const strides *sd, double wall)
+{
+    fprintf(f, "end               %s at t = %.4f s\n", end_text(r), r->t_end);
+    fprintf(f, "objective         %.17g = 500000 J_fail + 50 J_vel + 25 J_head + J_effort\n",
+            r->objective);
+    fprintf(f, "  J_fail          %-12.6g (x 500000 = %.6g)\n", r->j_fail, 500000.0 * r->j_fail);
+    fprintf(f, "  J_vel           %-12.6g (x 50 = %.6g) (m/s)^2\n", r->j_vel, 50.0 * r->j_vel);
+    fprintf(f, "  J_head          %-12.6g (x 25 = %.6g) (m/s)^2\n", r->j_head, 25.0 * r->j_head);
+    fprintf(f, "  J_effort        %-12.6g W/kg\n", r->j_effort);
+    fprintf(f, "speed             %.4f m/s (%.3f m in %.3f s)\n", r->speed, r->distance, r->t_end);
+    fprintf(f, "heel strikes      right %d, left %d\n", r->heel_strikes_leg[0], r->heel_strikes_leg[1]);
+    if (sd->n)
+        fprintf(f, "strides           %d (from stride %d): length %.3f m, time %.3f s, cadence %.1f steps/min\n",
+                sd->n, SKIP_STRIDES + 1, sd->length, sd->time, 120.0 / sd->time);
+    else fprintf(f, "strides           none past the first %d\n", SKIP_STRIDES);
+    fprintf(f, "metabolic         %.3f W/kg muscles, %.3f W/kg with basal (per kg of the 80 kg body)\n",
+            r->metabolic / 80.0, r->metabolic / 80.0 + BASAL_W_PER_KG);
+    fprintf(f, "integrator        %ld steps (+%ld rejected), %ld derivative calls, %.3f s wall\n", r->steps,
+            r->rejected, r->evals, wall);
+}
+
+static const char eval_help[] =
+"usage: gait eval [options]\n"
+"  Simulates one gait and prints its objective R = 500000 J_fail + 50 J_vel +\n"
+"  25 J_head + J_effort (to 17 digits, the same bits as gait_eval), its terms,\n"
+"  speed, heel strikes, stride length and cadence, and metabolic power.\n"
+"  --json             print one JSON object instead of text\n"
+"%s"
+"exit: 0 walked the whole duration, 1 fell, 2 bad option or environment,\n"
+"      3 parameter file unreadable or invalid\n";
+
+static int cmd_eval(int argc, char **argv)
+{
+    gaitspec g;
+    double p[GAIT_NPARAM], wall;
+    gait_env env;
+    gait_result r;
+    strides sd;
+    char source[512];
+    int i, json = 0, st;
+    memset(&g, 0, sizeof g);
+    for (i = 1; i < argc; i++) {
+        if (is_help(argv[i])) {
+            printf(eval_help, common_help);
+            return 0;
+        }
+        if (!strcmp(argv[i], "--json")) {
+            json = 1;
+            continue;
+        }
+        st = common_option("eval", argc, argv, &i, &g);
+        if (st < 0) return EXIT_USAGE;
+        if (st == 0) {
+            errmsg("eval", "unknown option '%s' (see gait eval --help)", argv[i]);
+            return EXIT_USAGE;
+        }
+    }
+    if ((st = make_gait("eval", &g, p, &env, source, sizeof source)) != 0) return st;
+    if (run_gait(p, &env, &r, &sd, &wall)) {
+        errmsg("eval", "%s", "simulation could not start (out of memory or invalid parameters)");
+        return EXIT_USAGE;
+    }
+    if (json) print_result_json(stdout, source, &env, &r, &sd);
+    else {
+        printf("gait %s eval: %s; ", gait_version(), source);
+        print_env(stdout, &env);
+        printf("\n");
+        print_result_text(stdout, &r, &sd, wall);
+    }
+    return walked(&r) ? 0 : EXIT_FELL;
+}
+
+/* =============================================================== simulate */
+
+static const char simulate_help[] =
+"usage: gait simulate [options] [--csv FILE] [--mot FILE] [--sto FILE] [--svg FILE]\n"
+"  Simulates one gait and writes its trajectory, sampled at a fixed rate\n"
+"  (exactly, from the integrator's dense output). FILE - is standard output.\n"
+"  --csv FILE         every variable: a row of column names, a row of units,\n"
+"                     then one row per sample (SI units; see docs/cli.md)\n"
+"  --degrees          CSV angles in deg and deg/s instead of rad and rad/s\n"
+"  --mot FILE         OpenSim motion: time and the coordinates pelvis_tilt,\n"
+"                     pelvis_tx, pelvis_ty, hip_flexion_r/l, knee_angle_r/l,\n"
+"                     ankle_angle_r/l in degrees and m (inDegrees=yes)\n"
+"  --sto FILE         OpenSim storage: per muscle /forceset/NAME/activation,\n"
+"                     /fiber_length (m), |excitation, |tendon_force (N),\n"
+"                     |fiber_velocity (m/s)\n"
+"  --svg FILE         animated SVG of the walk (plays in any browser)\n"
+"  --rate HZ          samples per second (default 100)\n"
+"  --from S, --to S   the time window written (default: the whole run)\n"
+"  --fps N            animation frames per second (default 25)\n"
+"  --svg-frame K      draw only frame K, not animated (for SVG renderers\n"
+"                     without animation, such as rsvg-convert)\n"
+"  --quiet            no messages on stderr\n"
+"%s"
+"exit: 0 walked the whole duration, 1 fell (the files are still written),\n"
+"      2 bad option or environment, 3 a file could not be read or written\n";
+
+static int write_one(const char *path, const char *what, int kind, const gx_track *tr,
+                     const gx_meta *meta, int degrees, const gx_svg_opts *so, int quiet)
+{
+    FILE *f = strcmp(path, "-") ? fopen(path, "w") : stdout;
+    int bad;
+    const char *base;
+    if (!f) {
+        fprintf(stderr, "%s simulate: cannot write %s: %s\n", prog, path, strerror(errno));
+        return EXIT_FILE;
+    }
+    base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    switch (kind) {
+    case 0: bad = gx_write_csv(f, tr, degrees); break;
+    case 1: bad = gx_write_mot(f, tr, base); break;
+    case 2: bad = gx_write_sto(f, tr, base); break;
+    default: bad = gx_write_svg(f, tr, meta, so); break;
+    }
+    if (f != stdout) bad |= fclose(f) != 0;
+    else bad |= fflush(f) != 0;
+    if (bad) {
+        fprintf(stderr, "%s simulate: writing %s failed%s\n", prog, path,
+                kind == 3 && tr->n < 2 ? " (fewer than two samples)" : "");
+        return EXIT_FILE;
+    }
+    if (!quiet) fprintf(stderr, "wrote %s (%s, %ld samples)\n", path, what, tr->n);
+    return 0;
+}
+
+static int cmd_simulate(int argc, char **argv)
+{
+    static const char *const what[4] = {"CSV", "OpenSim motion", "OpenSim storage", "animated SVG"};
+    gaitspec g;
+    const char *out[4] = {NULL, NULL, NULL, NULL};
+    double p[GAIT_NPARAM], rate = 100.0, t_from = 0.0, t_to = 1e300, wall;
+    gait_env env;
+    gait_result r;
+    gx_track tr = {NULL, 0, 0};
+    gx_meta meta;
+    gx_svg_opts so;
+    char source[512];
+    int i, k, st, degrees = 0, quiet = 0, any = 0, rc = 0;
+
+    memset(&g, 0, sizeof g);
+    gx_svg_opts_default(&so);
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        static const char *const fileopt[4] = {"--csv", "--mot", "--sto", "--svg"};
+        double *num = NULL, d;
+        if (is_help(a)) {
+            printf(simulate_help, common_help);
+            return 0;
+        }
+        if (!strcmp(a, "--degrees")) {
+            degrees = 1;
+            continue;
+        }
+        if (!strcmp(a, "--quiet")) {
+            quiet = 1;
+            continue;
+        }
+        st = common_option("simulate", argc, argv, &i, &g);
+        if (st < 0) return EXIT_USAGE;
+        if (st > 0) continue;
+        for (k = 0; k < 4; k++)
+            if (!strcmp(a, fileopt[k])) break;
+        if (k == 4 && strcmp(a, "--rate") && strcmp(a, "--from") && strcmp(a, "--to") &&
+            strcmp(a, "--fps") && strcmp(a, "--svg-frame")) {
+            errmsg("simulate", "unknown option '%s' (see gait simulate --help)", a);
+            return EXIT_USAGE;
+        }
+        if (i + 1 >= argc) {
+            errmsg("simulate", "option %s needs a value", a);
+            return EXIT_USAGE;
+        }
+        i++;
+        if (k < 4) {
+            out[k] = argv[i];
+            any = 1;
+            continue;
+        }
+        if (!strcmp(a, "--rate")) num = &rate;
+        else if (!strcmp(a, "--from")) num = &t_from;
+        else if (!strcmp(a, "--to")) num = &t_to;
+        else if (!strcmp(a, "--fps")) num = &so.fps;
+        if (parse_double(argv[i], num ? num : &d)) {
+            fprintf(stderr, "%s simulate: %s: not a finite number: '%s'\n", prog, a, argv[i]);
+            return EXIT_USAGE;
+        }
+        if (!num) {
+            if (d < 0 || d != floor(d) || d > 1e7) {
+                errmsg("simulate", "--svg-frame needs a frame number >= 0, not '%s'", argv[i]);
+                return EXIT_USAGE;
+            }
+            so.static_frame = (int)d;
+        }
+    }
+    if (!(rate > 0.0 && rate <= 1e5) || !(so.fps > 0.0 && so.fps <= 1000.0) || !(t_from <= t_to)) {
+        errmsg("simulate", "%s", "need 0 < --rate <= 1e5, 0 < --fps <= 1000 and --from <= --to");
+        return EXIT_USAGE;
+    }
+    if (!any) {
+        errmsg("simulate", "%s", "nothing to write: give --csv, --mot, --sto or --svg (see --help)");
+        return EXIT_USAGE;
+    }
+    if ((st = make_gait("simulate", &g, p, &env, source, sizeof source)) != 0) return st;
+
+    wall = now_s();
+    st = gx_record(p, &env, rate, t_from, t_to, &tr, &r);
+    if (st != GAIT_OK) {
+        errmsg("simulate", "%s", st == GAIT_ENONFINITE ? "out of memory" : gait_status_string(st));
+        gx_track_free(&tr);
+        return EXIT_USAGE;
+    }
+    if (!quiet)
+        fprintf(stderr, "%s: %s at t = %.3f s, objective %.10g, speed %.3f m/s (%.2f s wall)\n", source,
+                end_text(&r), r.t_end, r.objective, r.speed, now_s() - wall);
+    meta.source = source;
+    meta.incline = env.incline;
+    meta.load = env.load;
+    meta.rate = rate;
+    for (k = 0; k < 4; k++)
+        if (out[k] && !rc) rc = write_one(out[k], what[k], k, &tr, &meta, degrees, &so, quiet);
+    gx_track_free(&tr);
+    if (rc) return rc;
+    return walked(&r) ? 0 : EXIT_FELL;
+}
+
+/* ================================================================ presets */
+
+static const char presets_help[] =
+"usage: gait presets [--eval [NAME...]] [--show NAME] [--json]\n"
+"  Lists the shipped gaits (gait_preset_*): name, incline, load, description.\n"
+"  --eval [NAME...]   evaluate every preset (or the named ones) in its own\n"
+"                     environment: objective, speed, heel strikes, end\n"
+"  --show NAME        print the preset's design vector as a parameter file\n"
+"                     (\"name value\" lines, 17 digits: the same bits back)\n"
+"  --duration S       simulated time of --eval (default 10)\n"
+"  --json             JSON lines instead of a table\n"
+"exit: 0, 1 if an evaluated preset fell, 2 unknown preset or option\n";
+
+static int cmd_presets(int argc, char **argv)
+{
+    const char *show = NULL, *names[64];
+    int i, k, n = gait_preset_count(), eval = 0, json = 0, nnames = 0, fell = 0;
+    double duration = -1.0;
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (is_help(a)) {
+            printf("%s", presets_help);
+            return 0;
+        } else if (!strcmp(a, "--eval")) eval = 1;
+        else if (!strcmp(a, "--json")) json = 1;
+        else if ((!strcmp(a, "--show") || !strcmp(a, "--duration")) && i + 1 < argc) {
+            if (a[2] == 's') show = argv[++i];
+            else if (parse_double(argv[++i], &duration) || !(duration > 0)) {
+                errmsg("presets", "bad --duration '%s'", argv[i]);
+                return EXIT_USAGE;
+            }
+        } else if (eval && a[0] != '-' && nnames < 64) names[nnames++] = a;
+        else {
+            errmsg("presets", "unknown option or missing value '%s' (see gait presets --help)", a);
+            return EXIT_USAGE;
+        }
+    }
+    for (k = 0; k < nnames; k++)
+        if (gait_preset_index(names[k]) < 0) {
+            errmsg("presets", "no preset '%s'", names[k]);
+            return EXIT_USAGE;
+        }
+    if (show) {
+        double p[GAIT_NPARAM];
+        char *buf;
+        size_t len;
+        k = gait_preset_index(show);
+        if (k < 0) {
+            errmsg("presets", "no preset '%s'", show);
+            return EXIT_USAGE;
+        }
+        gait_preset(k, p, NULL);
+        len = gait_params_format(p, NULL, 0);
+        buf = malloc(len + 1);
+        if (!buf) return EXIT_FILE;
+        gait_params_format(p, buf, len + 1);
+        printf("# gait preset %s: %s\n%s", show, gait_preset_description(k), buf);
+        free(buf);
+        return 0;
+    }
+    if (!json && !eval) printf("%-12s %9s %8s  %s\n", "name", "incline", "load", "description");
+    if (!json && eval)
+        printf("%-12s %9s %8s %14s %9s %11s  %s\n", "name", "incline", "load", "objective", "speed",
+               "heel str.", "end");
+    for (k = 0; k < n; k++) {
+        double p[GAIT_NPARAM];
+        gait_env env;
+        gait_result r;
+        int j, want = nnames == 0;
+        for (j = 0; j < nnames; j++)
+            if (gait_preset_index(names[j]) == k) want = 1;
+        if (!want) continue;
+        gait_preset(k, p, &env);
+        if (duration > 0) env.duration = duration;
+        if (!eval) {
+            if (json)
+                printf("{\"name\": \"%s\", \"incline_deg\": %.17g, \"load_kg\": %.17g, \"description\": \"%s\"}\n",
+                       gait_preset_name(k), env.incline * GX_DEG, env.load, gait_preset_description(k));
+            else
+                printf("%-12s %5.1f deg %5.1f kg  %s\n", gait_preset_name(k), env.incline * GX_DEG, env.load,
+                       gait_preset_description(k));
+            continue;
+        }
+        gait_eval(p, &env, &r);
+        fell |= !walked(&r);
+        if (json)
+            printf("{\"name\": \"%s\", \"incline_deg\": %.17g, \"load_kg\": %.17g, \"objective\": %.17g, "
+                   "\"speed\": %.17g, \"heel_strikes\": %d, \"end\": \"%s\", \"t_end\": %.17g}\n",
+                   gait_preset_name(k), env.incline * GX_DEG, env.load, r.objective, r.speed, r.heel_strikes,
+                   end_name(r.end_reason), r.t_end);
+        else
+            printf("%-12s %5.1f deg %5.1f kg %14.10g %5.3f m/s %5d + %-3d  %s\n", gait_preset_name(k),
+                   env.incline * GX_DEG, env.load, r.objective, r.speed, r.heel_strikes_leg[0],
+                   r.heel_strikes_leg[1], end_text(&r));
+        fflush(stdout);
+    }
+    return fell ? EXIT_FELL : 0;
+}
+
+/* ===================================================== optimize and report */
+
+/* Runs a helper program with argv (argv[0] is replaced by the path found).
+ * Looks in $envvar, then next to this program (installed name, then build
+ * name), then on PATH. Returns its exit code (128 + signal if killed) or
+ * EXIT_NOTFOUND. */
+static int run_helper(const char *argv0, const char *envvar, const char *installed,
+                      const char *built, char **args)
+{
+    const char *slash = strrchr(argv0, '/'), *over = getenv(envvar);
+    char cand[3][4096];
+    int ncand = 0, k, status;
+    pid_t pid;
+    if (over && *over) snprintf(cand[ncand++], sizeof cand[0], "%s", over);
+    if (slash) {
+        int dl = (int)(slash - argv0);
+        snprintf(cand[ncand++], sizeof cand[0], "%.*s/%s", dl, argv0, installed);
+        snprintf(cand[ncand++], sizeof cand[0], "%.*s/%s", dl, argv0, built);
+    }
+    fflush(stdout);
+    fflush(stderr);
+    for (k = 0; k < ncand; k++)
+        if (access(cand[k], X_OK) == 0) break;
+    pid = fork();
+    if (pid < 0) {
+        perror("gait: fork");
+        return EXIT_NOTFOUND;
+    }
+    if (pid == 0) {
+        if (k < ncand) {
+            args[0] = cand[k];
+            execv(cand[k], args);
+        } else {
+            args[0] = (char *)installed;
+            execvp(installed, args);
+        }
+        fprintf(stderr, "%s: cannot run %s (looked in $%s, next to %s, and on PATH): %s\n", prog,
+                installed, envvar, argv0, strerror(errno));
+        _exit(EXIT_NOTFOUND);
+    }
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR) return EXIT_NOTFOUND;
+    if (WIFEXITED(status)) return WEXITSTATUS(status);
+    return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : EXIT_NOTFOUND;
+}
+
+/* Writes preset name's design vector into a temporary file; returns its path
+ * in path (size >= 64) and the preset's environment, or -1. */
+static int preset_file(const char *verb, const char *name, char *path, gait_env *env)
+{
+    double p[GAIT_NPARAM];
+    char *buf;
+    size_t len;
+    FILE *f;
+    int fd, k = gait_preset_index(name), bad;
+    if (k < 0) {
+        errmsg(verb, "no preset '%s' (gait presets lists them)", name);
+        return -1;
+    }
+    gait_preset(k, p, env);
+    strcpy(path, "/tmp/gait-preset-XXXXXX");
+    fd = mkstemp(path);
+    if (fd < 0 || !(f = fdopen(fd, "w"))) {
+        errmsg(verb, "cannot create a temporary file: %s", strerror(errno));
+        return -1;
+    }
+    len = gait_params_format(p, NULL, 0);
+    buf = malloc(len + 1);
+    bad = !buf;
+    if (buf) {
+        gait_params_format(p, buf, len + 1);
+        bad = fputs(buf, f) < 0;
+    }
+    free(buf);
+    bad |= fclose(f) != 0;
+    if (bad) {
+        remove(path);
+        return -1;
+    }
+    return 0;
+}
+
+/* The argument list for a helper: the common options translated, the rest
+ * passed on unchanged. to_optimize selects gait-optimize's spelling. */
+static int translate(const char *verb, int argc, char **argv, int to_optimize, char **out,
+                     char (*store)[128], char *tmp)
+{
+    int i, n = 1, ns = 0;
+    tmp[0] = '\0';
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (i + 1 < argc && !strcmp(a, "--preset")) {
+            gait_env env;
+            if (tmp[0]) remove(tmp);
+            if (preset_file(verb, argv[++i], tmp, &env)) return -1;
+            if (to_optimize) out[n++] = "--from", out[n++] = "default", out[n++] = "--start";
+            else out[n++] = "--params";
+            out[n++] = tmp;
+            snprintf(store[ns], 128, "%.17g", env.incline * GX_DEG);
+            out[n++] = "--incline", out[n++] = store[ns++];
+            snprintf(store[ns], 128, "%.17g", env.load);
+            out[n++] = "--load", out[n++] = store[ns++];
+        } else if (to_optimize && i + 1 < argc && !strcmp(a, "--params")) {
+            out[n++] = "--from", out[n++] = "default", out[n++] = "--start", out[n++] = argv[++i];
+        } else if (to_optimize && i + 1 < argc &&
+                   (!strcmp(a, "--rtol") || !strcmp(a, "--atol") || !strcmp(a, "--h-max") ||
+                    !strcmp(a, "--max-evals"))) {
+            const char *key = a[2] == 'r' ? "rtol" : a[2] == 'a' ? "atol" : a[2] == 'h' ? "h_max" : "max_evals";
+            snprintf(store[ns], 128, "%s=%s", key, argv[++i]);
+            out[n++] = "--env", out[n++] = store[ns++];
+        } else out[n++] = argv[i];
+        if (ns > 60) return -1;
+    }
+    out[n] = NULL;
+    return 0;
+}
+
+static const char optimize_help[] =
+"usage: gait optimize [options]   (runs gait-optimize, the optimiser example)\n"
+"  CMA-ES over the free design variables, minimising the objective, with one\n"
+"  progress line per generation. The gait options are translated:\n"
+"  --preset NAME      start from the preset, in its environment\n"
+"                     (--from default --start FILE --incline DEG --load KG)\n"
+"  --params FILE      start from the default gait with FILE over it\n"
+"                     (--from default --start FILE)\n"
+"  --rtol, --atol, --h-max, --max-evals X   become --env rtol=X, ...\n"
+"  --incline DEG, --load KG, --speed M/S, --duration S are passed on; so is\n"
+"  every other option (--pop, --seed, --gens, --threads, --out, --checkpoint,\n"
+"  --resume, --log, ...: gait-optimize --help lists them).\n"
+"  The helper is looked for in $GAIT_OPTIMIZE, next to this program (as\n"
+"  gait-optimize, then optimize), then on PATH.\n"
+"exit: the helper's exit code (0 done, 2 bad option), 127 helper not found\n";
+
+static const char report_help[] =
+"usage: gait report [options]   (runs gait-walk, the gait-cycle report example)\n"
+"  Simulates one gait and compares its mean gait cycle with Bovi et al. 2011:\n"
+"  spatio-temporal table, % within 1 SD, a CSV table and an SVG figure (what\n"
+"  `make run` prints).\n"
+"  --preset NAME      the preset in its environment (--params FILE\n"
+"                     --incline DEG --load KG)\n"
+"  --params FILE, --incline DEG, --load KG, --duration S, --csv FILE,\n"
+"  --svg FILE, --quiet and any other option are passed on to gait-walk\n"
+"  (gait-walk --help lists what it accepts).\n"
+"  The helper is looked for in $GAIT_WALK, next to this program (as\n"
+"  gait-walk, then walk), then on PATH.\n"
+"exit: the helper's exit code (0 walked, 1 fell, 2 bad option), 127 helper\n"
+"      not found\n";
+
+static int cmd_helper(int argc, char **argv, const char *argv0, int to_optimize)
+{
+    const char *verb = to_optimize ? "optimize" : "report";
+    char store[64][128], tmp[64];
+    char **args;
+    int i, rc;
+    for (i = 1; i < argc; i++)
+        if (is_help(argv[i])) {
+            printf("%s", to_optimize ? optimize_help : report_help);
+            return 0;
+        }
+    args = calloc((size_t)argc * 4 + 8, sizeof *args);
+    if (!args) return EXIT_USAGE;
+    if (translate(verb, argc, argv, to_optimize, args, store, tmp)) {
+        free(args);
+        if (tmp[0]) remove(tmp);
+        return EXIT_USAGE;
+    }
+    rc = to_optimize ? run_helper(argv0, "GAIT_OPTIMIZE", "gait-optimize", "optimize", args)
+                     : run_helper(argv0, "GAIT_WALK", "gait-walk", "walk", args);
+    if (tmp[0]) remove(tmp);
+    free(args);
+    return rc;
+}
+
+/* ================================================================ version */
+
+static int cmd_version(void)
+{
+    printf("gait %s (library %s, header %s)\n", GAIT_VERSION_STRING, gait_version(), GAIT_VERSION_STRING);
+    printf("sizeof gait_env %lu, gait_result %lu, gait_frame %lu, gait_sim %lu, gait_model %lu\n",
+           (unsigned long)sizeof(gait_env), (unsigned long)sizeof(gait_result),
+           (unsigned long)sizeof(gait_frame), (unsigned long)sizeof(gait_sim),
+           (unsigned long)sizeof(gait_model));
+    return gait_version_number() == GAIT_VERSION_NUMBER ? 0 : 1;
+}
+
+/* =================================================================== main */
+
+static const char main_help[] =
+"usage: gait VERB [options]    (gait VERB --help for each)\n"
+"  eval        objective, its terms and the gait summary of a gait\n"
+"  simulate    trajectory: CSV, OpenSim .mot and .sto, animated SVG\n"
+"  presets     list, show or evaluate the shipped gaits\n"
+"  optimize    CMA-ES optimisation (runs gait-optimize)\n"
+"  report      gait-cycle comparison with experimental data (runs gait-walk)\n"
+"  version     library version and struct sizes\n"
+"Units on the command line: degrees (incline), kg (load), m/s, s.\n"
+"Exit codes: 0 ok / walked, 1 the walker fell, 2 bad command line,\n"
+"3 file error, 127 helper program not found. See docs/cli.md.\n";
+
+int main(int argc, char **argv)
+{
+    static char help_opt[] = "--help";
+    const char *verb = argc > 1 ? argv[1] : NULL;
+    char *h[4];
+    if (!verb || is_help(verb) || !strcmp(verb, "help")) {
+        if (verb && !strcmp(verb, "help") && argc > 2) {
+            h[0] = argv[0];
+            h[1] = argv[2];
+            h[2] = help_opt;
+            h[3] = NULL;
+            argv = h;
+            argc = 3;
+            verb = argv[1];
+        } else {
+            fputs(main_help, verb ? stdout : stderr);
+            return verb ? 0 : EXIT_USAGE;
+        }
+    }
+    if (!strcmp(verb, "--version")) return cmd_version();
+    if (!strcmp(verb, "eval")) return cmd_eval(argc - 1, argv + 1);
+    if (!strcmp(verb, "simulate")) return cmd_simulate(argc - 1, argv + 1);
+    if (!strcmp(verb, "presets")) return cmd_presets(argc - 1, argv + 1);
+    if (!strcmp(verb, "optimize")) return cmd_helper(argc - 1, argv + 1, argv[0], 1);
+    if (!strcmp(verb, "report")) return cmd_helper(argc - 1, argv + 1, argv[0], 0);
+    if (!strcmp(verb, "version")) return cmd_version();
+    fprintf(stderr, "gait: unknown verb '%s'\n%s", verb, main_help);
+    return EXIT_USAGE;
+}

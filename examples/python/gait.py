@@ -1,0 +1,297 @@
+"""gait.py - the gait library from Python through ctypes (no compiled extension).
+
+Loads libgait.so and exposes the evaluation, the environment, the design
+vector and the step API. Values are SI units and radians, as in gait.h.
+Results come back as plain Python lists and dicts; NumPy arrays where NumPy is
+installed and asked for (``frames_to_arrays``).
+
+The library is looked for in $GAIT_LIB, then ../../build/libgait.so next to
+this file (a source tree), then on the system's library path.
+
+    import gait
+    r = gait.evaluate()                       # the shipped gait, level, 10 s
+    print(r["objective"], r["speed"])
+    r = gait.evaluate(env=gait.env(incline=0.05, load=8.0, duration=5.0))
+    sim = gait.Sim(gait.default_params())
+    while sim.step():
+        f = sim.frame()                       # dict: t, q, qd, moment, ...
+"""
+import ctypes
+import ctypes.util
+import math
+import os
+
+NQ, NMUSCLE, NPARAM = 9, 16, 74
+END_NAMES = {0: "running", 1: "time", 2: "fall", 3: "range", 4: "integrator"}
+COORDS = ["x", "y", "lean", "hip_r", "knee_r", "ankle_r", "hip_l", "knee_l", "ankle_l"]
+MUSCLES = [m + "_" + s for s in ("r", "l")
+           for m in ("ILPSO", "GMAX", "HAMS", "RF", "VAS", "GAS", "SOL", "TA")]
+MODE_STANCE = 0
+
+# A gait_sim is used only through pointers, so Python never needs its layout;
+# the buffer must only be at least sizeof(gait_sim) (about 28 kB; checked by
+# tests/test_python.py against `gait version`).
+SIM_BYTES = 1 << 20
+
+
+class Env(ctypes.Structure):
+    """struct gait_env (gait.h)."""
+    _fields_ = [(n, ctypes.c_double) for n in
+                ("incline", "load", "duration", "target_speed", "rtol", "atol",
+                 "h_init", "h_min", "h_max")] + \
+               [("max_steps", ctypes.c_long), ("max_evals", ctypes.c_long)]
+
+
+class Result(ctypes.Structure):
+    """struct gait_result (gait.h)."""
+    _fields_ = [(n, ctypes.c_double) for n in
+                ("objective", "j_fail", "j_vel", "j_head", "j_effort", "t_fall", "t_end")] + \
+               [("end_reason", ctypes.c_int), ("end_status", ctypes.c_int),
+                ("distance", ctypes.c_double), ("speed", ctypes.c_double),
+                ("heel_strikes", ctypes.c_int), ("heel_strikes_leg", ctypes.c_int * 2),
+                ("metabolic", ctypes.c_double), ("hpe", ctypes.c_double),
+                ("steps", ctypes.c_long), ("rejected", ctypes.c_long), ("evals", ctypes.c_long)]
+
+
+class Frame(ctypes.Structure):
+    """struct gait_frame (gait.h)."""
+    _fields_ = [("t", ctypes.c_double), ("q", ctypes.c_double * NQ), ("qd", ctypes.c_double * NQ),
+                ("moment", ctypes.c_double * 6), ("limit_torque", ctypes.c_double * 6),
+                ("muscle_force", ctypes.c_double * NMUSCLE), ("muscle_act", ctypes.c_double * NMUSCLE),
+                ("muscle_exc", ctypes.c_double * NMUSCLE), ("muscle_len", ctypes.c_double * NMUSCLE),
+                ("muscle_vel", ctypes.c_double * NMUSCLE), ("grf", (ctypes.c_double * 2) * 2),
+                ("com", ctypes.c_double * 2), ("com_vel", ctypes.c_double * 2),
+                ("head_vel", ctypes.c_double * 2), ("metabolic", ctypes.c_double),
+                ("mode", ctypes.c_int * 2), ("touch", ctypes.c_int * 2)]
+
+
+def _find_library():
+    here = os.path.dirname(os.path.abspath(__file__))
+    for path in (os.environ.get("GAIT_LIB"),
+                 os.path.join(here, "..", "..", "build", "libgait.so")):
+        if path and os.path.exists(path):
+            return path
+    return ctypes.util.find_library("gait")
+
+
+def _load(path=None):
+    path = path or _find_library()
+    if not path:
+        raise OSError("libgait.so not found: build it (make) or set GAIT_LIB")
+    lib = ctypes.CDLL(path)
+    D, I, P = ctypes.c_double, ctypes.c_int, ctypes.POINTER
+    sigs = {
+        "gait_version": (ctypes.c_char_p, []),
+        "gait_version_number": (I, []),
+        "gait_status_string": (ctypes.c_char_p, [I]),
+        "gait_param_count": (I, []),
+        "gait_param_name": (ctypes.c_char_p, [I]),
+        "gait_param_unit": (ctypes.c_char_p, [I]),
+        "gait_param_lower": (D, [I]),
+        "gait_param_upper": (D, [I]),
+        "gait_params_default": (None, [P(D)]),
+        "gait_params_guess": (None, [P(D)]),
+        "gait_params_parse": (I, [ctypes.c_char_p, ctypes.c_size_t, P(D), P(I)]),
+        "gait_preset_count": (I, []),
+        "gait_preset_name": (ctypes.c_char_p, [I]),
+        "gait_preset_description": (ctypes.c_char_p, [I]),
+        "gait_preset": (I, [I, P(D), P(Env)]),
+        "gait_env_default": (None, [P(Env)]),
+        "gait_env_check": (I, [P(Env)]),
+        "gait_eval": (I, [P(D), P(Env), P(Result)]),
+        "gait_sim_init": (I, [ctypes.c_void_p, P(D), P(Env)]),
+        "gait_sim_step": (I, [ctypes.c_void_p]),
+        "gait_sim_time": (D, [ctypes.c_void_p]),
+        "gait_sim_done": (I, [ctypes.c_void_p]),
+        "gait_sim_frame": (None, [ctypes.c_void_p, P(Frame)]),
+        "gait_sim_result": (None, [ctypes.c_void_p, P(Result)]),
+    }
+    for name, (res, args) in sigs.items():
+        fn = getattr(lib, name)
+        fn.restype, fn.argtypes = res, args
+    return lib
+
+
+lib = _load()
+
+
+class GaitError(Exception):
+    """A library call returned an error status."""
+
+    def __init__(self, status):
+        super().__init__(lib.gait_status_string(status).decode())
+        self.status = status
+
+
+def version():
+    return lib.gait_version().decode()
+
+
+def param_names():
+    return [lib.gait_param_name(i).decode() for i in range(lib.gait_param_count())]
+
+
+def _vector(fill):
+    p = (ctypes.c_double * NPARAM)()
+    fill(p)
+    return list(p)
+
+
+def default_params():
+    """The shipped walking gait (74 values)."""
+    return _vector(lib.gait_params_default)
+
+
+def guess_params():
+    """The initial guess of docs/model.md sec. 9.1."""
+    return _vector(lib.gait_params_guess)
+
+
+def parse_params(text, base=None):
+    """'name value' lines over base (default: the shipped gait)."""
+    p = (ctypes.c_double * NPARAM)(*(base if base is not None else default_params()))
+    data = text.encode()
+    line = ctypes.c_int(0)
+    st = lib.gait_params_parse(data, len(data), p, ctypes.byref(line))
+    if st != 0:
+        raise GaitError(st)
+    return list(p)
+
+
+def presets():
+    """[(name, description)] of the shipped gaits."""
+    return [(lib.gait_preset_name(i).decode(), lib.gait_preset_description(i).decode())
+            for i in range(lib.gait_preset_count())]
+
+
+def preset(name):
+    """(params, env) of a shipped gait."""
+    for i, (n, _) in enumerate(presets()):
+        if n == name:
+            p = (ctypes.c_double * NPARAM)()
+            e = Env()
+            lib.gait_preset(i, p, ctypes.byref(e))
+            return list(p), e
+    raise KeyError(name)
+
+
+def env(**fields):
+    """gait_env_default() with fields changed (SI: incline in rad, load in kg)."""
+    e = Env()
+    lib.gait_env_default(ctypes.byref(e))
+    for k, v in fields.items():
+        if k not in dict(Env._fields_):
+            raise KeyError(k)
+        setattr(e, k, v)
+    return e
+
+
+def _dict(struct):
+    out = {}
+    for name, ctype in struct._fields_:
+        v = getattr(struct, name)
+        if hasattr(v, "__len__"):
+            v = [list(x) if hasattr(x, "__len__") else x for x in v]
+        out[name] = v
+    return out
+
+
+def _result(r):
+    d = _dict(r)
+    d["end"] = END_NAMES.get(r.end_reason, "unknown")
+    return d
+
+
+def _params(params):
+    params = default_params() if params is None else list(params)
+    if len(params) != NPARAM:
+        raise ValueError("need %d parameters, got %d" % (NPARAM, len(params)))
+    return (ctypes.c_double * NPARAM)(*params)
+
+
+def evaluate(params=None, env=None):
+    """gait_eval: the objective and its terms as a dict (see gait_result)."""
+    r = Result()
+    st = lib.gait_eval(_params(params), ctypes.byref(env) if env is not None else None, ctypes.byref(r))
+    if st != 0:
+        raise GaitError(st)
+    return _result(r)
+
+
+class Sim:
+    """A running simulation (gait_sim_init / step / frame / result)."""
+
+    def __init__(self, params=None, env=None):
+        self._buf = ctypes.create_string_buffer(SIM_BYTES)
+        st = lib.gait_sim_init(self._buf, _params(params), ctypes.byref(env) if env is not None else None)
+        if st != 0:
+            raise GaitError(st)
+
+    def step(self):
+        """One accepted integrator step; False once the run has ended."""
+        return lib.gait_sim_step(self._buf) == 0
+
+    @property
+    def time(self):
+        return lib.gait_sim_time(self._buf)
+
+    @property
+    def done(self):
+        return bool(lib.gait_sim_done(self._buf))
+
+    def frame(self):
+        """The derived quantities now, as a dict of numbers and lists."""
+        f = Frame()
+        lib.gait_sim_frame(self._buf, ctypes.byref(f))
+        return _dict(f)
+
+    def result(self):
+        r = Result()
+        lib.gait_sim_result(self._buf, ctypes.byref(r))
+        return _result(r)
+
+    def frames(self, every=1):
+        """The frame now, then after every `every` steps and at the end."""
+        n = 0
+        yield self.frame()
+        while not self.done:
+            more = self.step()
+            n += 1
+            if n % every == 0 or not more:
+                yield self.frame()
+
+
+def frames_to_arrays(frames):
+    """{field: array} from a list of frame dicts: NumPy arrays if NumPy is
+    installed, else lists (one entry per frame)."""
+    out = {k: [f[k] for f in frames] for k in (frames[0] if frames else {})}
+    try:
+        import numpy
+    except ImportError:
+        return out
+    return {k: numpy.asarray(v) for k, v in out.items()}
+
+
+def gait_cycles(frames, key, index=None, points=101, skip=2):
+    """Mean gait cycle of frames[key][index] from right heel strike to right
+    heel strike (the first `skip` strides left out), resampled to `points`.
+    Returns (percent, mean, per-stride curves) as lists."""
+    strikes = [i for i in range(1, len(frames))
+               if frames[i]["mode"][0] == MODE_STANCE and frames[i - 1]["mode"][0] != MODE_STANCE]
+    curves = []
+    for a, b in zip(strikes[skip:], strikes[skip + 1:]):
+        t = [frames[i]["t"] for i in range(a, b + 1)]
+        v = [frames[i][key] if index is None else frames[i][key][index] for i in range(a, b + 1)]
+        curve, j = [], 0
+        for k in range(points):
+            tk = t[0] + (t[-1] - t[0]) * k / (points - 1)
+            while j + 1 < len(t) - 1 and t[j + 1] < tk:
+                j += 1
+            w = 0.0 if t[j + 1] == t[j] else (tk - t[j]) / (t[j + 1] - t[j])
+            curve.append(v[j] + min(max(w, 0.0), 1.0) * (v[j + 1] - v[j]))
+        curves.append(curve)
+    mean = [sum(c[k] for c in curves) / len(curves) for k in range(points)] if curves else []
+    return [100.0 * k / (points - 1) for k in range(points)], mean, curves
+
+
+DEG = 180.0 / math.pi

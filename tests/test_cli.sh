@@ -1,0 +1,107 @@
+#!/bin/sh
+# test_cli.sh BUILD - the command-line tool BUILD/gait: --help of every verb,
+# exit codes (0 walked, 1 fell, 2 usage, 3 file, 127 helper not found),
+# eval's objective bits against `presets --eval`, the files of `simulate`, and
+# `optimize` / `report` running the built helpers. Run by `make test`.
+set -u
+build=${1:-build}
+gait="$build/gait"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+passes=0
+
+check() { # check DESCRIPTION EXPECTED-EXIT COMMAND...
+    what=$1 want=$2
+    shift 2
+    "$@" >"$tmp/out" 2>"$tmp/err"
+    got=$?
+    if [ "$got" -eq "$want" ]; then
+        passes=$((passes + 1))
+    else
+        fails=$((fails + 1))
+        echo "FAIL test_cli: $what: exit $got, expected $want ($*)"
+        sed 's/^/  | /' "$tmp/err" | head -5
+    fi
+}
+
+expect() { # expect DESCRIPTION SHELL-CONDITION
+    if eval "$2"; then passes=$((passes + 1)); else
+        fails=$((fails + 1))
+        echo "FAIL test_cli: $1: $2"
+    fi
+}
+
+# help and usage
+check "gait --help" 0 "$gait" --help
+for v in eval simulate presets optimize report; do
+    check "$v --help" 0 "$gait" "$v" --help
+    expect "$v --help prints its usage" "grep -q '^usage: gait $v' '$tmp/out'"
+    expect "$v --help gives exit codes" "grep -q '^exit:' '$tmp/out'"
+done
+check "help eval" 0 "$gait" help eval
+check "no verb" 2 "$gait"
+check "unknown verb" 2 "$gait" frobnicate
+check "unknown option" 2 "$gait" eval --frobnicate
+check "missing value" 2 "$gait" eval --load
+check "not a number" 2 "$gait" eval --load heavy
+check "incline out of range (degrees)" 2 "$gait" eval --incline 50
+expect "the range is given in degrees" "grep -q 'incline 50 deg' '$tmp/err'"
+check "unknown preset" 2 "$gait" eval --preset no-such-gait
+check "missing parameter file" 3 "$gait" eval --params "$tmp/none.txt"
+printf 'G_NO_SUCH 1\n' >"$tmp/bad.txt"
+check "bad parameter file" 3 "$gait" eval --params "$tmp/bad.txt"
+check "version" 0 "$gait" version
+
+# eval: the same objective bits as the preset evaluation (gait_eval)
+check "eval 1 s" 0 "$gait" eval --duration 1 --json
+obj=$(sed -n 's/.*"objective": \([^,]*\),.*/\1/p' "$tmp/out")
+check "presets --eval level 1 s" 0 "$gait" presets --eval level --duration 1 --json
+obj2=$(sed -n 's/.*"objective": \([^,]*\),.*/\1/p' "$tmp/out")
+expect "eval and presets --eval agree to 17 digits ($obj, $obj2)" "[ -n '$obj' ] && [ '$obj' = '$obj2' ]"
+check "eval text" 0 "$gait" eval --duration 1
+expect "eval prints the objective" "grep -q '^objective  *$obj ' '$tmp/out'"
+# a fall is exit 1 (the default gait falls within 2 s on a 12 deg slope)
+check "eval of a fall" 1 "$gait" eval --incline 12 --duration 3
+expect "the fall is reported" "grep -q 'FELL' '$tmp/out'"
+
+# presets: listed, shown as a parameter file that reads back
+check "presets" 0 "$gait" presets
+expect "presets lists level" "grep -q '^level ' '$tmp/out'"
+check "presets --show level" 0 "$gait" presets --show level
+cp "$tmp/out" "$tmp/level.txt"
+check "eval --params (the shown preset)" 0 "$gait" eval --params "$tmp/level.txt" --duration 1 --json
+obj3=$(sed -n 's/.*"objective": \([^,]*\),.*/\1/p' "$tmp/out")
+expect "a shown preset reads back to the same bits" "[ '$obj3' = '$obj' ]"
+check "presets --show unknown" 2 "$gait" presets --show no-such-gait
+
+# simulate: every format, 100 Hz by default, a window, a chosen rate
+check "simulate all formats" 0 "$gait" simulate --duration 1 --csv "$tmp/t.csv" --mot "$tmp/t.mot" \
+    --sto "$tmp/t.sto" --svg "$tmp/t.svg" --quiet
+expect "CSV: names, units, 101 rows" "[ \$(wc -l <'$tmp/t.csv') -eq 103 ]"
+expect "CSV: a units row" "sed -n 2p '$tmp/t.csv' | grep -q '^s,m,m,rad,'"
+expect "mot: nRows=101" "grep -qx 'nRows=101' '$tmp/t.mot'"
+expect "mot: inDegrees=yes" "grep -qx 'inDegrees=yes' '$tmp/t.mot'"
+expect "sto: inDegrees=no" "grep -qx 'inDegrees=no' '$tmp/t.sto'"
+expect "svg: animated" "grep -q '<animate ' '$tmp/t.svg'"
+check "simulate a window at 20 Hz to stdout" 0 "$gait" simulate --duration 1 --rate 20 --from 0.5 \
+    --csv - --degrees
+expect "window: 11 rows from 0.5 s" "[ \$(wc -l <'$tmp/out') -eq 13 ] && sed -n 3p '$tmp/out' | grep -q '^0.5,'"
+check "simulate with nothing to write" 2 "$gait" simulate --duration 1
+check "simulate to an unwritable file" 3 "$gait" simulate --duration 0.2 --csv "$tmp/no/such/dir.csv"
+check "simulate a fall still writes" 1 "$gait" simulate --incline 12 --duration 3 --mot "$tmp/f.mot" --quiet
+expect "the fall's file" "[ -s '$tmp/f.mot' ]"
+
+# optimize and report run the helpers next to the gait binary
+check "optimize (2 generations)" 0 "$gait" optimize --gens 2 --pop 4 --threads 1 --duration 0.2 \
+    --preset level --rtol 1e-5 --out "$tmp/best.txt"
+expect "optimize wrote its best vector" "[ -s '$tmp/best.txt' ]"
+check "optimize passes bad options back" 2 "$gait" optimize --pop 1
+check "report" 0 "$gait" report --preset level --duration 3 --quiet --csv "$tmp/c.csv" --svg "$tmp/c.svg"
+expect "report wrote its figure" "[ -s '$tmp/c.svg' ] && [ -s '$tmp/c.csv' ]"
+mkdir "$tmp/alone"
+cp "$gait" "$tmp/alone/gait"
+check "a helper that is not there" 127 env PATH=/nonexistent GAIT_WALK= "$tmp/alone/gait" report
+
+echo "test_cli: $passes passed, $fails failed"
+[ "$fails" -eq 0 ]

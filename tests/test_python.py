@@ -1,0 +1,105 @@
+"""test_python.py BUILD - the ctypes module (examples/python/gait.py): struct
+sizes against the C compiler's (`BUILD/gait version`), the objective's bits
+against the command-line tool, the step API against gait_eval, bad input, and
+the NumPy path where NumPy exists. Prints "N passed, N failed"."""
+import json
+import math
+import os
+import subprocess
+import sys
+
+build = sys.argv[1] if len(sys.argv) > 1 else "build"
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples", "python"))
+import gait  # noqa: E402
+
+passed = failed = 0
+
+
+def check(cond, what):
+    global passed, failed
+    if cond:
+        passed += 1
+    else:
+        failed += 1
+        print("FAIL test_python: " + what)
+
+
+def tool(*args):
+    return subprocess.run([os.path.join(build, "gait")] + list(args), capture_output=True, text=True)
+
+
+# the ctypes structs have the C layout's sizes, the sim buffer is big enough
+out = tool("version").stdout
+sizes = dict((k, int(v)) for k, v in
+             (item.split() for item in out.split("sizeof ", 1)[1].split(", ")))
+import ctypes  # noqa: E402
+check(sizes["gait_env"] == ctypes.sizeof(gait.Env), "sizeof gait_env %d" % sizes["gait_env"])
+check(sizes["gait_result"] == ctypes.sizeof(gait.Result), "sizeof gait_result")
+check(sizes["gait_frame"] == ctypes.sizeof(gait.Frame), "sizeof gait_frame")
+check(sizes["gait_sim"] <= gait.SIM_BYTES, "gait_sim fits the buffer")
+check(gait.version() in out, "version " + gait.version())
+
+# the design vector and presets
+names = gait.param_names()
+check(len(names) == 74 and len(set(names)) == 74, "74 unique parameter names")
+p = gait.default_params()
+check(len(p) == 74 and all(math.isfinite(x) for x in p), "default params")
+check(gait.parse_params("%s 0.0375\n" % names[3])[3] == 0.0375, "parse_params")
+try:
+    gait.parse_params("no_such_name 1\n")
+    check(False, "parse error raises")
+except gait.GaitError as e:
+    check(e.status == -7, "parse error is GAIT_EPARSE")
+check(any(n == "level" for n, _ in gait.presets()), "the level preset")
+pl, el = gait.preset("level")
+check(pl == p and el.duration == 10.0, "level = the default gait")
+
+# evaluate: the same bits as `gait eval --json` (both through gait_eval)
+e = gait.env(duration=1.0)
+r = gait.evaluate(p, e)
+j = json.loads(tool("eval", "--duration", "1", "--json").stdout)
+check(r["objective"].hex() == float(j["objective"]).hex(),
+      "objective %r vs the tool's %r" % (r["objective"], j["objective"]))
+check(r["end"] == "time" and r["heel_strikes"] == j["heel_strikes_right"] + j["heel_strikes_left"],
+      "end and heel strikes")
+rl = gait.evaluate(p, gait.env(duration=1.0, load=24.0, incline=0.0873))
+check(rl["objective"] != r["objective"], "the environment is used")
+
+# the step API gives gait_eval's result
+sim = gait.Sim(p, e)
+frames = list(sim.frames())
+res = sim.result()
+check(sim.done and res["objective"] == r["objective"], "step API = gait_eval")
+check(len(frames) == res["steps"] + 1, "a frame per step (%d, %d steps)" % (len(frames), res["steps"]))
+check(all(b["t"] > a["t"] for a, b in zip(frames, frames[1:])), "time increases")
+f = frames[-1]
+check(len(f["q"]) == 9 and len(f["muscle_force"]) == 16 and len(f["grf"]) == 2, "frame fields")
+check(abs(f["t"] - 1.0) < 1e-12, "ends at the duration")
+
+# bad input
+try:
+    gait.evaluate([float("nan")] * 74)
+    check(False, "NaN parameters raise")
+except gait.GaitError as err:
+    check(err.status == -1, "NaN parameters are GAIT_EINVAL")
+try:
+    gait.Sim(p, gait.env(incline=2.0))
+    check(False, "a bad environment raises")
+except gait.GaitError as err:
+    check(err.status == -1, "a bad environment is GAIT_EINVAL")
+try:
+    gait.evaluate([0.0] * 3)
+    check(False, "a short vector raises")
+except ValueError:
+    check(True, "")
+
+# lists, or NumPy arrays when NumPy is installed
+arr = gait.frames_to_arrays(frames)
+try:
+    import numpy
+    check(isinstance(arr["q"], numpy.ndarray) and arr["q"].shape == (len(frames), 9), "NumPy arrays")
+except ImportError:
+    check(isinstance(arr["q"], list) and len(arr["q"]) == len(frames), "lists without NumPy")
+
+print("test_python: %d passed, %d failed" % (passed, failed))
+sys.exit(1 if failed else 0)
