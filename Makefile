@@ -219,7 +219,10 @@ ifeq ($(findstring sanitize,$(XCFLAGS)),)
 EXAMPLE_SMOKE += sh tests/test_python.sh $(BUILD);
 endif
 VALGRIND_SUITES += export
-.PHONY: install-tools uninstall-tools
+check: check-svg
+check-svg: $(BUILD)/gait
+	sh tests/check_svg_render.sh $(BUILD)
+.PHONY: install-tools uninstall-tools check-svg
 install: install-tools
 uninstall: uninstall-tools
 install-tools: $(BUILD)/gait $(BUILD)/optimize $(BUILD)/walk
@@ -230,3 +233,47 @@ install-tools: $(BUILD)/gait $(BUILD)/optimize $(BUILD)/walk
 uninstall-tools:
 	rm -f $(DESTDIR)$(BINDIR)/gait $(DESTDIR)$(BINDIR)/gait-optimize \
 	    $(DESTDIR)$(BINDIR)/gait-walk
+
+# ------------------------------------------------ amalgamation (issue 9)
+# The library as one gait.c beside gait.h, for copy-in embedding (as SQLite
+# ships): src/*.c in order, src/gait_internal.h inlined once and the .def
+# tables at each include. check-amalgamation compiles it alone with
+# -std=c99 -pedantic -Werror, runs the whole test suite against it, and
+# checks that the tool built on it prints the same objectives (17 digits,
+# so the same bits) as the normal build.
+AMALG := $(BUILD)/amalgamation
+.PHONY: amalgamation check-amalgamation
+amalgamation: $(AMALG)/gait.c $(AMALG)/gait.h
+
+$(AMALG)/gait.h: gait.h
+	@mkdir -p $(@D)
+	cp gait.h $@
+
+$(AMALG)/gait.c: $(SRC) $(HEADERS) Makefile
+	@mkdir -p $(@D)
+	awk 'BEGIN { print "/* gait.c - the gait library " \
+	        "(every file of src/ in one; made by make amalgamation). */" } \
+	    FNR == 1 { print "/* ---- " FILENAME " ---- */" } \
+	    /^#include "(\.\.\/)?gait\.h"/ { print "#include \"gait.h\""; next } \
+	    /^#include "gait_internal\.h"/ { if (!seen++) inline("src/gait_internal.h"); next } \
+	    /^#include "[A-Za-z_0-9]*\.def"/ { f = $$2; gsub(/"/, "", f); inline("src/" f); next } \
+	    { print } \
+	    function inline(path,   l) { \
+	        while ((getline l < path) > 0) { \
+	            if (l ~ /^#include "\.\.\/gait\.h"/) l = "#include \"gait.h\""; print l } \
+	        close(path) }' $(SRC) > $@
+
+check-amalgamation: $(AMALG)/gait.c $(AMALG)/gait.h $(TEST_OBJ) $(BUILD)/gait
+	$(CC) $(CFLAGS) $(STD_CFLAGS) $(XCFLAGS) -Werror -c -o $(AMALG)/gait.o $(AMALG)/gait.c
+	$(CC) $(ALL_CFLAGS) -pthread $(LDFLAGS) -o $(AMALG)/run_tests $(TEST_OBJ) \
+	    $(AMALG)/gait.o $(LDLIBS) -lm
+	$(AMALG)/run_tests
+	$(CC) $(CFLAGS) $(STD_CFLAGS) $(XCFLAGS) -Werror -I$(AMALG) -Iexamples -pthread $(LDFLAGS) \
+	    -o $(AMALG)/gait examples/gait.c $(AMALG)/gait.o $(LDLIBS) -lm
+	set -e; for a in "presets --eval --json" "eval --json --load 8 --incline 3" \
+	        "eval --json --preset level --speed 1.2 --duration 4 --rtol 1e-7"; do \
+	    $(BUILD)/gait $$a > $(AMALG)/normal.out || [ $$? -eq 1 ]; \
+	    $(AMALG)/gait $$a > $(AMALG)/amalg.out || [ $$? -eq 1 ]; \
+	    cmp $(AMALG)/normal.out $(AMALG)/amalg.out; done
+	@echo "check-amalgamation: same objectives to the bit"
+check: check-amalgamation

@@ -511,9 +511,16 @@ static void gx_shapes(const gx_sample *s, gx_shape sh[GX_NSHAPE])
 {
     gx_leg(s, 1, &sh[GX_LEG_L]);
     gx_leg(s, 0, &sh[GX_LEG_R]);
-    sh[GX_TRUNK].n = 0;
-    gx_push(&sh[GX_TRUNK], s->pt[GAIT_PT_HIP]);
-    gx_push(&sh[GX_TRUNK], s->pt[GAIT_PT_HEAD]);
+    {
+        /* the trunk ends at the head's centre, 0.1 m below the head point */
+        const double *h = s->pt[GAIT_PT_HIP], *t = s->pt[GAIT_PT_HEAD];
+        double len = hypot(t[0] - h[0], t[1] - h[1]), c[2];
+        c[0] = t[0] - 0.1 * (t[0] - h[0]) / len;
+        c[1] = t[1] - 0.1 * (t[1] - h[1]) / len;
+        sh[GX_TRUNK].n = 0;
+        gx_push(&sh[GX_TRUNK], h);
+        gx_push(&sh[GX_TRUNK], c);
+    }
     gx_pack(s, &sh[GX_PACK]);
     gx_arrow(s, 0, &sh[GX_GRF_R]);
     gx_arrow(s, 1, &sh[GX_GRF_L]);
@@ -555,13 +562,11 @@ static void gx_svg_points(FILE *f, const gx_shape *sh)
     for (j = 0; j < sh->n; j++) fprintf(f, "%s%.3f,%.3f", j ? " " : "", sh->p[j][0], sh->p[j][1]);
 }
 
-/* The head: a circle of radius 0.1 m just below the head point. */
+/* The head: a circle of radius 0.1 m at the trunk's end. */
 static void gx_head(const gx_shape sh[GX_NSHAPE], double c[2])
 {
-    const gx_shape *t = &sh[GX_TRUNK];
-    double dx = t->p[0][0] - t->p[1][0], dy = t->p[0][1] - t->p[1][1], len = hypot(dx, dy);
-    c[0] = t->p[1][0] + 0.1 * dx / len;
-    c[1] = t->p[1][1] + 0.1 * dy / len;
+    c[0] = sh[GX_TRUNK].p[1][0];
+    c[1] = sh[GX_TRUNK].p[1][1];
 }
 
 /* One shape (i < GX_NSHAPE) or the head's centre (GX_NSHAPE) at frame time t. */
