@@ -271,7 +271,8 @@ check-amalgamation: $(AMALG)/gait.c $(AMALG)/gait.h $(TEST_OBJ) $(BUILD)/gait
 	$(CC) $(CFLAGS) $(STD_CFLAGS) $(XCFLAGS) -Werror -I$(AMALG) -Iexamples -pthread $(LDFLAGS) \
 	    -o $(AMALG)/gait examples/gait.c $(AMALG)/gait.o $(LDLIBS) -lm
 	set -e; for a in "presets --eval --json" "eval --json --load 8 --incline 3" \
-	        "eval --json --preset level --speed 1.2 --duration 4 --rtol 1e-7"; do \
+	        "eval --json --preset level --speed 1.2 --duration 4 --rtol 1e-7" \
+	        "eval --json --integrator rkc --rtol 1e-4 --duration 4"; do \
 	    $(BUILD)/gait $$a > $(AMALG)/normal.out || [ $$? -eq 1 ]; \
 	    $(AMALG)/gait $$a > $(AMALG)/amalg.out || [ $$? -eq 1 ]; \
 	    cmp $(AMALG)/normal.out $(AMALG)/amalg.out; done

@@ -144,6 +144,7 @@ static const char common_help[] =
 "  --atol X           integrator absolute tolerance\n"
 "  --h-max S          largest integrator step in s (<= 0.005)\n"
 "  --max-evals N      budget of derivative calls\n"
+"  --integrator NAME  dopri5 (default) or rkc (docs/integrator.md)\n"
 "  --env KEY=VALUE    any gait_env field in SI units (radians for incline)\n";
 
 /* Takes a common option at argv[*i] (advancing *i past its value). Returns
@@ -151,7 +152,7 @@ static const char common_help[] =
 static int common_option(const char *verb, int argc, char **argv, int *i, gaitspec *g)
 {
     static const char *const envopt[] = {"--incline", "--load", "--speed", "--duration", "--rtol",
-                                         "--atol", "--h-max", "--max-evals", "--env"};
+                                         "--atol", "--h-max", "--max-evals", "--integrator", "--env"};
     const char *a = argv[*i];
     size_t k;
     int is_env = 0;
@@ -182,8 +183,9 @@ static int apply_env(const char *verb, const char *opt, const char *val, gait_en
 {
     static const char *const key[][2] = {{"--speed", "target_speed"}, {"--duration", "duration"},
                                          {"--rtol", "rtol"}, {"--atol", "atol"},
-                                         {"--h-max", "h_max"}, {"--max-evals", "max_evals"}};
-    double d;
+                                         {"--h-max", "h_max"}, {"--max-evals", "max_evals"},
+                                         {"--integrator", "integrator"}};
+    double d = 0.0;
     size_t k;
     if (!strcmp(opt, "--env")) {
         char name[64];
@@ -200,7 +202,7 @@ static int apply_env(const char *verb, const char *opt, const char *val, gait_en
         }
         return 0;
     }
-    if (parse_double(val, &d)) {
+    if (strcmp(opt, "--integrator") && parse_double(val, &d)) {
         fprintf(stderr, "%s %s: %s: not a finite number: '%s'\n", prog, verb, opt, val);
         return EXIT_USAGE;
     }
@@ -215,7 +217,7 @@ static int apply_env(const char *verb, const char *opt, const char *val, gait_en
     for (k = 0; k < sizeof key / sizeof key[0]; k++)
         if (!strcmp(opt, key[k][0])) {
             if (gait_env_set(env, key[k][1], val) != GAIT_OK) {
-                errmsg(verb, "cannot set %s", opt);
+                fprintf(stderr, "%s %s: cannot set %s to '%s'\n", prog, verb, opt, val);
                 return EXIT_USAGE;
             }
             return 0;
@@ -789,8 +791,9 @@ static int translate(const char *verb, int argc, char **argv, int to_optimize, c
             out[n++] = "--from", out[n++] = "default", out[n++] = "--start", out[n++] = argv[++i];
         } else if (to_optimize && i + 1 < argc &&
                    (!strcmp(a, "--rtol") || !strcmp(a, "--atol") || !strcmp(a, "--h-max") ||
-                    !strcmp(a, "--max-evals"))) {
-            const char *key = a[2] == 'r' ? "rtol" : a[2] == 'a' ? "atol" : a[2] == 'h' ? "h_max" : "max_evals";
+                    !strcmp(a, "--max-evals") || !strcmp(a, "--integrator"))) {
+            const char *key = a[2] == 'r' ? "rtol" : a[2] == 'a' ? "atol" : a[2] == 'h' ? "h_max"
+                              : a[2] == 'i' ? "integrator" : "max_evals";
             snprintf(store[ns], 128, "%s=%s", key, argv[++i]);
             out[n++] = "--env", out[n++] = store[ns++];
         } else out[n++] = argv[i];
@@ -808,7 +811,8 @@ static const char optimize_help[] =
 "                     (--from default --start FILE --incline DEG --load KG)\n"
 "  --params FILE      start from the default gait with FILE over it\n"
 "                     (--from default --start FILE)\n"
-"  --rtol, --atol, --h-max, --max-evals X   become --env rtol=X, ...\n"
+"  --rtol, --atol, --h-max, --max-evals, --integrator X   become\n"
+"                     --env rtol=X, ... (--env integrator=X)\n"
 "  --incline DEG, --load KG, --speed M/S, --duration S are passed on; so is\n"
 "  every other option (--pop, --seed, --gens, --threads, --out, --checkpoint,\n"
 "  --resume, --log, ...: gait-optimize --help lists them).\n"

@@ -52,6 +52,10 @@ check "missing parameter file" 3 "$gait" eval --params "$tmp/none.txt"
 printf 'G_NO_SUCH 1\n' >"$tmp/bad.txt"
 check "bad parameter file" 3 "$gait" eval --params "$tmp/bad.txt"
 check "version" 0 "$gait" version
+check "unknown integrator" 2 "$gait" eval --integrator euler
+check "the RKC integrator" 0 "$gait" eval --integrator rkc --rtol 1e-4 --duration 0.5
+check "simulate with RKC" 0 "$gait" simulate --integrator rkc --rtol 1e-4 --duration 0.5 --csv "$tmp/rkc.csv"
+expect "RKC: 51 samples" "[ \$(wc -l <'$tmp/rkc.csv') -eq 53 ]"
 
 # eval: the same objective bits as the preset evaluation (gait_eval)
 check "eval 1 s" 0 "$gait" eval --duration 1 --json

@@ -402,4 +402,18 @@ void test_export(void)
     check_sto(&tr);
     check_svg(&tr);
     gx_track_free(&tr);
+    /* the second integrator's dense output samples the same way */
+    env.integrator = GAIT_ODE_RKC;
+    env.rtol = 1e-4;
+    env.duration = 0.2;
+    CHECK(gx_record(p, &env, 100.0, 0.0, 1e300, &tr, &r) == GAIT_OK);
+    CHECK(tr.n == 21 && r.end_reason == GAIT_END_TIME);
+    if (tr.n == 21) {
+        long k;
+        int bad = 0;
+        for (k = 0; k < tr.n; k++) bad |= tr.s[k].f.t != (double)k / 100.0 || !isfinite(tr.s[k].f.q[GAIT_Q_KNEE_R]);
+        CHECK(!bad);
+        CHECK_NEAR(tr.s[20].f.t, 0.2, 0.0);
+    }
+    gx_track_free(&tr);
 }

@@ -27,6 +27,7 @@ COORDS = ["x", "y", "lean", "hip_r", "knee_r", "ankle_r", "hip_l", "knee_l", "an
 MUSCLES = [m + "_" + s for s in ("r", "l")
            for m in ("ILPSO", "GMAX", "HAMS", "RF", "VAS", "GAS", "SOL", "TA")]
 MODE_STANCE = 0
+DOPRI5, RKC = 0, 1  # gait_env.integrator
 
 # A gait_sim is used only through pointers, so Python never needs its layout;
 # the buffer must only be at least sizeof(gait_sim) (about 28 kB; checked by
@@ -39,7 +40,8 @@ class Env(ctypes.Structure):
     _fields_ = [(n, ctypes.c_double) for n in
                 ("incline", "load", "duration", "target_speed", "rtol", "atol",
                  "h_init", "h_min", "h_max")] + \
-               [("max_steps", ctypes.c_long), ("max_evals", ctypes.c_long)]
+               [("max_steps", ctypes.c_long), ("max_evals", ctypes.c_long),
+                ("integrator", ctypes.c_long)]
 
 
 class Result(ctypes.Structure):
