@@ -79,28 +79,37 @@ static void check_sampling(const double *p, const gait_env *env, const gx_track 
     CHECK(coarse.n == 0);
 }
 
-/* A sample inside a step is the state there: it lies between the frames at
- * the ends of the step that holds it (to the step's first-order change). */
+/* A sample inside a step is the state there, not the step's end: it lies on
+ * the chord between the frames at the step's ends to within the path's bend
+ * over the step (h^2 qdd / 8 <= h |qd(t1) - qd(t0)| / 4, with margin) and 1 %
+ * of the step's change, for every sample of the run; the step's end value
+ * would be off the chord by (1 - w) of the change. */
 static void check_exact(const double *p, const gait_env *env, const gx_track *tr)
 {
     static gait_sim sim;
     gait_frame a, b;
-    double t = 0.37;
-    int i;
+    long k = 1, inside = 0;
+    int bad = 0;
     gait_sim_init(&sim, p, env);
     gait_sim_frame(&sim, &a);
-    while (sim.ode.t < t && gait_sim_step(&sim) == GAIT_OK) gait_sim_frame(&sim, &a);
-    /* a: the frame at the end of the step that crosses t; b: before it */
-    CHECK(a.t >= t);
-    gait_sim_init(&sim, p, env);
-    gait_sim_frame(&sim, &b);
-    while (gait_sim_step(&sim) == GAIT_OK && sim.ode.t < t) gait_sim_frame(&sim, &b);
-    CHECK(b.t < t && a.t - b.t <= env->h_max);
-    for (i = 0; i < GAIT_NQ; i++) {
-        double lo = fmin(a.q[i], b.q[i]), hi = fmax(a.q[i], b.q[i]), slack = 1e-5;
-        double v = tr->s[37].f.q[i];
-        CHECK(v >= lo - slack && v <= hi + slack);
+    while (k < tr->n && gait_sim_step(&sim) != GAIT_EINVAL) {
+        b = a;
+        gait_sim_frame(&sim, &a);
+        for (; k < tr->n && tr->s[k].f.t <= a.t; k++) {
+            double w = (tr->s[k].f.t - b.t) / (a.t - b.t);
+            int i;
+            for (i = 0; i < GAIT_NQ; i++) {
+                double chord = b.q[i] + w * (a.q[i] - b.q[i]);
+                double bend = (a.t - b.t) * fabs(a.qd[i] - b.qd[i]) / 4.0;
+                bad |= !(fabs(tr->s[k].f.q[i] - chord) <= 0.01 * fabs(a.q[i] - b.q[i]) + bend + 1e-12);
+            }
+            inside += w < 0.99;
+        }
+        if (gait_sim_done(&sim)) break;
     }
+    CHECK(!bad);
+    CHECK(k == tr->n);
+    CHECK(inside > tr->n / 2); /* most samples fall strictly inside a step */
 }
 
 /* ------------------------------------------------------------------ CSV */
