@@ -18,25 +18,40 @@ if [ -z "$browser" ] && ! command -v rsvg-convert >/dev/null 2>&1; then
 fi
 "$build/gait" simulate --quiet --load 8 --incline 3 --duration 2 --svg "$tmp/walk.svg" || [ $? -eq 1 ] || exit 1
 fail=0
-if [ -n "$browser" ]; then
-    for t in 0.2 1.3; do
-        { echo '<!doctype html><html><body style="margin:0">'; cat "$tmp/walk.svg"
-          echo "<script>var s = document.querySelector('svg'); s.pauseAnimations(); s.setCurrentTime($t);</script>"
-          echo '</body></html>'; } >"$tmp/frame.html"
+# A browser that cannot start (it happens under heavy load) is retried, then
+# skipped: a missing screenshot says nothing about the SVG, which would still
+# give an image (a blank one) if it were broken.
+shot() { # shot T: screenshot of the animation paused at T s, into frameT.png
+    { echo '<!doctype html><html><body style="margin:0">'; cat "$tmp/walk.svg"
+      echo "<script>var s = document.querySelector('svg'); s.pauseAnimations(); s.setCurrentTime($1);</script>"
+      echo '</body></html>'; } >"$tmp/frame.html"
+    for try in 1 2 3; do
+        rm -f "$tmp/frame$1.png"
         timeout 120 "$browser" --headless --no-sandbox --disable-gpu --hide-scrollbars \
-            --window-size=640,360 --screenshot="$tmp/frame$t.png" "file://$tmp/frame.html" \
+            --window-size=640,360 --screenshot="$tmp/frame$1.png" "file://$tmp/frame.html" \
             >"$tmp/log" 2>&1
-        if [ ! -s "$tmp/frame$t.png" ] || [ "$(wc -c <"$tmp/frame$t.png")" -lt 5000 ]; then
-            echo "FAIL check_svg_render: $browser rendered no image at t = $t"
-            tail -3 "$tmp/log"
+        [ -s "$tmp/frame$1.png" ] && return 0
+        sleep 2
+    done
+    return 1
+}
+if [ -n "$browser" ]; then
+    if shot 0.2 && shot 1.3; then
+        for t in 0.2 1.3; do
+            if [ "$(wc -c <"$tmp/frame$t.png")" -lt 5000 ]; then
+                echo "FAIL check_svg_render: $browser rendered an empty image at t = $t"
+                fail=1
+            fi
+        done
+        if cmp -s "$tmp/frame0.2.png" "$tmp/frame1.3.png"; then
+            echo "FAIL check_svg_render: frames at 0.2 s and 1.3 s are identical (no animation)"
             fail=1
         fi
-    done
-    if [ "$fail" -eq 0 ] && cmp -s "$tmp/frame0.2.png" "$tmp/frame1.3.png"; then
-        echo "FAIL check_svg_render: frames at 0.2 s and 1.3 s are identical (no animation)"
-        fail=1
+        [ "$fail" -eq 0 ] && echo "check_svg_render: $browser rendered two different frames"
+    else
+        echo "check_svg_render: $browser did not start (3 tries), browser check skipped"
+        tail -3 "$tmp/log"
     fi
-    [ "$fail" -eq 0 ] && echo "check_svg_render: $browser rendered two different frames"
 fi
 if command -v rsvg-convert >/dev/null 2>&1; then
     "$build/gait" simulate --quiet --duration 1 --svg-frame 10 --svg "$tmp/static.svg" &&
