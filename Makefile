@@ -224,6 +224,7 @@ $(EXAMPLES) $(TEST_OBJ): $(EXAMPLE_HEADERS)
 EXAMPLE_SMOKE += sh tests/test_cli.sh $(BUILD);
 ifeq ($(findstring sanitize,$(XCFLAGS)),)
 EXAMPLE_SMOKE += sh tests/test_python.sh $(BUILD);
+test: $(LIB_SO)
 endif
 VALGRIND_SUITES += export
 check: check-svg
