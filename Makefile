@@ -2,7 +2,8 @@
 #
 #   make                  libgait.a, libgait.so and every example, in build/
 #   make test             unit tests, archive check, example smoke runs
-#   make check            -Werror rebuild, ASan+UBSan, header as C++, valgrind
+#   make check            -Werror rebuild, ASan+UBSan, header as C++, valgrind,
+#                         same bits across compilers and platforms
 #   make run              the main job: the shipped walking gait's summary
 #   make bench            speed, accuracy and memory figures
 #   make install          PREFIX=/usr/local, DESTDIR honoured
@@ -84,7 +85,7 @@ ARCHIVE_CHECK ?= 1
 .SUFFIXES:
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx \
-        check-valgrind run bench install uninstall clean FORCE
+        check-valgrind check-bits run bench install uninstall clean FORCE
 
 all: lib examples
 lib: $(LIB_A) $(LIB_SO)
@@ -147,6 +148,7 @@ check:
 	$(MAKE) check-asan
 	$(MAKE) check-cxx
 	$(MAKE) check-valgrind
+	$(MAKE) check-bits
 
 check-werror:
 	$(MAKE) BUILD=$(BUILD)/werror XCFLAGS=-Werror all test
@@ -170,6 +172,12 @@ check-valgrind: $(RUNNER)
 	    set -ex; for s in $(VALGRIND_SUITES); do \
 	        $(VALGRIND) $(VALGRIND_FLAGS) $(RUNNER) $$s; done; \
 	else echo "check-valgrind: $(VALGRIND) not installed, skipped"; fi
+
+# Same bits everywhere (docs/determinism.md): the sources built as a host
+# would, with gcc, clang, -march=native, -m32 SSE2, and AArch64 under
+# qemu-user, must give tests/golden.h to the bit; missing tools are skipped.
+check-bits:
+	sh tests/check_bits.sh $(BUILD)
 
 # ------------------------------------------------------- further targets
 # The main job: evaluate the shipped walking gait, print its summary, write

@@ -42,12 +42,22 @@ bad_refs=$(printf '%s\n' "$rows" | awk -F'|' -v list="$forbidden" '
 bad_data=$(printf '%s\n' "$rows" | awk -F'|' '
     $3 ~ /^[dDbBCgGsS]$/ && $4 !~ /^\.data\.rel\.ro/ {
         print "  " $1 " defines writable " $2 " (type " $3 ", section " $4 ")" }')
+# libm functions whose last bits differ between C libraries: the library has
+# its own (src/elementary.c, docs/determinism.md). Exactly defined ones (sqrt,
+# fabs, floor, fmod, frexp, fmin, fmax) are fine.
+inexact='sin cos tan sincos exp exp2 expm1 log log2 log10 log1p pow cbrt hypot
+atan atan2 asin acos sinh cosh tanh asinh acosh atanh erf erfc tgamma lgamma'
+bad_libm=$(printf '%s\n' "$rows" | awk -F'|' -v list="$inexact" '
+    BEGIN { n = split(list, f, /[ \n]+/); for (i = 1; i <= n; i++) bad[f[i]] = 1 }
+    $3 == "U" { name = $2; sub(/^__/, "", name); sub(/_finite$/, "", name); sub(/f$|l$/, "", name) }
+    $3 == "U" && (($2 in bad) || (name in bad)) { print "  " $1 " references " $2 }')
 asserts=$(printf '%s\n' "$rows" | awk -F'|' '$3 == "U" && $2 == "__assert_fail" { print "  " $1 }')
 
 members=$(printf '%s\n' "$rows" | cut -d'|' -f1 | sort -u | wc -l)
 defined=$(printf '%s\n' "$rows" | awk -F'|' '$3 != "U"' | wc -l)
 echo "check_archive: $lib: $members objects, $defined defined symbols"
 echo "check_archive: checked no references to:" $forbidden
+echo "check_archive: checked no inexact libm function:" $inexact
 echo "check_archive: checked no writable data (nm types d D b B C g G s S outside .data.rel.ro)"
 
 status=0
@@ -59,6 +69,11 @@ fi
 if [ -n "$bad_data" ]; then
     echo "check_archive: FAIL: writable static/global data (make it const, or move it into a caller-owned struct):"
     printf '%s\n' "$bad_data"
+    status=1
+fi
+if [ -n "$bad_libm" ]; then
+    echo "check_archive: FAIL: libm functions that differ between C libraries (use src/elementary.c):"
+    printf '%s\n' "$bad_libm"
     status=1
 fi
 if [ -n "$asserts" ]; then
