@@ -331,8 +331,18 @@ typedef struct gait_env {
  * integration settings (docs/integrator.md). */
 void gait_env_default(gait_env *env);
 
-/* Checks an environment: GAIT_OK or GAIT_EINVAL. */
+/* Checks an environment: GAIT_OK or GAIT_EINVAL (also for NULL). The ranges
+ * are those of the field comments; comparisons do not depend on excess
+ * precision (x87), and incline = M_PI/4, whose double lies below pi/4, is
+ * accepted. */
 int gait_env_check(const gait_env *env);
+
+/* Names the first invalid field of env in declaration order ("incline",
+ * "h_max", ...; "env" for a NULL env), or returns NULL if env is valid. If
+ * range is not NULL, *range is set to a static text of that field's allowed
+ * range (e.g. "(0, 0.005] s"), or NULL when valid. Both strings are static;
+ * thread-safe. */
+const char *gait_env_invalid(const gait_env *env, const char **range);
 
 /* ---------------------------------------------------------------- presets */
 

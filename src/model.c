@@ -67,11 +67,15 @@ static void merge_load(gait_model *m, double load)
     c[1] = cy;
 }
 
+/* Bounds as double objects, so that excess precision (x87) cannot move them;
+ * incline_max is the double nearest pi/4, which lies below pi/4. */
+static const double incline_max = 0.78539816339744828, load_max = 1000.0;
+
 int gait_model_init(gait_model *m, double incline, double load)
 {
     int b, p;
     if (!m || !gait_isfinite(incline) || !gait_isfinite(load)) return GAIT_EINVAL;
-    if (!(fabs(incline) < GAIT_PI / 4) || !(load >= 0.0 && load <= 1000.0))
+    if (!(fabs(incline) <= incline_max) || !(load >= 0.0 && load <= load_max))
         return GAIT_EINVAL;
 
     m->body_mass_noload = 0.0;

@@ -6,6 +6,7 @@
  * Reads and writes only caller-owned buffers; the tables are const.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -155,20 +156,84 @@ void gait_env_default(gait_env *env)
     env->max_evals = 4000000;
 }
 
+/* The range of every gait_env field, in declaration order: one row per field
+ * (a new field is one more row). The bounds are double objects, not literals:
+ * with x87 excess precision (FLT_EVAL_METHOD 2) a literal such as 0.005 is
+ * taken in long double and differs from the double 0.005 a caller stores, so
+ * comparing with it would reject the default. The incline bound is the
+ * double nearest pi/4, which lies below pi/4, so (-pi/4, pi/4) holds all
+ * doubles up to it in magnitude. */
+enum { ENV_DOUBLE, ENV_LONG };
+enum { UPPER_FIXED, UPPER_H_MAX }; /* h_init, h_min are bounded by h_max */
+static const struct env_field {
+    const char *name;
+    size_t offset;
+    int type;
+    double lo, hi;
+    int lo_open, hi_open, upper;
+    const char *range;
+} env_fields[] = {
+    {"incline", offsetof(gait_env, incline), ENV_DOUBLE, -0.78539816339744828,
+     0.78539816339744828, 0, 0, UPPER_FIXED, "(-pi/4, pi/4) rad"},
+    {"load", offsetof(gait_env, load), ENV_DOUBLE, 0.0, 1000.0, 0, 0, UPPER_FIXED,
+     "[0, 1000] kg"},
+    {"duration", offsetof(gait_env, duration), ENV_DOUBLE, 0.0, 3600.0, 1, 0, UPPER_FIXED,
+     "(0, 3600] s"},
+    {"target_speed", offsetof(gait_env, target_speed), ENV_DOUBLE, 0.0, 10.0, 0, 0,
+     UPPER_FIXED, "[0, 10] m/s"},
+    {"rtol", offsetof(gait_env, rtol), ENV_DOUBLE, 1e-12, 1.0, 0, 0, UPPER_FIXED,
+     "[1e-12, 1]"},
+    {"atol", offsetof(gait_env, atol), ENV_DOUBLE, 1e-15, 1.0, 0, 0, UPPER_FIXED,
+     "[1e-15, 1]"},
+    {"h_init", offsetof(gait_env, h_init), ENV_DOUBLE, 0.0, 0.0, 1, 0, UPPER_H_MAX,
+     "(0, h_max] s"},
+    {"h_min", offsetof(gait_env, h_min), ENV_DOUBLE, 0.0, 0.0, 1, 0, UPPER_H_MAX,
+     "(0, h_max] s"},
+    {"h_max", offsetof(gait_env, h_max), ENV_DOUBLE, 0.0, 0.005, 1, 0, UPPER_FIXED,
+     "(0, 0.005] s"},
+    {"max_steps", offsetof(gait_env, max_steps), ENV_LONG, 1.0, 0.0, 0, 0, UPPER_FIXED,
+     ">= 1"},
+    {"max_evals", offsetof(gait_env, max_evals), ENV_LONG, 7.0, 0.0, 0, 0, UPPER_FIXED,
+     ">= 7"},
+};
+#define NENV_FIELD ((int)(sizeof env_fields / sizeof env_fields[0]))
+
+/* 1 if field f of e is in its range. Longs have no upper bound. */
+static int env_field_ok(const gait_env *e, const struct env_field *f)
+{
+    const char *base = (const char *)e + f->offset;
+    double v, hi;
+    if (f->type == ENV_LONG) {
+        long n;
+        memcpy(&n, base, sizeof n);
+        return (double)n >= f->lo;
+    }
+    memcpy(&v, base, sizeof v);
+    if (!gait_isfinite(v)) return 0;
+    if (f->lo_open ? !(v > f->lo) : !(v >= f->lo)) return 0;
+    hi = f->upper == UPPER_H_MAX ? e->h_max : f->hi;
+    return f->hi_open ? v < hi : v <= hi;
+}
+
+const char *gait_env_invalid(const gait_env *env, const char **range)
+{
+    int i;
+    if (range) *range = NULL;
+    if (!env) {
+        if (range) *range = "a gait_env (not NULL)";
+        return "env";
+    }
+    for (i = 0; i < NENV_FIELD; i++) {
+        if (env_field_ok(env, &env_fields[i])) continue;
+        if (range) *range = env_fields[i].range;
+        return env_fields[i].name;
+    }
+    return NULL;
+}
+
 int gait_env_check(const gait_env *e)
 {
-    if (!e) return GAIT_EINVAL;
-    if (!gait_isfinite(e->incline) || !(fabs(e->incline) < GAIT_PI / 4)) return GAIT_EINVAL;
-    if (!(e->load >= 0.0 && e->load <= 1000.0)) return GAIT_EINVAL;
-    if (!(e->duration > 0.0 && e->duration <= 3600.0)) return GAIT_EINVAL;
-    if (!(e->target_speed >= 0.0 && e->target_speed <= 10.0)) return GAIT_EINVAL;
-    if (!(e->rtol >= 1e-12 && e->rtol <= 1.0)) return GAIT_EINVAL;
-    if (!(e->atol >= 1e-15 && e->atol <= 1.0)) return GAIT_EINVAL;
-    if (!(e->h_max > 0.0 && e->h_max <= 0.005)) return GAIT_EINVAL;
-    if (!(e->h_init > 0.0 && e->h_init <= e->h_max)) return GAIT_EINVAL;
-    if (!(e->h_min > 0.0 && e->h_min <= e->h_max)) return GAIT_EINVAL;
-    if (e->max_steps < 1 || e->max_evals < 7) return GAIT_EINVAL;
-    return GAIT_OK;
+    return gait_env_invalid(e, NULL) ? GAIT_EINVAL : GAIT_OK;
 }
 
 int gait_env_set(gait_env *env, const char *key, const char *value)

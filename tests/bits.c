@@ -4,7 +4,9 @@
  * bit. The script compiles this file together with the library's sources
  * under each compiler and flag set it tries, the way a host program that copies
  * the sources would, and runs it (under qemu-user for other architectures).
- * Prints one line; exit status 0 if both objectives match, 1 if not. */
+ * Prints one line; exit status 0 if both objectives match, 1 if they differ,
+ * 2 if an evaluation did not return GAIT_OK (on x87 too: the range checks
+ * must not depend on excess precision). */
 #include <float.h>
 #include <stdio.h>
 #include "golden.h"
@@ -25,5 +27,6 @@ int main(int argc, char **argv)
     printf("%-28s FLT_EVAL_METHOD %d: default %a (%.17g, %s), guess %a: %s\n",
            argc > 1 ? argv[1] : "bits", (int)FLT_EVAL_METHOD, rd.objective, rd.objective,
            gait_status_string(sd), rg.objective, same ? "bit-identical" : "DIFFERENT");
+    if (sd != GAIT_OK || sg != GAIT_OK) return 2;
     return same ? 0 : 1;
 }

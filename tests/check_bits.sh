@@ -11,7 +11,8 @@
 #
 # A configuration whose compiler, multilib or emulator is missing is reported
 # as skipped, not failed. The x87 configuration (excess precision) cannot give
-# the IEEE double bits and is reported for information only.
+# the IEEE double bits: its bits are reported for information only, but its
+# evaluations must return GAIT_OK.
 set -u
 
 out=${1:-build}/bits
@@ -44,8 +45,13 @@ try() {
         return 0
     fi
     ran=$((ran + 1))
-    if $runner "$exe" "$name"; then
+    $runner "$exe" "$name"
+    rc=$?
+    if [ "$rc" = 0 ]; then
         :
+    elif [ "$rc" != 1 ]; then
+        echo "check-bits: $name: FAIL: gait_eval did not return GAIT_OK (status $rc)"
+        fail=1
     elif [ "$must" = 1 ]; then
         echo "check-bits: $name: FAIL: objective bits differ from tests/golden.h"
         fail=1
@@ -68,7 +74,8 @@ try "clang aarch64 (qemu)" 1 "$QEMU_AARCH64" $CLANG --target=aarch64-linux-gnu \
     --sysroot="$AARCH64_SYSROOT" -fuse-ld="$(command -v "$AARCH64_LD" || echo none)" \
     -static -O2
 try "gcc aarch64 (qemu)" 1 "$QEMU_AARCH64" aarch64-linux-gnu-gcc -static -O2
-# x87 with excess precision (FLT_EVAL_METHOD 2): cannot match, information
+# x87 with excess precision (FLT_EVAL_METHOD 2): the bits cannot match
+# (information), but the evaluations must succeed
 try "gcc -m32 -mfpmath=387" 0 "" $GCC -m32 -mfpmath=387 -O2
 
 if [ "$fail" = 0 ]; then

@@ -2,6 +2,7 @@
  * SUITE(name) declares and runs `void test_name(void)`. */
 SUITE(api)
 SUITE(elementary)
+SUITE(env)
 SUITE(dynamics)
 SUITE(integrator)
 SUITE(contact)

@@ -876,7 +876,7 @@ static void test_init_rejects(void)
         {NAN, 0.0}, {INFINITY, 0.0}, {-INFINITY, 0.0},
         {0.1, NAN}, {0.1, INFINITY}, {0.1, -INFINITY},
         {0.1, -0.37},     {0.1, -1e-300}, {0.1, 1000.5},
-        {0.78539816339744831, 0.0}, {-0.78539816339744831, 0.0}, {0.8, 0.0}, {-1.3, 5.0},
+        {0.7853981633974484, 0.0}, {-0.7853981633974484, 0.0}, {0.8, 0.0}, {-1.3, 5.0},
     };
     unsigned char canary[sizeof(gait_model)], buf[sizeof(gait_model)];
     gait_model m;

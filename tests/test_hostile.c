@@ -298,10 +298,11 @@ static void test_param_table_edges(void)
 
 static void test_model_hostile(void)
 {
-    static const double bad_incline[] = {0.78539816339744831, -0.78539816339744831, 1.0, -2.0,
+    /* the doubles next above double(pi/4), which itself lies below pi/4 */
+    static const double bad_incline[] = {0.7853981633974484, -0.7853981633974484, 1.0, -2.0,
                                          1e300, -1e300};
     static const double bad_load[] = {-1e-300, -1.0, 1000.0000000001, 1e6, 1e308, -1e308};
-    const double q4 = 0.78539816339744831;
+    const double q4 = 0.7853981633974484;
     gait_model m, pattern;
     double q[GAIT_NQ] = {0}, qd[GAIT_NQ] = {0}, pos[2], vel[2];
     int i;

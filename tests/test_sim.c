@@ -646,7 +646,7 @@ static void test_bad_input(void)
         }
     e = env, e.load = -0.001, expect_invalid(p, &e);
     e = env, e.load = 1000.5, expect_invalid(p, &e);
-    e = env, e.incline = GAIT_PI / 4, expect_invalid(p, &e);
+    e = env, e.incline = nextafter(GAIT_PI / 4, 1.0), expect_invalid(p, &e);
     e = env, e.incline = -0.8, expect_invalid(p, &e);
     e = env, e.incline = NAN, expect_invalid(p, &e);
     e = env, e.duration = 0.0, expect_invalid(p, &e);

@@ -44,8 +44,9 @@ static void fuzz_env_base(gait_env *env)
  * independently of gait_env_check. */
 static int check_env_documented(const gait_env *e)
 {
-    const double quarter_pi = 3.14159265358979323846 / 4.0;
-    return e->incline > -quarter_pi && e->incline < quarter_pi &&
+    /* the double nearest pi/4 lies below pi/4, so it is inside (-pi/4, pi/4) */
+    const double quarter_pi = 0.78539816339744830961566084581988;
+    return e->incline >= -quarter_pi && e->incline <= quarter_pi &&
            e->load >= 0.0 && e->load <= 1000.0 &&
            e->duration > 0.0 && e->duration <= 3600.0 &&
            e->target_speed >= 0.0 && e->target_speed <= 10.0 &&
