@@ -154,6 +154,7 @@ void gait_env_default(gait_env *env)
     env->h_max = 0.005;
     env->max_steps = 1000000;
     env->max_evals = 4000000;
+    env->integrator = GAIT_ODE_DOPRI5;
 }
 
 /* The range of every gait_env field, in declaration order: one row per field
@@ -195,10 +196,13 @@ static const struct env_field {
      ">= 1"},
     {"max_evals", offsetof(gait_env, max_evals), ENV_LONG, 7.0, 0.0, 0, 0, UPPER_FIXED,
      ">= 7"},
+    {"integrator", offsetof(gait_env, integrator), ENV_LONG, GAIT_ODE_DOPRI5, GAIT_ODE_RKC, 0,
+     0, UPPER_FIXED, "0 (GAIT_ODE_DOPRI5) or 1 (GAIT_ODE_RKC)"},
 };
 #define NENV_FIELD ((int)(sizeof env_fields / sizeof env_fields[0]))
 
-/* 1 if field f of e is in its range. Longs have no upper bound. */
+/* 1 if field f of e is in its range. A long row with hi < lo has no upper
+ * bound. */
 static int env_field_ok(const gait_env *e, const struct env_field *f)
 {
     const char *base = (const char *)e + f->offset;
@@ -206,7 +210,7 @@ static int env_field_ok(const gait_env *e, const struct env_field *f)
     if (f->type == ENV_LONG) {
         long n;
         memcpy(&n, base, sizeof n);
-        return (double)n >= f->lo;
+        return (double)n >= f->lo && (f->hi < f->lo || (double)n <= f->hi);
     }
     memcpy(&v, base, sizeof v);
     if (!gait_isfinite(v)) return 0;
@@ -240,7 +244,7 @@ int gait_env_set(gait_env *env, const char *key, const char *value)
 {
     static const char *const keys[] = {"incline", "load", "duration", "target_speed",
                                        "rtol", "atol", "h_init", "h_min", "h_max",
-                                       "max_steps", "max_evals"};
+                                       "max_steps", "max_evals", "integrator"};
     double *fields[9];
     char *end;
     double v;
@@ -249,9 +253,15 @@ int gait_env_set(gait_env *env, const char *key, const char *value)
     fields[0] = &env->incline, fields[1] = &env->load, fields[2] = &env->duration;
     fields[3] = &env->target_speed, fields[4] = &env->rtol, fields[5] = &env->atol;
     fields[6] = &env->h_init, fields[7] = &env->h_min, fields[8] = &env->h_max;
-    for (i = 0; i < 11; i++)
+    for (i = 0; i < 12; i++)
         if (strcmp(key, keys[i]) == 0) break;
-    if (i == 11) return GAIT_EINVAL;
+    if (i == 12) return GAIT_EINVAL;
+    if (i == 11) { /* a method name or its number */
+        if (strcmp(value, "dopri5") == 0 || strcmp(value, "0") == 0) env->integrator = GAIT_ODE_DOPRI5;
+        else if (strcmp(value, "rkc") == 0 || strcmp(value, "1") == 0) env->integrator = GAIT_ODE_RKC;
+        else return GAIT_EPARSE;
+        return GAIT_OK;
+    }
     v = strtod(value, &end);
     if (end == value || *end != '\0' || !gait_isfinite(v)) return GAIT_EPARSE;
     if (i < 9) {

@@ -65,6 +65,9 @@ void test_env(void)
     e = d; e.h_max = 0.01; e.h_init = 1e-4; CHECK(named(&e, "h_max"));
     e = d; e.max_steps = 0; CHECK(named(&e, "max_steps"));
     e = d; e.max_evals = 6; CHECK(named(&e, "max_evals"));
+    e = d; e.integrator = 2; CHECK(named(&e, "integrator"));
+    e = d; e.integrator = -1; CHECK(named(&e, "integrator"));
+    e = d; e.integrator = GAIT_ODE_RKC; CHECK(gait_env_check(&e) == GAIT_OK);
     e = d; e.load = 0.0 / 0.0; CHECK(named(&e, "load"));
     e = d; e.duration = DBL_MAX * 2.0; CHECK(named(&e, "duration"));
     /* the first invalid field in declaration order */
