@@ -320,12 +320,16 @@ void gait_params_default(double *p);
  * ignored) into p, which should hold a starting vector: variables not named
  * keep their value. On error returns GAIT_EPARSE (unknown name, bad number,
  * trailing garbage) and, if line is not NULL, the 1-based line; p is then
- * unchanged. len is the text's length (the text need not be NUL-terminated). */
+ * unchanged. len is the text's length (the text need not be NUL-terminated).
+ * Numbers use the C conventions ('.' as the decimal point) whatever the
+ * host's locale; a ',' is a parse error. Not safe against a concurrent
+ * setlocale in another thread (localeconv is read). */
 int gait_params_parse(const char *text, size_t len, double *p, int *line);
 
 /* Writes p as "name value" lines (values to 17 significant digits, so parsing
  * gives the same bits) into buf of capacity cap, NUL-terminated. Returns the
- * length the full text needs (excluding the NUL), like snprintf. */
+ * length the full text needs (excluding the NUL), like snprintf. The
+ * decimal point is '.' whatever the host's locale. */
 size_t gait_params_format(const double *p, char *buf, size_t cap);
 
 /* ------------------------------------------------------------ environment */
@@ -389,7 +393,8 @@ int gait_preset(int i, double *params, gait_env *env);
 
 /* Sets one environment field from text, e.g. ("incline", "0.0873"). Keys are
  * the field names. Returns GAIT_OK, GAIT_EINVAL (unknown key) or GAIT_EPARSE
- * (value not a number). The value is not range-checked here. */
+ * (value not a number). The value is not range-checked here. Numbers use
+ * the C conventions ('.') whatever the host's locale. */
 int gait_env_set(gait_env *env, const char *key, const char *value);
 
 /* ---------------------------------------------------------------- results */

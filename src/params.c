@@ -5,6 +5,7 @@
  *
  * Reads and writes only caller-owned buffers; the tables are const.
  */
+#include <locale.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -57,6 +58,60 @@ void gait_params_default(double *p)
     if (p) memcpy(p, default_params, sizeof default_params);
 }
 
+/* ---------------------------------------------------- C-locale numbers */
+
+/* The host's decimal point (LC_NUMERIC), "." in the C locale. */
+static const char *locale_point(void)
+{
+    const struct lconv *lc = localeconv();
+    return lc && lc->decimal_point && lc->decimal_point[0] ? lc->decimal_point : ".";
+}
+
+/* strtod with the C conventions whatever the host's locale: the whole of s
+ * (shorter than 128 bytes) must be one finite number written with '.'. s is
+ * rewritten into the locale's form for strtod; text containing the locale's
+ * own decimal point (e.g. ',') is rejected, as in the C locale. 1 = parsed. */
+static int c_strtod(const char *s, double *v)
+{
+    char buf[128 + 8], *end;
+    const char *dp = locale_point();
+    size_t dl = strlen(dp), n = 0;
+    for (; *s; s++) {
+        if (dp[0] != '.' && strncmp(s, dp, dl) == 0) return 0;
+        if (*s == '.') {
+            if (n + dl >= 128) return 0;
+            memcpy(buf + n, dp, dl);
+            n += dl;
+        } else {
+            if (n + 1 >= 128) return 0;
+            buf[n++] = *s;
+        }
+    }
+    buf[n] = '\0';
+    if (n == 0) return 0;
+    *v = strtod(buf, &end);
+    return *end == '\0' && gait_isfinite(*v);
+}
+
+/* Replaces the locale's decimal point in the NUL-terminated line by '.';
+ * returns the new length. */
+static size_t c_point(char *line, size_t n)
+{
+    const char *dp = locale_point();
+    size_t dl = strlen(dp), i, o = 0;
+    if (dp[0] == '.' && dl == 1) return n;
+    for (i = 0; i < n;) {
+        if (strncmp(line + i, dp, dl) == 0) {
+            line[o++] = '.';
+            i += dl;
+        } else {
+            line[o++] = line[i++];
+        }
+    }
+    line[o] = '\0';
+    return o;
+}
+
 /* Copies at most cap-1 bytes of [s, e) into buf; returns 0 if it did not fit. */
 static int token_copy(const char *s, const char *e, char *buf, size_t cap)
 {
@@ -73,7 +128,7 @@ static int is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
  * -1 = error. */
 static int parse_line(const char *s, const char *e, int *index, double *value)
 {
-    char name[64], num[64], *end;
+    char name[64], num[64];
     const char *t;
     while (s < e && is_space(*s)) s++;
     if (s == e || *s == '#') return 0;
@@ -84,8 +139,7 @@ static int parse_line(const char *s, const char *e, int *index, double *value)
     for (s = t; s < e && is_space(*s); s++) {}
     for (t = s; t < e && !is_space(*t) && *t != '#'; t++) {}
     if (!token_copy(s, t, num, sizeof num)) return -1;
-    *value = strtod(num, &end);
-    if (*end != '\0' || !gait_isfinite(*value)) return -1;
+    if (!c_strtod(num, value)) return -1;
     for (s = t; s < e && is_space(*s); s++) {}
     return (s == e || *s == '#') ? 1 : -1;
 }
@@ -130,7 +184,8 @@ size_t gait_params_format(const double *p, char *buf, size_t cap)
     if (!p) return 0;
     for (i = 0; i < GAIT_NPARAM; i++) {
         int n = snprintf(line, sizeof line, "%s %.17g\n", param_table[i].name, p[i]);
-        if (n < 0) return total;
+        if (n < 0 || (size_t)n >= sizeof line) return total;
+        n = (int)c_point(line, (size_t)n);
         if (buf && total + (size_t)n < cap) memcpy(buf + total, line, (size_t)n + 1);
         else if (buf && cap) buf[total < cap ? total : cap - 1] = '\0';
         total += (size_t)n;
@@ -246,7 +301,6 @@ int gait_env_set(gait_env *env, const char *key, const char *value)
                                        "rtol", "atol", "h_init", "h_min", "h_max",
                                        "max_steps", "max_evals", "integrator"};
     double *fields[9];
-    char *end;
     double v;
     int i;
     if (!env || !key || !value) return GAIT_EINVAL;
@@ -262,8 +316,8 @@ int gait_env_set(gait_env *env, const char *key, const char *value)
         else return GAIT_EPARSE;
         return GAIT_OK;
     }
-    v = strtod(value, &end);
-    if (end == value || *end != '\0' || !gait_isfinite(v)) return GAIT_EPARSE;
+    while (*value == ' ' || *value == '\t') value++;
+    if (!c_strtod(value, &v)) return GAIT_EPARSE;
     if (i < 9) {
         *fields[i] = v;
     } else {

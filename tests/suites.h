@@ -3,6 +3,7 @@
 SUITE(api)
 SUITE(elementary)
 SUITE(env)
+SUITE(locale)
 SUITE(dynamics)
 SUITE(integrator)
 SUITE(rkc)
