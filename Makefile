@@ -6,6 +6,7 @@
 #                         same bits across compilers and platforms
 #   make run              the main job: the shipped walking gait's summary
 #   make bench            speed, accuracy and memory figures
+#   make results          regenerate docs/results.md, its figures, experiments.md
 #   make install          PREFIX=/usr/local, DESTDIR honoured
 #   make clean
 #
@@ -85,7 +86,8 @@ ARCHIVE_CHECK ?= 1
 .SUFFIXES:
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx \
-        check-valgrind check-bits run bench reproduce install uninstall clean FORCE
+        check-valgrind check-bits run bench reproduce results results-check install \
+        uninstall clean FORCE
 
 all: lib examples
 lib: $(LIB_A) $(LIB_SO)
@@ -195,6 +197,41 @@ bench: $(BUILD)/bench
 # Hours of CPU; REPRODUCE_FLAGS passes settings (e.g. GENS=100 PATIENCE=30).
 reproduce: $(BUILD)/optimize
 	OPTIMIZE=$(BUILD)/optimize OUT=$(BUILD)/reproduce $(REPRODUCE_FLAGS) sh examples/reproduce.sh all
+
+# ----------------------------------------------------------------- results
+# docs/results.md, its SVG figures, results.csv and docs/experiments.md from
+# the shipped presets (examples/results.c, docs/experiments.md; well under a
+# minute). Uses docs/experiments.txt (the record of the optimisation chains)
+# and docs/results_notes.md (hand-written interpretation) if they exist.
+# RESULTS_ARGS adds conditions, e.g. RESULTS_ARGS='try:5:0:best.txt'.
+RESULTS_ARGS ?=
+results: $(BUILD)/results
+	$(BUILD)/results --out docs \
+	    $(if $(wildcard docs/experiments.txt),--runs docs/experiments.txt) \
+	    $(if $(wildcard docs/results_notes.md),--notes docs/results_notes.md) \
+	    $(RESULTS_ARGS)
+	sh tests/check_results.sh docs $(BUILD)/results $(RESULTS_ARGS)
+
+# Fails if docs/ is not what `make results` would write now (a stale page).
+results-check: $(BUILD)/results
+	$(BUILD)/results --quiet --out $(BUILD)/results-check \
+	    $(if $(wildcard docs/experiments.txt),--runs docs/experiments.txt) \
+	    $(if $(wildcard docs/results_notes.md),--notes docs/results_notes.md) \
+	    $(RESULTS_ARGS)
+	for f in $(BUILD)/results-check/*; do cmp "$$f" "docs/$${f##*/}" || exit 1; done
+	@echo "results-check: docs/ is up to date"
+
+$(BUILD)/results: examples/gaitcycle.h examples/results_experiments.h \
+    examples/dorn2015_reported.h examples/bovi2011_medium.h examples/emg_onoff.h
+
+# make test: a short run of every preset plus one falling condition, written
+# under $(BUILD) (never docs/), then the consistency check and its self-test,
+# and the level row against build/walk's summary of the same run.
+EXAMPLE_SMOKE += $(BUILD)/results --quiet --out $(BUILD)/results-smoke --duration 4 \
+    fall5:5:0: && $(BUILD)/walk --duration 4 --csv $(BUILD)/results-smoke-walk.csv \
+    --svg $(BUILD)/results-smoke-walk.svg > $(BUILD)/results-smoke-walk.txt && \
+    sh tests/check_results.sh --self-test --walk $(BUILD)/results-smoke-walk.txt \
+    $(BUILD)/results-smoke $(BUILD)/results fall5:5:0:;
 
 # libFuzzer targets: make fuzz, make fuzz-build (docs/hardening.md).
 include tests/fuzz/fuzz.mk
