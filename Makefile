@@ -7,6 +7,7 @@
 #   make run              the main job: the shipped walking gait's summary
 #   make bench            speed, accuracy and memory figures
 #   make results          regenerate docs/results.md, its figures, experiments.md
+#   make web              the page build/web/gait.html (docs/web.md)
 #   make install          PREFIX=/usr/local, DESTDIR honoured
 #   make clean
 #
@@ -151,6 +152,7 @@ check:
 	$(MAKE) check-cxx
 	$(MAKE) check-valgrind
 	$(MAKE) check-bits
+	$(MAKE) check-web
 
 check-werror:
 	$(MAKE) BUILD=$(BUILD)/werror XCFLAGS=-Werror all test
@@ -236,6 +238,9 @@ EXAMPLE_SMOKE += $(BUILD)/results --quiet --out $(BUILD)/results-smoke --duratio
 # libFuzzer targets: make fuzz, make fuzz-build (docs/hardening.md).
 include tests/fuzz/fuzz.mk
 
+# The browser page: make web, make check-web (examples/web/web.mk, docs/web.md).
+include examples/web/web.mk
+
 # ---------------------------------------------------------------- install
 
 install: $(LIB_A) $(LIB_SO)
@@ -256,3 +261,14 @@ clean:
 	rm -rf $(BUILD)
 
 FORCE:
+
+# optimize: an IPOP search (one restart) interrupted twice, before and after
+# its restart, and resumed from its checkpoint ends with the same best vector
+# as the uninterrupted search (docs/optimize.md, "Checkpoint and resume").
+OPT_SMOKE = $(BUILD)/optimize --gens 2 --pop 4 --threads 1 --duration 0.3 --restarts 1
+EXAMPLE_SMOKE += $(OPT_SMOKE) --out $(BUILD)/smoke_ipop.txt >/dev/null && \
+    $(OPT_SMOKE) --max-evals 7 --out $(BUILD)/smoke_ipop_r.txt \
+        --checkpoint $(BUILD)/smoke_ipop_r.ckpt >/dev/null && \
+    $(BUILD)/optimize --resume $(BUILD)/smoke_ipop_r.ckpt --max-evals 17 --threads 2 >/dev/null && \
+    $(BUILD)/optimize --resume $(BUILD)/smoke_ipop_r.ckpt --max-evals 0 >/dev/null && \
+    cmp $(BUILD)/smoke_ipop.txt $(BUILD)/smoke_ipop_r.txt;
