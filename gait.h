@@ -320,12 +320,16 @@ void gait_params_default(double *p);
  * ignored) into p, which should hold a starting vector: variables not named
  * keep their value. On error returns GAIT_EPARSE (unknown name, bad number,
  * trailing garbage) and, if line is not NULL, the 1-based line; p is then
- * unchanged. len is the text's length (the text need not be NUL-terminated). */
+ * unchanged. len is the text's length (the text need not be NUL-terminated).
+ * Numbers use the C conventions ('.' as the decimal point) whatever the
+ * host's locale; a ',' is a parse error. Not safe against a concurrent
+ * setlocale in another thread (localeconv is read). */
 int gait_params_parse(const char *text, size_t len, double *p, int *line);
 
 /* Writes p as "name value" lines (values to 17 significant digits, so parsing
  * gives the same bits) into buf of capacity cap, NUL-terminated. Returns the
- * length the full text needs (excluding the NUL), like snprintf. */
+ * length the full text needs (excluding the NUL), like snprintf. The
+ * decimal point is '.' whatever the host's locale. */
 size_t gait_params_format(const double *p, char *buf, size_t cap);
 
 /* ------------------------------------------------------------ environment */
@@ -356,8 +360,18 @@ typedef struct gait_env {
  * integration settings (docs/integrator.md). */
 void gait_env_default(gait_env *env);
 
-/* Checks an environment: GAIT_OK or GAIT_EINVAL. */
+/* Checks an environment: GAIT_OK or GAIT_EINVAL (also for NULL). The ranges
+ * are those of the field comments; comparisons do not depend on excess
+ * precision (x87), and incline = M_PI/4, whose double lies below pi/4, is
+ * accepted. */
 int gait_env_check(const gait_env *env);
+
+/* Names the first invalid field of env in declaration order ("incline",
+ * "h_max", ...; "env" for a NULL env), or returns NULL if env is valid. If
+ * range is not NULL, *range is set to a static text of that field's allowed
+ * range (e.g. "(0, 0.005] s"), or NULL when valid. Both strings are static;
+ * thread-safe. */
+const char *gait_env_invalid(const gait_env *env, const char **range);
 
 /* ---------------------------------------------------------------- presets */
 
@@ -379,7 +393,8 @@ int gait_preset(int i, double *params, gait_env *env);
 
 /* Sets one environment field from text, e.g. ("incline", "0.0873"). Keys are
  * the field names. Returns GAIT_OK, GAIT_EINVAL (unknown key) or GAIT_EPARSE
- * (value not a number). The value is not range-checked here. */
+ * (value not a number). The value is not range-checked here. Numbers use
+ * the C conventions ('.') whatever the host's locale. */
 int gait_env_set(gait_env *env, const char *key, const char *value);
 
 /* ---------------------------------------------------------------- results */

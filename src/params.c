@@ -5,7 +5,9 @@
  *
  * Reads and writes only caller-owned buffers; the tables are const.
  */
+#include <locale.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -56,6 +58,60 @@ void gait_params_default(double *p)
     if (p) memcpy(p, default_params, sizeof default_params);
 }
 
+/* ---------------------------------------------------- C-locale numbers */
+
+/* The host's decimal point (LC_NUMERIC), "." in the C locale. */
+static const char *locale_point(void)
+{
+    const struct lconv *lc = localeconv();
+    return lc && lc->decimal_point && lc->decimal_point[0] ? lc->decimal_point : ".";
+}
+
+/* strtod with the C conventions whatever the host's locale: the whole of s
+ * (shorter than 128 bytes) must be one finite number written with '.'. s is
+ * rewritten into the locale's form for strtod; text containing the locale's
+ * own decimal point (e.g. ',') is rejected, as in the C locale. 1 = parsed. */
+static int c_strtod(const char *s, double *v)
+{
+    char buf[128 + 8], *end;
+    const char *dp = locale_point();
+    size_t dl = strlen(dp), n = 0;
+    for (; *s; s++) {
+        if (dp[0] != '.' && strncmp(s, dp, dl) == 0) return 0;
+        if (*s == '.') {
+            if (n + dl >= 128) return 0;
+            memcpy(buf + n, dp, dl);
+            n += dl;
+        } else {
+            if (n + 1 >= 128) return 0;
+            buf[n++] = *s;
+        }
+    }
+    buf[n] = '\0';
+    if (n == 0) return 0;
+    *v = strtod(buf, &end);
+    return *end == '\0' && gait_isfinite(*v);
+}
+
+/* Replaces the locale's decimal point in the NUL-terminated line by '.';
+ * returns the new length. */
+static size_t c_point(char *line, size_t n)
+{
+    const char *dp = locale_point();
+    size_t dl = strlen(dp), i, o = 0;
+    if (dp[0] == '.' && dl == 1) return n;
+    for (i = 0; i < n;) {
+        if (strncmp(line + i, dp, dl) == 0) {
+            line[o++] = '.';
+            i += dl;
+        } else {
+            line[o++] = line[i++];
+        }
+    }
+    line[o] = '\0';
+    return o;
+}
+
 /* Copies at most cap-1 bytes of [s, e) into buf; returns 0 if it did not fit. */
 static int token_copy(const char *s, const char *e, char *buf, size_t cap)
 {
@@ -72,7 +128,7 @@ static int is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
  * -1 = error. */
 static int parse_line(const char *s, const char *e, int *index, double *value)
 {
-    char name[64], num[64], *end;
+    char name[64], num[64];
     const char *t;
     while (s < e && is_space(*s)) s++;
     if (s == e || *s == '#') return 0;
@@ -83,8 +139,7 @@ static int parse_line(const char *s, const char *e, int *index, double *value)
     for (s = t; s < e && is_space(*s); s++) {}
     for (t = s; t < e && !is_space(*t) && *t != '#'; t++) {}
     if (!token_copy(s, t, num, sizeof num)) return -1;
-    *value = strtod(num, &end);
-    if (*end != '\0' || !gait_isfinite(*value)) return -1;
+    if (!c_strtod(num, value)) return -1;
     for (s = t; s < e && is_space(*s); s++) {}
     return (s == e || *s == '#') ? 1 : -1;
 }
@@ -129,7 +184,8 @@ size_t gait_params_format(const double *p, char *buf, size_t cap)
     if (!p) return 0;
     for (i = 0; i < GAIT_NPARAM; i++) {
         int n = snprintf(line, sizeof line, "%s %.17g\n", param_table[i].name, p[i]);
-        if (n < 0) return total;
+        if (n < 0 || (size_t)n >= sizeof line) return total;
+        n = (int)c_point(line, (size_t)n);
         if (buf && total + (size_t)n < cap) memcpy(buf + total, line, (size_t)n + 1);
         else if (buf && cap) buf[total < cap ? total : cap - 1] = '\0';
         total += (size_t)n;
@@ -156,21 +212,87 @@ void gait_env_default(gait_env *env)
     env->integrator = GAIT_ODE_DOPRI5;
 }
 
+/* The range of every gait_env field, in declaration order: one row per field
+ * (a new field is one more row). The bounds are double objects, not literals:
+ * with x87 excess precision (FLT_EVAL_METHOD 2) a literal such as 0.005 is
+ * taken in long double and differs from the double 0.005 a caller stores, so
+ * comparing with it would reject the default. The incline bound is the
+ * double nearest pi/4, which lies below pi/4, so (-pi/4, pi/4) holds all
+ * doubles up to it in magnitude. */
+enum { ENV_DOUBLE, ENV_LONG };
+enum { UPPER_FIXED, UPPER_H_MAX }; /* h_init, h_min are bounded by h_max */
+static const struct env_field {
+    const char *name;
+    size_t offset;
+    int type;
+    double lo, hi;
+    int lo_open, hi_open, upper;
+    const char *range;
+} env_fields[] = {
+    {"incline", offsetof(gait_env, incline), ENV_DOUBLE, -0.78539816339744828,
+     0.78539816339744828, 0, 0, UPPER_FIXED, "(-pi/4, pi/4) rad"},
+    {"load", offsetof(gait_env, load), ENV_DOUBLE, 0.0, 1000.0, 0, 0, UPPER_FIXED,
+     "[0, 1000] kg"},
+    {"duration", offsetof(gait_env, duration), ENV_DOUBLE, 0.0, 3600.0, 1, 0, UPPER_FIXED,
+     "(0, 3600] s"},
+    {"target_speed", offsetof(gait_env, target_speed), ENV_DOUBLE, 0.0, 10.0, 0, 0,
+     UPPER_FIXED, "[0, 10] m/s"},
+    {"rtol", offsetof(gait_env, rtol), ENV_DOUBLE, 1e-12, 1.0, 0, 0, UPPER_FIXED,
+     "[1e-12, 1]"},
+    {"atol", offsetof(gait_env, atol), ENV_DOUBLE, 1e-15, 1.0, 0, 0, UPPER_FIXED,
+     "[1e-15, 1]"},
+    {"h_init", offsetof(gait_env, h_init), ENV_DOUBLE, 0.0, 0.0, 1, 0, UPPER_H_MAX,
+     "(0, h_max] s"},
+    {"h_min", offsetof(gait_env, h_min), ENV_DOUBLE, 0.0, 0.0, 1, 0, UPPER_H_MAX,
+     "(0, h_max] s"},
+    {"h_max", offsetof(gait_env, h_max), ENV_DOUBLE, 0.0, 0.005, 1, 0, UPPER_FIXED,
+     "(0, 0.005] s"},
+    {"max_steps", offsetof(gait_env, max_steps), ENV_LONG, 1.0, 0.0, 0, 0, UPPER_FIXED,
+     ">= 1"},
+    {"max_evals", offsetof(gait_env, max_evals), ENV_LONG, 7.0, 0.0, 0, 0, UPPER_FIXED,
+     ">= 7"},
+    {"integrator", offsetof(gait_env, integrator), ENV_LONG, GAIT_ODE_DOPRI5, GAIT_ODE_RKC, 0,
+     0, UPPER_FIXED, "0 (GAIT_ODE_DOPRI5) or 1 (GAIT_ODE_RKC)"},
+};
+#define NENV_FIELD ((int)(sizeof env_fields / sizeof env_fields[0]))
+
+/* 1 if field f of e is in its range. A long row with hi < lo has no upper
+ * bound. */
+static int env_field_ok(const gait_env *e, const struct env_field *f)
+{
+    const char *base = (const char *)e + f->offset;
+    double v, hi;
+    if (f->type == ENV_LONG) {
+        long n;
+        memcpy(&n, base, sizeof n);
+        return (double)n >= f->lo && (f->hi < f->lo || (double)n <= f->hi);
+    }
+    memcpy(&v, base, sizeof v);
+    if (!gait_isfinite(v)) return 0;
+    if (f->lo_open ? !(v > f->lo) : !(v >= f->lo)) return 0;
+    hi = f->upper == UPPER_H_MAX ? e->h_max : f->hi;
+    return f->hi_open ? v < hi : v <= hi;
+}
+
+const char *gait_env_invalid(const gait_env *env, const char **range)
+{
+    int i;
+    if (range) *range = NULL;
+    if (!env) {
+        if (range) *range = "a gait_env (not NULL)";
+        return "env";
+    }
+    for (i = 0; i < NENV_FIELD; i++) {
+        if (env_field_ok(env, &env_fields[i])) continue;
+        if (range) *range = env_fields[i].range;
+        return env_fields[i].name;
+    }
+    return NULL;
+}
+
 int gait_env_check(const gait_env *e)
 {
-    if (!e) return GAIT_EINVAL;
-    if (!gait_isfinite(e->incline) || !(fabs(e->incline) < GAIT_PI / 4)) return GAIT_EINVAL;
-    if (!(e->load >= 0.0 && e->load <= 1000.0)) return GAIT_EINVAL;
-    if (!(e->duration > 0.0 && e->duration <= 3600.0)) return GAIT_EINVAL;
-    if (!(e->target_speed >= 0.0 && e->target_speed <= 10.0)) return GAIT_EINVAL;
-    if (!(e->rtol >= 1e-12 && e->rtol <= 1.0)) return GAIT_EINVAL;
-    if (!(e->atol >= 1e-15 && e->atol <= 1.0)) return GAIT_EINVAL;
-    if (!(e->h_max > 0.0 && e->h_max <= 0.005)) return GAIT_EINVAL;
-    if (!(e->h_init > 0.0 && e->h_init <= e->h_max)) return GAIT_EINVAL;
-    if (!(e->h_min > 0.0 && e->h_min <= e->h_max)) return GAIT_EINVAL;
-    if (e->max_steps < 1 || e->max_evals < 7) return GAIT_EINVAL;
-    if (e->integrator != GAIT_ODE_DOPRI5 && e->integrator != GAIT_ODE_RKC) return GAIT_EINVAL;
-    return GAIT_OK;
+    return gait_env_invalid(e, NULL) ? GAIT_EINVAL : GAIT_OK;
 }
 
 int gait_env_set(gait_env *env, const char *key, const char *value)
@@ -179,7 +301,6 @@ int gait_env_set(gait_env *env, const char *key, const char *value)
                                        "rtol", "atol", "h_init", "h_min", "h_max",
                                        "max_steps", "max_evals", "integrator"};
     double *fields[9];
-    char *end;
     double v;
     int i;
     if (!env || !key || !value) return GAIT_EINVAL;
@@ -195,8 +316,8 @@ int gait_env_set(gait_env *env, const char *key, const char *value)
         else return GAIT_EPARSE;
         return GAIT_OK;
     }
-    v = strtod(value, &end);
-    if (end == value || *end != '\0' || !gait_isfinite(v)) return GAIT_EPARSE;
+    while (*value == ' ' || *value == '\t') value++;
+    if (!c_strtod(value, &v)) return GAIT_EPARSE;
     if (i < 9) {
         *fields[i] = v;
     } else {

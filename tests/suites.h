@@ -2,6 +2,8 @@
  * SUITE(name) declares and runs `void test_name(void)`. */
 SUITE(api)
 SUITE(elementary)
+SUITE(env)
+SUITE(locale)
 SUITE(dynamics)
 SUITE(integrator)
 SUITE(rkc)
