@@ -146,6 +146,56 @@ int gait_ode_init(gait_ode *ode, const gait_ode_options *opt, int n, double t0,
 
 static int rkc_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end);
 
+/* Weight of component i in the mixed error norm: atol_i + rtol max(|y|, |yn|). */
+static double err_weight(const gait_ode_options *o, int i, double y, double yn)
+{
+    double atol = o->atol_scale[i] != 0.0 ? o->atol_scale[i] : o->atol;
+    return atol + o->rtol * fmax(fabs(y), fabs(yn));
+}
+
+/* The step after an accepted step h with growth factor fac (already clamped
+ * to [fac_min, fac_max]): no growth right after a rejection; a step shortened
+ * to land on t_end says nothing against the unclipped proposal h_prop, so
+ * keep that unless even the short step asks to shrink (fac < 1). */
+static double next_step(const gait_ode *ode, double h, double fac, int clipped, double h_prop)
+{
+    const gait_ode_options *o = &ode->opt;
+    double h_new;
+    if (ode->rejected_last)
+        fac = fmin(fac, 1.0);
+    h_new = h * fac;
+    if (clipped && fac >= 1.0 && h_new < h_prop)
+        h_new = h_prop;
+    return fmin(fmax(h_new, o->h_min), o->h_max);
+}
+
+/* Accepts the step (t, ode->y) -> (t_new, yn) with end slope f1: the cubic
+ * Hermite dense coefficients dense[0..3] (DOPRI5's form; dense[4] is the
+ * method's own, zero here), then the new state and counters. */
+static void accept_step(gait_ode *ode, double t, double t_new, double h, const double *yn,
+                        const double *f1, double h_new, double err, int imax)
+{
+    int n = ode->n, i;
+    for (i = 0; i < n; i++) {
+        double yd = yn[i] - ode->y[i];
+        double bs = h * ode->f[i] - yd;
+        ode->dense[0][i] = ode->y[i];
+        ode->dense[1][i] = yd;
+        ode->dense[2][i] = bs;
+        ode->dense[3][i] = yd - h * f1[i] - bs;
+        ode->dense[4][i] = 0.0;
+    }
+    memcpy(ode->y, yn, (size_t)n * sizeof yn[0]);
+    memcpy(ode->f, f1, (size_t)n * sizeof f1[0]);
+    ode->t_prev = t;
+    ode->t = t_new;
+    ode->h = h_new;
+    ode->steps++;
+    ode->rejected_last = 0;
+    ode->err_last = err;
+    ode->err_index = imax;
+}
+
 int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
 {
     double k2[GAIT_ODE_MAXDIM], k3[GAIT_ODE_MAXDIM], k4[GAIT_ODE_MAXDIM],
@@ -220,8 +270,7 @@ int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
 
         /* Mixed error norm: RMS of e_i / (atol_i + rtol max(|y_i|, |yn_i|)). */
         for (i = 0; i < n; i++) {
-            double atol = o->atol_scale[i] != 0.0 ? o->atol_scale[i] : o->atol;
-            double sc = atol + o->rtol * fmax(fabs(y[i]), fabs(yn[i]));
+            double sc = err_weight(o, i, y[i], yn[i]);
             double e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] +
                             E5 * k5[i] + E6 * k6[i] + E7 * k7[i]) / sc;
             sum += e * e;
@@ -241,37 +290,14 @@ int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
         if (err <= 1.0) {
             double fac = fmin(o->fac_max,
                               fmax(o->fac_min, fac_raw * gaitF_pow(fmax(ode->err_last, 1e-4), o->beta)));
-            double h_new;
-            if (ode->rejected_last)
-                fac = fmin(fac, 1.0); /* no growth right after a rejection */
-            h_new = h * fac;
-            /* A step shortened to land on t_end says nothing against the
-             * unclipped proposal: keep that unless even the short step asks
-             * to shrink (fac < 1). */
-            if (clipped && fac >= 1.0 && h_new < h_prop)
-                h_new = h_prop;
-            h_new = fmin(fmax(h_new, o->h_min), o->h_max);
-
-            /* Accept: dense coefficients (dopri5 rcont1..5), then state. */
-            for (i = 0; i < n; i++) {
-                double yd = yn[i] - y[i];
-                double bs = h * k1[i] - yd;
-                ode->dense[0][i] = y[i];
-                ode->dense[1][i] = yd;
-                ode->dense[2][i] = bs;
-                ode->dense[3][i] = yd - h * k7[i] - bs;
-                ode->dense[4][i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] +
-                                        D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
-            }
-            memcpy(ode->y, yn, (size_t)n * sizeof yn[0]);
-            memcpy(ode->f, k7, (size_t)n * sizeof k7[0]);
-            ode->t_prev = t;
-            ode->t = t_new;
-            ode->h = h_new;
-            ode->steps++;
-            ode->rejected_last = 0;
-            ode->err_last = err;
-            ode->err_index = imax;
+            double h_new = next_step(ode, h, fac, clipped, h_prop);
+            /* Accept: dense coefficients (dopri5 rcont1..5: the Hermite
+             * part, then its fifth coefficient), then state. */
+            for (i = 0; i < n; i++)
+                yt[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] +
+                             D7 * k7[i]);
+            accept_step(ode, t, t_new, h, yn, k7, h_new, err, imax);
+            memcpy(ode->dense[4], yt, (size_t)n * sizeof yt[0]);
             return GAIT_OK;
         }
 
@@ -539,8 +565,7 @@ static int rkc_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
         /* error estimate of rkc.f: (12 (y - yn) + 6 h (f + fnew)) / 15, in the
          * mixed norm of DOPRI5 */
         for (i = 0; i < n; i++) {
-            double atol = o->atol_scale[i] != 0.0 ? o->atol_scale[i] : o->atol;
-            double sc = atol + o->rtol * fmax(fabs(ode->y[i]), fabs(yn[i]));
+            double sc = err_weight(o, i, ode->y[i], yn[i]);
             double e = (0.8 * (ode->y[i] - yn[i]) + 0.4 * h * (ode->f[i] + fnew[i])) / sc;
             sum += e * e;
             if (fabs(e) > emax) {
@@ -553,7 +578,6 @@ static int rkc_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
             goto failed;
 
         if (err <= 1.0) {
-            double h_new;
             /* rkc.f's controller: the first step by err alone, later steps
              * with the previous step and error (a PI-type rule) */
             if (err == 0.0)
@@ -563,34 +587,10 @@ static int rkc_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
             else
                 fac = o->safety / gaitF_pow(err, 1.0 / 3.0);
             fac = fmin(o->fac_max, fmax(o->fac_min, fac));
-            if (ode->rejected_last)
-                fac = fmin(fac, 1.0);
-            h_new = h * fac;
-            if (clipped && fac >= 1.0 && h_new < h_prop)
-                h_new = h_prop;
-            h_new = fmin(fmax(h_new, o->h_min), o->h_max);
-            /* dense output: the cubic Hermite interpolant, in DOPRI5's
-             * coefficient form with the last coefficient zero */
-            for (i = 0; i < n; i++) {
-                double yd = yn[i] - ode->y[i];
-                double bs = h * ode->f[i] - yd;
-                ode->dense[0][i] = ode->y[i];
-                ode->dense[1][i] = yd;
-                ode->dense[2][i] = bs;
-                ode->dense[3][i] = yd - h * fnew[i] - bs;
-                ode->dense[4][i] = 0.0;
-            }
-            memcpy(ode->y, yn, (size_t)n * sizeof yn[0]);
-            memcpy(ode->f, fnew, (size_t)n * sizeof fnew[0]);
-            ode->t_prev = t;
-            ode->t = t_new;
-            ode->h = h_new;
+            /* dense output: the cubic Hermite interpolant */
+            accept_step(ode, t, t_new, h, yn, fnew, next_step(ode, h, fac, clipped, h_prop), err, imax);
             ode->h_last = h;
-            ode->steps++;
             ode->rho_age++;
-            ode->rejected_last = 0;
-            ode->err_last = err;
-            ode->err_index = imax;
             return GAIT_OK;
         }
 
