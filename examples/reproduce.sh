@@ -24,6 +24,10 @@
 #   BAND       --speed-band of the search: walkers outside it rank behind
 #              those inside (1.45:1.55, the paper's band; "" = off)
 #   EXTRA      more optimiser options
+#   INCLINES   the incline chain's stages, deg ("5 10 15 20", the paper's;
+#              intermediate stages such as "5 7.5 10 12.5 15 17.5 20" make
+#              each step smaller: a homotopy, docs/results.md)
+#   LOADS      the load chain's stages, kg ("8 16 24 32")
 #
 # Each condition's search runs under RKC (fast); its best vector is then
 # verified under gait_eval's default integrator (DOPRI5, rtol 1e-5). If it
@@ -150,20 +154,29 @@ verify_polish() {
     return 0
 }
 
+# chain KIND OPTION STAGES...: each stage from the previous one's best; the
+# seed of stage X is 100 X + 1 (as the published chains: 801, 501, ...)
+chain() {
+    kind=$1 opt=$2
+    shift 2
+    prevname=""
+    for x in "$@"; do
+        seed=$(awk -v x="$x" 'BEGIN { printf "%d", 100 * x + 1 }')
+        run_condition "$kind$x" "$prevname" "$seed" "$opt" "$x" || return 1
+        prevname=$kind$x
+    done
+}
+
 chain_load() {
     first=${LOAD_START:-}
-    run_condition load8 "" 801 --load 8
-    run_condition load16 load8 1601 --load 16
-    run_condition load24 load16 2401 --load 24
-    run_condition load32 load24 3201 --load 32
+    # shellcheck disable=SC2086
+    chain load --load ${LOADS:-8 16 24 32}
 }
 
 chain_incline() {
     first=${INCLINE_START:-}
-    run_condition incline5 "" 501 --incline 5
-    run_condition incline10 incline5 1001 --incline 10
-    run_condition incline15 incline10 1501 --incline 15
-    run_condition incline20 incline15 2001 --incline 20
+    # shellcheck disable=SC2086
+    chain incline --incline ${INCLINES:-5 10 15 20}
 }
 
 case "${1:-all}" in
