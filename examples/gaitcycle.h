@@ -1,21 +1,25 @@
 /*
- * gaitcycle.h - the mean gait cycle of one simulation, for examples/results.c.
+ * gaitcycle.h - the mean gait cycle of one simulation: the stride analysis of
+ * examples/walk.c and examples/results.c (docs/validation.md, "What it
+ * computes").
  *
- * The stride analysis of examples/walk.c (docs/validation.md, "What it
- * computes"), copied here so that walk.c stays untouched: a frame after every
- * accepted integrator step; a stride is right heel strike (the right leg's
- * mode entering stance) to the next; the first GC_SKIP_STRIDES strides are
- * transients (model.md sec. 12); every further stride is resampled to GC_NPT
- * points by linear interpolation in time, and the mean and SD across strides
- * are kept (Welford). Right leg; angles in degrees, moments per kg of the
- * 80 kg body, GRF in body weights of the 80 kg body (the load not included),
- * rotated from the ground frame to world vertical / anterior on an incline.
- *
- * Besides what walk.c keeps, the recorder counts heel strikes that do not
- * alternate (the same leg twice in a row).
+ * A frame after every accepted integrator step; a stride is right heel strike
+ * (the right leg's mode entering stance) to the next; the first
+ * GC_SKIP_STRIDES strides are transients (model.md sec. 12); every further
+ * stride is resampled to GC_NPT points by linear interpolation in time, and
+ * the mean and SD across strides are kept (Welford). Right leg; angles in
+ * degrees, moments per kg of the 80 kg body, GRF in body weights of the 80 kg
+ * body (the load not included), rotated from the ground frame to world
+ * vertical / anterior on an incline. Besides the cycle it keeps the
+ * spatio-temporal parameters, the heel-strike transient (peaks in the first
+ * GC_TRANSIENT_FRAC of stance, from the recorded frames, not the resampled
+ * cycle), the step times and a count of heel strikes that do not alternate
+ * (the same leg twice in a row).
  *
  * Header-only, static functions; include it from one program. Uses malloc for
- * the frames of the open stride (the library itself never allocates).
+ * the frames of the open stride (the library itself never allocates). The
+ * browser shim (examples/web/web.c) keeps its own copy, because it runs with
+ * static storage and no malloc.
  */
 #ifndef GAIT_EXAMPLES_GAITCYCLE_H
 #define GAIT_EXAMPLES_GAITCYCLE_H
@@ -33,12 +37,15 @@
 #define GC_MAX_STRIDE_SAMPLES 400000L /* frames buffered per stride, at most */
 #define GC_BODY_MASS 80.0             /* kg, moments per kg and body weight (no load) */
 #define GC_GRAVITY 9.81               /* m/s^2 */
+#define GC_TRANSIENT_FRAC 0.15        /* heel-strike transient: the first 15 % of stance */
 
 /* Per-frame variables resampled over each stride: the 8 of the Bovi 2011
- * comparison (order of enum bovi_var), then the right leg's 8 MTU forces. */
+ * comparison (order of enum bovi_var), then the right leg's 8 MTU forces (N),
+ * excitations and activations, and the 3 joint-limit torques (N m/kg). */
 enum {
     GC_HIP = 0, GC_KNEE, GC_ANKLE, GC_MHIP, GC_MKNEE, GC_MANKLE, GC_GRFV, GC_GRFAP,
-    GC_FORCE = 8, GC_NVAR = GC_FORCE + 8
+    GC_FORCE = 8, GC_EXC = GC_FORCE + 8, GC_ACT = GC_EXC + 8, GC_LIM = GC_ACT + 8,
+    GC_NVAR = GC_LIM + 3
 };
 
 typedef struct gc_sample {
@@ -83,9 +90,13 @@ typedef struct gc_recorder {
     int strides;           /* completed strides (all) */
     int discarded;         /* completed strides too long to analyse */
     int out_of_memory;
+    double met_div;        /* met is W / met_div (gc_init: 1, W) */
     /* the analysed strides */
     gc_stat cyc[GC_NVAR][GC_NPT];
-    gc_stat stride_time, stride_len, speed, cadence, stance, toe_off, met;
+    gc_stat stride_time, stride_len, speed, cadence, stance, toe_off, step_rl, step_lr, met;
+    /* heel-strike transient, per stride: peaks in the first GC_TRANSIENT_FRAC
+     * of stance and where they occur (% of the stride) */
+    gc_stat hs_grfv, hs_grfv_at, hs_brake, hs_brake_at;
 } gc_recorder;
 
 static void gc_sample_from_frame(const gc_recorder *r, const gait_frame *f, gc_sample *s)
@@ -106,7 +117,12 @@ static void gc_sample_from_frame(const gc_recorder *r, const gait_frame *f, gc_s
     /* ground frame (forward, normal) to world (horizontal, vertical) */
     s->v[GC_GRFV] = (fn * ca + ft * sa) / r->weight;
     s->v[GC_GRFAP] = (ft * ca - fn * sa) / r->weight;
-    for (k = 0; k < 8; k++) s->v[GC_FORCE + k] = f->muscle_force[k];
+    for (k = 0; k < 8; k++) {
+        s->v[GC_FORCE + k] = f->muscle_force[k];
+        s->v[GC_EXC + k] = f->muscle_exc[k];
+        s->v[GC_ACT + k] = f->muscle_act[k];
+    }
+    for (k = 0; k < 3; k++) s->v[GC_LIM + k] = f->limit_torque[k] / r->mass;
 }
 
 static int gc_push(gc_recorder *r, const gc_sample *s)
@@ -153,8 +169,27 @@ static void gc_analyse_stride(gc_recorder *r)
     gc_stat_add(&r->speed, (b[r->n - 1].xf - b[0].xf) / T);
     gc_stat_add(&r->cadence, 120.0 / T);
     gc_stat_add(&r->stance, 100.0 * touch_time / T);
-    gc_stat_add(&r->met, energy / T);
-    if (r->t_toe_off >= 0.0) gc_stat_add(&r->toe_off, 100.0 * (r->t_toe_off - t0) / T);
+    gc_stat_add(&r->met, energy / T / r->met_div);
+    if (r->t_toe_off >= 0.0) {
+        /* the transient window: the first GC_TRANSIENT_FRAC of this stance */
+        double t_end = t0 + GC_TRANSIENT_FRAC * (r->t_toe_off - t0), vmax = -HUGE_VAL, amin = HUGE_VAL;
+        double t_vmax = t0, t_amin = t0;
+        gc_stat_add(&r->toe_off, 100.0 * (r->t_toe_off - t0) / T);
+        for (k = 0; k < r->n && b[k].t <= t_end; k++) {
+            if (b[k].v[GC_GRFV] > vmax) { vmax = b[k].v[GC_GRFV]; t_vmax = b[k].t; }
+            if (b[k].v[GC_GRFAP] < amin) { amin = b[k].v[GC_GRFAP]; t_amin = b[k].t; }
+        }
+        if (vmax > -HUGE_VAL) {
+            gc_stat_add(&r->hs_grfv, vmax);
+            gc_stat_add(&r->hs_grfv_at, 100.0 * (t_vmax - t0) / T);
+            gc_stat_add(&r->hs_brake, amin);
+            gc_stat_add(&r->hs_brake_at, 100.0 * (t_amin - t0) / T);
+        }
+    }
+    if (r->t_left_hs >= 0.0) {
+        gc_stat_add(&r->step_rl, r->t_left_hs - t0);
+        gc_stat_add(&r->step_lr, t1 - r->t_left_hs);
+    }
 }
 
 static void gc_start_stride(gc_recorder *r, const gc_sample *s)
@@ -212,6 +247,7 @@ static void gc_init(gc_recorder *r, double incline)
     r->incline = incline;
     r->mass = GC_BODY_MASS;
     r->weight = GC_BODY_MASS * GC_GRAVITY;
+    r->met_div = 1.0;
     r->last_hs_leg = -1;
 }
 
