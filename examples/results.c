@@ -33,6 +33,7 @@
 
 #include "gait.h"
 #include "gaitcycle.h"
+#include "svgplot.h"
 #include "bovi2011_medium.h"
 #include "emg_onoff.h"
 #include "dorn2015_reported.h"
@@ -369,29 +370,6 @@ static const condition *find(const condition *conds, int n, double incline, doub
 
 #define COLOR_EXP "#8c8c8c"
 
-typedef struct axis {
-    double lo, hi, step;
-    int decimals;
-} axis;
-
-/* A tick spacing of 1, 2 or 5 times a power of ten, about span / 5. */
-static void axis_fit(axis *a, double lo, double hi)
-{
-    double span, raw, p, step;
-    if (!(hi > lo)) {
-        lo -= 1.0;
-        hi += 1.0;
-    }
-    span = hi - lo;
-    raw = span / 5.0;
-    p = pow(10.0, floor(log10(raw)));
-    step = raw / p < 1.5 ? p : raw / p < 3.5 ? 2.0 * p : raw / p < 7.5 ? 5.0 * p : 10.0 * p;
-    a->step = step;
-    a->lo = floor(lo / step + 1e-9) * step;
-    a->hi = ceil(hi / step - 1e-9) * step;
-    a->decimals = step >= 1.0 ? 0 : (int)ceil(-log10(step) - 1e-9);
-}
-
 typedef struct panel {
     double x0, y0, w, h; /* plot area */
     axis xa, ya;
@@ -405,16 +383,6 @@ static double px(const panel *p, double x)
 static double py(const panel *p, double y)
 {
     return p->y0 + p->h * (p->ya.hi - y) / (p->ya.hi - p->ya.lo);
-}
-
-static void xml_text(FILE *f, const char *s)
-{
-    for (; *s; s++) {
-        if (*s == '&') fputs("&amp;", f);
-        else if (*s == '<') fputs("&lt;", f);
-        else if (*s == '>') fputs("&gt;", f);
-        else fputc(*s, f);
-    }
 }
 
 static void svg_begin(FILE *f, int w, int h, const char *title, const char *subtitle)

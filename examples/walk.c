@@ -36,6 +36,7 @@
 
 #include "gait.h"
 #include "gaitcycle.h"
+#include "svgplot.h"
 #include "bovi2011_medium.h"
 #include "emg_onoff.h"
 
@@ -727,39 +728,6 @@ static int write_csv(const char *path, const gc_recorder *r, const validation *v
 /* Panel layout: angles and vertical GRF on top, moments and AP GRF below. */
 static const int panel_var[2][4] = {{GC_HIP, GC_KNEE, GC_ANKLE, GC_GRFV},
                                     {GC_MHIP, GC_MKNEE, GC_MANKLE, GC_GRFAP}};
-
-typedef struct axis {
-    double lo, hi, step; /* data range of the plot and tick spacing */
-    int decimals;        /* for tick labels */
-} axis;
-
-/* A tick spacing of 1, 2 or 5 times a power of ten, about span / 5. */
-static void axis_fit(axis *a, double lo, double hi)
-{
-    double span, raw, p, step;
-    if (!(hi > lo)) {
-        lo -= 1.0;
-        hi += 1.0;
-    }
-    span = hi - lo;
-    raw = span / 5.0;
-    p = pow(10.0, floor(log10(raw)));
-    step = raw / p < 1.5 ? p : raw / p < 3.5 ? 2.0 * p : raw / p < 7.5 ? 5.0 * p : 10.0 * p;
-    a->step = step;
-    a->lo = floor(lo / step + 1e-9) * step;
-    a->hi = ceil(hi / step - 1e-9) * step;
-    a->decimals = step >= 1.0 ? 0 : (int)ceil(-log10(step) - 1e-9);
-}
-
-static void xml_text(FILE *f, const char *s)
-{
-    for (; *s; s++) {
-        if (*s == '&') fputs("&amp;", f);
-        else if (*s == '<') fputs("&lt;", f);
-        else if (*s == '>') fputs("&gt;", f);
-        else fputc(*s, f);
-    }
-}
 
 typedef struct panel {
     double x0, y0; /* top-left of the plot area */

@@ -12,7 +12,7 @@
 # that the checker fails on a copy with a NaN, a missing row or a truncated
 # figure. --walk FILE compares the "level" row of results.csv with build/walk's
 # printed summary of the same run (FILE: its output at the same duration), so
-# that examples/gaitcycle.h cannot drift from walk.c's stride analysis.
+# that the two programs keep reading examples/gaitcycle.h the same way.
 # Exit 0 if all is well, 1 with one line per problem otherwise.
 set -u
 
