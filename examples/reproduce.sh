@@ -85,7 +85,7 @@ run_condition() {
         else
             from="--from default"
         fi
-        echo "[$name] starting from ${prev:-the level gait}"
+        echo "[$name] starting: ${from#--}"
         # shellcheck disable=SC2086
         "$OPTIMIZE" $from "$@" --pop "$POP" --sigma-rel "$SIGMA" --seed "$seed" --threads 1 \
             --gens "$GENS" --patience "$PATIENCE" --patience-tol "$PTOL" $band $SEARCH_ENV $EXTRA \
