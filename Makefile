@@ -87,7 +87,7 @@ ARCHIVE_CHECK ?= 1
 .SUFFIXES:
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx \
-        check-valgrind check-bits run bench reproduce results results-check install \
+        check-valgrind check-bits run bench reproduce reproduce-beyond results results-check install \
         uninstall clean FORCE
 
 all: lib examples
@@ -199,6 +199,11 @@ bench: $(BUILD)/bench
 # Hours of CPU; REPRODUCE_FLAGS passes settings (e.g. GENS=100 PATIENCE=30).
 reproduce: $(BUILD)/optimize
 	OPTIMIZE=$(BUILD)/optimize OUT=$(BUILD)/reproduce $(REPRODUCE_FLAGS) sh examples/reproduce.sh all
+
+# Beyond the paper: downhill (-5, -10 deg) and the level gait at Bovi 2011's
+# other speeds (1.2, 0.85, 1.96 m/s); results in $(BUILD)/reproduce too.
+reproduce-beyond: $(BUILD)/optimize
+	OPTIMIZE=$(BUILD)/optimize OUT=$(BUILD)/reproduce $(REPRODUCE_FLAGS) sh examples/reproduce.sh beyond
 
 # ----------------------------------------------------------------- results
 # docs/results.md, its SVG figures, results.csv and docs/experiments.md from

@@ -5,6 +5,10 @@
 # each condition started from the previous condition's best vector.
 #
 #   examples/reproduce.sh [load|incline|all]      (make reproduce runs "all")
+#   examples/reproduce.sh [decline|speed|beyond]  beyond the paper: downhill
+#              (-5, -10 deg, chained from the level gait) and the level gait
+#              at other target speeds (each from the level gait, searched in
+#              its own band, target +/- 0.05 m/s); "beyond" runs both
 #
 # Environment (all optional):
 #   OPTIMIZE   the optimiser binary             (build/optimize)
@@ -28,6 +32,9 @@
 #              intermediate stages such as "5 7.5 10 12.5 15 17.5 20" make
 #              each step smaller: a homotopy, docs/results.md)
 #   LOADS      the load chain's stages, kg ("8 16 24 32")
+#   DECLINES   the downhill chain's stages, deg down ("5 10")
+#   SPEEDS     the target speeds, m/s ("1.2 0.85 1.96": Bovi 2011's slow,
+#              very slow and fast tasks, shared/data/README.md)
 #
 # Each condition's search runs under RKC (fast); its best vector is then
 # verified under gait_eval's default integrator (DOPRI5, rtol 1e-5). If it
@@ -120,7 +127,7 @@ verify() {
     shift
     # shellcheck disable=SC2086
     line=$("$OPTIMIZE" --start "$OUT/$vname.txt" "$@" --gens 0 --threads 1 2>/dev/null | grep '^gen    0')
-    echo "$line" | awk -v band="$BAND" '{
+    echo "$line" | awk -v band="${band#--speed-band }" '{
         for (i = 1; i <= NF; i++) { if ($i == "j_fail") f = $(i + 1); if ($i == "speed") v = $(i + 1) }
         split(band, b, ":"); lo = b[1] + 0; hi = b[2] + 0
         ok = (f == 0) && (band == "" || (v >= lo && v <= hi))
@@ -179,9 +186,43 @@ chain_incline() {
     chain incline --incline ${INCLINES:-5 10 15 20}
 }
 
+chain_decline() {
+    first=""
+    prevname=""
+    for x in ${DECLINES:-5 10}; do
+        seed=$(awk -v x="$x" 'BEGIN { printf "%d", 100 * x + 2 }')
+        run_condition "decline$x" "$prevname" "$seed" --incline "-$x" || return 1
+        prevname=decline$x
+    done
+}
+
+# Each speed from the level gait, in its own band (v - 0.05, v + 0.05).
+chain_speed() {
+    first=""
+    saved_band=$band
+    for v in ${SPEEDS:-1.2 0.85 1.96}; do
+        seed=$(awk -v x="$v" 'BEGIN { printf "%d", 100 * x + 3 }')
+        [ -n "$BAND" ] && band="--speed-band $(awk -v x="$v" 'BEGIN { printf "%.2f:%.2f", x - 0.05, x + 0.05 }')"
+        run_condition "speed$v" "" "$seed" --speed "$v" || { band=$saved_band; return 1; }
+    done
+    band=$saved_band
+}
+
 case "${1:-all}" in
 load) chain_load ;;
 incline) chain_incline ;;
+decline) chain_decline ;;
+speed) chain_speed ;;
+beyond)
+    chain_decline &
+    p1=$!
+    chain_speed &
+    p2=$!
+    s=0
+    wait "$p1" || s=1
+    wait "$p2" || s=1
+    exit "$s"
+    ;;
 all)
     chain_load &
     p1=$!
@@ -192,5 +233,5 @@ all)
     wait "$p2" || s=1
     exit "$s"
     ;;
-*) echo "usage: $0 [load|incline|all]" >&2; exit 2 ;;
+*) echo "usage: $0 [load|incline|all|decline|speed|beyond]" >&2; exit 2 ;;
 esac
