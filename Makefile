@@ -299,9 +299,10 @@ install-tools: $(BUILD)/gait $(BUILD)/optimize $(BUILD)/walk
 	install -m 755 $(BUILD)/gait $(DESTDIR)$(BINDIR)/gait
 	install -m 755 $(BUILD)/optimize $(DESTDIR)$(BINDIR)/gait-optimize
 	install -m 755 $(BUILD)/walk $(DESTDIR)$(BINDIR)/gait-walk
+	$(if $(HAVE_MPICC),install -m 755 $(MPI_OPT) $(DESTDIR)$(BINDIR)/gait-optimize-mpi)
 uninstall-tools:
 	rm -f $(DESTDIR)$(BINDIR)/gait $(DESTDIR)$(BINDIR)/gait-optimize \
-	    $(DESTDIR)$(BINDIR)/gait-walk
+	    $(DESTDIR)$(BINDIR)/gait-walk $(DESTDIR)$(BINDIR)/gait-optimize-mpi
 
 # ------------------------------------------------ amalgamation (issue 9)
 # The library as one gait.c beside gait.h, for copy-in embedding (as SQLite
@@ -347,3 +348,34 @@ check-amalgamation: $(AMALG)/gait.c $(AMALG)/gait.h $(TEST_OBJ) $(BUILD)/gait
 	    cmp $(AMALG)/normal.out $(AMALG)/amalg.out; done
 	@echo "check-amalgamation: same objectives to the bit"
 check: check-amalgamation
+
+# ------------------------------------------------------ MPI optimiser (issue 9)
+# build/optimize-mpi: examples/optimize.c compiled a second time, with mpicc
+# and -DGAIT_MPI (its MPI back-end; docs/cluster.md). Part of `make` only
+# where $(MPICC) exists; `make mpi` asks for it and fails without it.
+# make test runs tests/test_mpi.sh (bit-identical to build/optimize under
+# mpirun -np 2 and -np 3), which skips with a message where MPI is missing;
+# not in sanitized builds (Open MPI's own allocations would fail LeakSanitizer).
+MPICC ?= mpicc
+MPI_OPT := $(BUILD)/optimize-mpi
+HAVE_MPICC := $(shell command -v $(MPICC) >/dev/null 2>&1 && echo yes)
+.PHONY: mpi
+ifeq ($(HAVE_MPICC),yes)
+all: mpi
+mpi: $(MPI_OPT)
+install-tools: $(MPI_OPT)
+$(MPI_OPT): examples/optimize.c $(LIB_A) $(HEADERS) $(FLAGS_STAMP)
+	@mkdir -p $(@D)
+	$(MPICC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -DGAIT_MPI -pthread $(LDFLAGS) -o $@ $< \
+	    $(LIB_A) $(LDLIBS) -lm
+ifeq ($(findstring sanitize,$(XCFLAGS)),)
+test: $(MPI_OPT)
+EXAMPLE_SMOKE += sh tests/test_mpi.sh $(BUILD) $(MPI_OPT);
+else
+EXAMPLE_SMOKE += sh tests/test_mpi.sh $(BUILD) '' 'a sanitized build: Open MPI fails LeakSanitizer';
+endif
+else
+mpi:
+	@echo "make mpi: $(MPICC) not found (Debian: apt-get install openmpi-bin libopenmpi-dev)" >&2; exit 1
+EXAMPLE_SMOKE += sh tests/test_mpi.sh $(BUILD);
+endif

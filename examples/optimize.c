@@ -16,6 +16,12 @@
  * the seed only, never on the thread count. A checkpoint (hex floats) written
  * every generation resumes a run bit for bit.
  *
+ * Compiled with -DGAIT_MPI (and mpicc) the same program is build/optimize-mpi:
+ * rank 0 runs everything above and every rank evaluates part of each
+ * population (the "MPI back-end" below, docs/cluster.md); results are
+ * stored by candidate index as with threads, so the run is bit-identical to
+ * the threaded one for any number of ranks.
+ *
  * With --restarts it is IPOP-CMA-ES (A. Auger, N. Hansen, "A Restart CMA
  * Evolution Strategy With Increasing Population Size", CEC 2005): when a run
  * ends by one of its stop rules (--gens, step-size collapse, condition
@@ -30,6 +36,8 @@
  *
  * Build (once the library exists), e.g.:
  *   cc -std=c99 -O2 -pthread -I. examples/optimize.c <library objects> -lm
+ * and for MPI (make mpi):
+ *   mpicc -std=c99 -O2 -pthread -DGAIT_MPI -I. examples/optimize.c <library objects> -lm
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -45,6 +53,15 @@
 #include <unistd.h>
 
 #include "gait.h"
+
+#ifdef GAIT_MPI
+#include <mpi.h>
+#define DEFAULT_THREADS 1 /* per rank: one rank per core is the usual layout */
+#define THREADS_HELP "evaluation threads per MPI rank (default 1)"
+#else
+#define DEFAULT_THREADS 2
+#define THREADS_HELP "evaluation threads (default 2)"
+#endif
 
 #define OPT_PI 3.14159265358979323846
 /* The initial joint rates qdot(0) (9 variables: x, y, lean, hip/knee/ankle
@@ -191,7 +208,7 @@ static void usage(FILE *f)
 "  --speed-band LO:HI    rank walkers whose mean speed is outside [LO, HI] m/s\n"
 "                        behind those inside (a search constraint; the\n"
 "                        objective itself is unchanged)\n"
-"  --threads T           evaluation threads (default 2)\n"
+"  --threads T           " THREADS_HELP "\n"
 "  --out FILE            best vector (gait_params_format), rewritten\n"
 "                        atomically whenever the best improves\n"
 "  --checkpoint FILE     state written atomically every generation\n"
@@ -265,7 +282,7 @@ static void parse_args(int argc, char **argv, options *o)
     o->patience_tol = 1e-4;
     o->tol_flat = 5;
     o->ipop_factor = 2.0;
-    o->threads = 2;
+    o->threads = DEFAULT_THREADS;
     gait_env_default(&o->env);
 
     for (i = 1; i < argc; i++) {
@@ -1138,6 +1155,251 @@ static void eval_all(const double *X, int count, const gait_env *env, gait_resul
     free(ok);
 }
 
+/* ======================================================== the MPI back-end */
+
+/* Built with -DGAIT_MPI (build/optimize-mpi, docs/cluster.md). Rank 0 runs
+ * main() as in the threaded program: parsing, sampling, the CMA-ES update,
+ * the log, --out and the checkpoints are its alone. The other ranks only
+ * evaluate: for every population rank 0 broadcasts a job (the count, the
+ * batch size and the environment) and the candidates, then hands out batches
+ * of --threads consecutive candidate indices on demand, each rank evaluating a
+ * batch with eval_all() on its own --threads threads; rank 0 evaluates
+ * batches too between serving requests. Every rank holds MPI_DEPTH batches,
+ * so it goes on with the next while rank 0 is busy with one of its own.
+ * Results come back with their indices and are stored under them: as with
+ * threads, which rank ran a candidate does not matter, and the run is
+ * bit-identical to the threaded one for any number of ranks. Structures go
+ * as bytes, so all ranks must run the same binary on the same architecture
+ * (the library gives the same bits on every CPU; docs/determinism.md).
+ * Only the calling thread of a rank calls MPI (MPI_THREAD_FUNNELED). */
+#ifdef GAIT_MPI
+#define MPI_DEPTH 2
+#define TAG_WORK 1   /* rank 0 -> rank: int {first, count}; count 0 ends the population */
+#define TAG_RESULT 2 /* rank -> rank 0: mpi_item[count] */
+
+typedef struct mpi_job {
+    int count;      /* candidates in the population; 0: quit */
+    int batch;      /* candidates per batch (= threads per rank) */
+    gait_env env;
+} mpi_job;
+
+typedef struct mpi_item {
+    int index, status;
+    gait_result res;
+} mpi_item;
+
+static int mpi_rank, mpi_size;
+static int mpi_busy; /* rank 0 is handing out a population: exiting now must abort the job */
+
+/* Completes a request without spinning a core (MPI's blocking calls poll,
+ * which costs a shared or oversubscribed node a core per waiting rank): tests
+ * it, sleeping 10 us doubling to 1 ms in between; an evaluation takes 10 ms
+ * to 1 s, so the delay is negligible. */
+static void mpi_wait(MPI_Request *req, MPI_Status *st)
+{
+    long ns = 10000;
+    int flag;
+    for (;;) {
+        struct timespec ts;
+        MPI_Test(req, &flag, st ? st : MPI_STATUS_IGNORE);
+        if (flag) return;
+        ts.tv_sec = 0;
+        ts.tv_nsec = ns;
+        nanosleep(&ts, NULL);
+        if (ns < 1000000) ns *= 2;
+    }
+}
+
+/* MPI_Bcast from rank 0, waiting as mpi_wait() does (every rank uses this,
+ * as blocking and non-blocking collectives do not match) */
+static void mpi_bcast(void *buf, int count, MPI_Datatype type)
+{
+    MPI_Request req;
+    MPI_Ibcast(buf, count, type, 0, MPI_COMM_WORLD, &req);
+    mpi_wait(&req, NULL);
+}
+
+/* Rank 0 hands out a population. */
+typedef struct mpi_dispatch {
+    int count, batch, next, nmsg;
+    int *work;         /* 2 ints per message sent */
+    MPI_Request *req;  /* one per message sent */
+    char *ended;       /* per rank: the end of the population was sent */
+} mpi_dispatch;
+
+/* Sends rank w its next batch, or the end of the population once (non-blocking,
+ * so that rank 0 never waits on a rank that is itself sending results). */
+static void mpi_send_work(mpi_dispatch *d, int w)
+{
+    int *msg = d->work + 2 * d->nmsg;
+    if (d->next < d->count) {
+        msg[0] = d->next;
+        msg[1] = d->count - d->next < d->batch ? d->count - d->next : d->batch;
+        d->next += msg[1];
+    } else if (!d->ended[w]) {
+        msg[0] = msg[1] = 0;
+        d->ended[w] = 1;
+    } else
+        return;
+    MPI_Isend(msg, 2, MPI_INT, w, TAG_WORK, MPI_COMM_WORLD, &d->req[d->nmsg++]);
+}
+
+/* Receives one batch of results (from any rank if src < 0) into res/status;
+ * returns the sender. */
+static int mpi_take_results(mpi_item *items, int batch, int src, gait_result *res, int *status, int count,
+                            int *done)
+{
+    MPI_Status st;
+    MPI_Request req;
+    int bytes, k, n;
+    MPI_Irecv(items, (int)(batch * sizeof *items), MPI_BYTE, src < 0 ? MPI_ANY_SOURCE : src, TAG_RESULT,
+              MPI_COMM_WORLD, &req);
+    mpi_wait(&req, &st);
+    MPI_Get_count(&st, MPI_BYTE, &bytes);
+    n = bytes / (int)sizeof *items;
+    for (k = 0; k < n; k++) {
+        int i = items[k].index;
+        if (i < 0 || i >= count) {
+            fprintf(stderr, "optimize: rank %d sent a result for candidate %d of %d\n", st.MPI_SOURCE, i, count);
+            MPI_Abort(MPI_COMM_WORLD, 2);
+        }
+        res[i] = items[k].res;
+        status[i] = items[k].status;
+    }
+    *done += n;
+    return st.MPI_SOURCE;
+}
+
+/* Rank 0: evaluates the count candidates X on all ranks, nthreads threads
+ * each; the same contract as eval_all(). */
+static void mpi_eval_all(const double *X, int count, const gait_env *env, gait_result *res, int *status,
+                         int nthreads)
+{
+    mpi_job job;
+    mpi_dispatch d;
+    mpi_item *items;
+    int w, k, done = 0, flag, nbatch = (count + nthreads - 1) / nthreads;
+    if (mpi_size <= 1) {
+        eval_all(X, count, env, res, status, nthreads);
+        return;
+    }
+    memset(&job, 0, sizeof job);
+    job.count = count;
+    job.batch = nthreads;
+    job.env = *env;
+    mpi_busy = 1;
+    mpi_bcast(&job, (int)sizeof job, MPI_BYTE);
+    mpi_bcast((void *)X, count * GAIT_NPARAM, MPI_DOUBLE);
+    d.count = count;
+    d.batch = nthreads;
+    d.next = d.nmsg = 0;
+    d.work = xcalloc((size_t)(nbatch + mpi_size) * 2, sizeof *d.work);
+    d.req = xcalloc((size_t)(nbatch + mpi_size), sizeof *d.req);
+    d.ended = xcalloc((size_t)mpi_size, 1);
+    items = xcalloc((size_t)nthreads, sizeof *items);
+    for (k = 0; k < MPI_DEPTH; k++)
+        for (w = 1; w < mpi_size; w++) mpi_send_work(&d, w);
+    while (done < count) {
+        if (d.next < d.count) { /* a batch of rank 0's own, then serve who has finished */
+            int first = d.next, len = d.count - d.next < d.batch ? d.count - d.next : d.batch;
+            d.next += len;
+            eval_all(X + (size_t)first * GAIT_NPARAM, len, env, res + first, status + first, nthreads);
+            done += len;
+            for (;;) {
+                MPI_Iprobe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
+                if (!flag) break;
+                mpi_send_work(&d, mpi_take_results(items, nthreads, -1, res, status, count, &done));
+            }
+        } else {
+            mpi_send_work(&d, mpi_take_results(items, nthreads, -1, res, status, count, &done));
+        }
+    }
+    for (w = 1; w < mpi_size; w++) mpi_send_work(&d, w); /* the end, where not yet sent */
+    for (k = 0; k < d.nmsg; k++) mpi_wait(&d.req[k], NULL);
+    mpi_busy = 0;
+    free(d.work);
+    free(d.req);
+    free(d.ended);
+    free(items);
+}
+
+/* Ranks other than 0: evaluate what rank 0 hands out until it says quit. */
+static void mpi_worker(void)
+{
+    mpi_job job;
+    double *X = NULL;
+    gait_result *res = NULL;
+    int *status = NULL, cap = 0, k;
+    mpi_item *items = NULL;
+    for (;;) {
+        MPI_Request req;
+        mpi_bcast(&job, (int)sizeof job, MPI_BYTE);
+        if (job.count <= 0) break;
+        if (job.count > cap) {
+            free(X); free(res); free(status); free(items);
+            cap = job.count;
+            X = xcalloc((size_t)cap * GAIT_NPARAM, sizeof *X);
+            res = xcalloc((size_t)cap, sizeof *res);
+            status = xcalloc((size_t)cap, sizeof *status);
+            items = xcalloc((size_t)cap, sizeof *items);
+        }
+        mpi_bcast(X, job.count * GAIT_NPARAM, MPI_DOUBLE);
+        for (;;) {
+            int msg[2];
+            MPI_Irecv(msg, 2, MPI_INT, 0, TAG_WORK, MPI_COMM_WORLD, &req);
+            mpi_wait(&req, NULL);
+            if (msg[1] <= 0) break;
+            if (msg[0] < 0 || msg[1] > job.count - msg[0]) MPI_Abort(MPI_COMM_WORLD, 2);
+            eval_all(X + (size_t)msg[0] * GAIT_NPARAM, msg[1], &job.env, res + msg[0], status + msg[0],
+                     job.batch);
+            for (k = 0; k < msg[1]; k++) {
+                memset(&items[k], 0, sizeof items[k]);
+                items[k].index = msg[0] + k;
+                items[k].status = status[msg[0] + k];
+                items[k].res = res[msg[0] + k];
+            }
+            MPI_Isend(items, (int)(msg[1] * sizeof *items), MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD, &req);
+            mpi_wait(&req, NULL);
+        }
+    }
+    free(X); free(res); free(status); free(items);
+}
+
+/* Rank 0 at exit (a return from main, --help, or an error's exit(2)): tell the
+ * other ranks to quit, then finalise; in the middle of a population, abort. */
+static void mpi_stop(void)
+{
+    mpi_job job;
+    fflush(stdout);
+    if (mpi_busy) MPI_Abort(MPI_COMM_WORLD, 2);
+    memset(&job, 0, sizeof job);
+    mpi_bcast(&job, (int)sizeof job, MPI_BYTE);
+    MPI_Finalize();
+}
+
+/* Called first in main: ranks other than 0 serve evaluations and exit here. */
+static void backend_start(int *argc, char ***argv)
+{
+    int provided;
+    MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
+    MPI_Comm_rank(MPI_COMM_WORLD, &mpi_rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &mpi_size);
+    if (mpi_rank != 0) {
+        mpi_worker();
+        MPI_Finalize();
+        exit(0);
+    }
+    if (provided < MPI_THREAD_FUNNELED)
+        fprintf(stderr, "optimize: note: the MPI library gives no thread support; use --threads 1\n");
+    atexit(mpi_stop);
+}
+#define eval_population mpi_eval_all
+#else
+static const int mpi_size = 0; /* not an MPI build */
+static void backend_start(int *argc, char ***argv) { (void)argc; (void)argv; }
+#define eval_population eval_all
+#endif
+
 /* ================================================================ helpers */
 
 static double now_s(void)
@@ -1229,6 +1491,7 @@ static void print_command(FILE *f, const char *argv0, const options *o, const st
     const gait_env *e = &o->env;
     char b1[40], b2[40], b3[40];
     gait_env_default(&def);
+    if (mpi_size > 0) fprintf(f, "mpirun -np %d ", mpi_size);
     shell_quote(f, argv0);
     fprintf(f, " --from %s", o->from_default ? "default" : "guess");
     if (o->start_file) { fputs(" --start ", f); shell_quote(f, o->start_file); }
@@ -1502,6 +1765,7 @@ int main(int argc, char **argv)
     double t_session0 = now_s(), elapsed0;
     long nevals_session0;
 
+    backend_start(&argc, &argv); /* MPI: ranks other than 0 evaluate, and end there */
     parse_args(argc, argv, &o);
     memset(&s, 0, sizeof s);
 
@@ -1538,8 +1802,10 @@ int main(int argc, char **argv)
     BIND_BUFFERS();
 
     printf("gait optimize: library %s, CMA-ES in %d of %d variables, lambda %d, mu %d, "
-           "mu_eff %.3f, seed %" PRIu64 ", threads %d\n",
+           "mu_eff %.3f, seed %" PRIu64 ", threads %d",
            gait_version(), n, GAIT_NPARAM, lambda, s.mu, s.mueff, o.seed, o.threads);
+    if (mpi_size > 0) printf(" per rank, MPI ranks %d", mpi_size);
+    printf("\n");
     printf("env: incline %.6g rad (%.6g deg), load %g kg, duration %g s, target speed %g m/s, "
            "integrator %s, rtol %g\n",
            o.env.incline, o.env.incline * 180.0 / OPT_PI, o.env.load, o.env.duration, o.env.target_speed,
@@ -1663,7 +1929,7 @@ int main(int argc, char **argv)
         }
 
         /* ---- evaluate in parallel */
-        eval_all(X, lambda, &o.env, res, status, o.threads);
+        eval_population(X, lambda, &o.env, res, status, o.threads);
         s.counteval += lambda;
         s.nevals += lambda;
 
