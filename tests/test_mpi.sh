@@ -1,9 +1,9 @@
 #!/bin/sh
-# test_mpi.sh BUILD [OPTIMIZE_MPI] - the MPI optimiser (build/optimize-mpi,
+# test_mpi.sh BUILD [OPTIMIZE_MPI [REASON]] - the MPI optimiser (build/optimize-mpi,
 # docs/cluster.md) against the threaded one, BUILD/optimize: short searches
 # under `mpirun --oversubscribe` with 2 and 3 ranks (populations of 5, 7 and
 # 14, not multiples of the rank count; threads per rank 1 and 2; an IPOP
-# restart) and one interrupted twice and resumed with other rank counts must
+# restart) and one interrupted twice and resumed, under MPI and threads, must
 # give the same best-vector file, the same --log lines but for the timing
 # columns, the same checkpoint but for its elapsed time, and the same progress
 # lines but for the timings. A run with another seed must be told apart (the
@@ -65,23 +65,22 @@ progress() {
         -e 's/  \([0-9.]+ s\)  /  (T)  /' -e 's/, [0-9.]+ s\)$/, T)/' "$1"
 }
 
-# same A B [PATTERN]: the runs in directories A and B agree (0) or not (1);
-# checkpoint lines matching PATTERN (ERE) are not compared either
+# same A B: the runs in directories A and B agree (0) or not (1)
 same() {
-    a="$tmp/$1" b="$tmp/$2" ok=0 skip="^elapsed ${3:+|$3}"
+    a="$tmp/$1" b="$tmp/$2" ok=0
     cmp -s "$a/best.txt" "$b/best.txt" || { echo "  best vector differs ($1, $2)"; ok=1; }
     # columns 15, 16: elapsed_s, evals_per_s
     cut -d, -f1-14,17- "$a/log.csv" >"$a/log.cut"
     cut -d, -f1-14,17- "$b/log.csv" >"$b/log.cut"
     cmp -s "$a/log.cut" "$b/log.cut" || { echo "  log differs ($1, $2)"; ok=1; }
-    grep -Ev "$skip" "$a/run.ckpt" >"$a/ckpt.cut"
-    grep -Ev "$skip" "$b/run.ckpt" >"$b/ckpt.cut"
+    grep -v '^elapsed ' "$a/run.ckpt" >"$a/ckpt.cut"
+    grep -v '^elapsed ' "$b/run.ckpt" >"$b/ckpt.cut"
     cmp -s "$a/ckpt.cut" "$b/ckpt.cut" || { echo "  checkpoint differs ($1, $2)"; ok=1; }
     [ -s "$a/log.cut" ] && [ -s "$a/best.txt" ] || { echo "  no output in $1"; ok=1; }
     return $ok
 }
-expect_same() { # expect_same A B MESSAGE [PATTERN]
-    if same "$1" "$2" "${4:-}"; then passes=$((passes + 1)); else fail "$3"; fi
+expect_same() { # expect_same A B MESSAGE
+    if same "$1" "$2"; then passes=$((passes + 1)); else fail "$3"; fi
 }
 expect_same_progress() {
     progress "$tmp/$1/stdout" >"$tmp/$1/progress"
@@ -119,13 +118,15 @@ mpi np3t2 3 $B --threads 2
 expect_same ipop np3t2 "mpirun -np 3 --threads 2: not the threaded run's results"
 
 # 4. the same search interrupted before and after its restart (--max-evals)
-# and resumed with other rank counts (3, then 2 ranks of 2 threads, then 1)
+# and resumed, its checkpoint going from MPI to threads and back: 3 ranks
+# (generations 1-2), the threaded program (the restart, generation 3), 2 ranks
+# of 2 threads (generation 4, with the budget off again, as in the reference)
 mpi resumed 3 $B --max-evals 10
-mpi resumed 2 --resume run.ckpt --max-evals 30 --threads 2
-mpi resumed 1 --resume run.ckpt --max-evals 0
-# (its checkpoint keeps the last session's --max-evals 30 in the stopping line)
-expect_same ipop resumed "interrupted and resumed under MPI: not the uninterrupted threaded run's results" \
-    '^stopping '
+run resumed "$opt" --resume run.ckpt --max-evals 20 --threads 1
+mpi resumed 2 --resume run.ckpt --max-evals 0 --threads 2
+expect_same ipop resumed "interrupted and resumed (MPI, threads, MPI): not the uninterrupted run's results"
+grep -q '^resumed from' "$tmp/resumed/stdout" && grep -q '^gen    4 ' "$tmp/resumed/stdout" &&
+    passes=$((passes + 1)) || fail "the last resumed session did not run generation 4"
 [ "$(wc -l <"$tmp/resumed/log.csv")" -eq 5 ] && passes=$((passes + 1)) ||
     fail "resumed log: $(wc -l <"$tmp/resumed/log.csv") lines, expected 5 (header, 4 generations)"
 
