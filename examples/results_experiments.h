@@ -24,13 +24,20 @@
 #define WINDOW_GENS 60
 #define MAX_RUNS 32
 
-/* The chains of examples/reproduce.sh, in order: each starts from the one before. */
+/* The stages of examples/reproduce.sh's chains, in order. Within one chain
+ * (same id) each stage starts from the one before it that was run (the first
+ * from the level gait); "paper" marks the paper's conditions, which the runs
+ * table always lists (intermediate incline stages, the downhill chain and the
+ * other speeds appear only once run). */
 static const struct {
-    const char *name, *start;
+    const char *name;
+    int id, paper;
 } chain[] = {
-    {"load8", "level"}, {"load16", "load8"}, {"load24", "load16"}, {"load32", "load24"},
-    {"incline5", "level"}, {"incline10", "incline5"}, {"incline15", "incline10"},
-    {"incline20", "incline15"},
+    {"load8", 0, 1}, {"load16", 0, 1}, {"load24", 0, 1}, {"load32", 0, 1},
+    {"incline5", 1, 1}, {"incline7.5", 1, 0}, {"incline8.75", 1, 0}, {"incline10", 1, 1},
+    {"incline12.5", 1, 0}, {"incline15", 1, 1}, {"incline17.5", 1, 0}, {"incline20", 1, 1},
+    {"decline5", 2, 0}, {"decline10", 2, 0},
+    {"speed1.2", 3, 0}, {"speed0.85", 4, 0}, {"speed1.96", 5, 0},
 };
 #define NCHAIN ((int)(sizeof chain / sizeof chain[0]))
 
@@ -172,13 +179,18 @@ static int summarise_one(const char *dir, const char *name, const char *start)
 static int summarise_runs(const char *dir)
 {
     int i, found = 0;
+    const char *prev[8] = {NULL};
     printf("# experiments record: `results --summarise-runs %s` (docs/experiments.md)\n"
            "# run NAME START GENERATIONS EVALUATIONS BEST BEST_GEN BEST_%d_GENS_BEFORE_END "
            "WALL_S STOP\n", dir, WINDOW_GENS);
     for (i = 0; i < NCHAIN; i++) {
-        int st = summarise_one(dir, chain[i].name, chain[i].start);
+        int id = chain[i].id;
+        int st = summarise_one(dir, chain[i].name, prev[id] ? prev[id] : "level");
         if (st < 0) return -1;
-        found += st == 0;
+        if (st == 0) {
+            found++;
+            prev[id] = chain[i].name;
+        }
     }
     if (!found) {
         fprintf(stderr, "results: no NAME.csv of the chains in %s\n", dir);
@@ -281,7 +293,15 @@ static int write_experiments(const char *path, const char *runs, const condition
             "- **Chains.** As in the paper, each condition is optimised from the previous one's "
             "solution: level -> load8 -> load16 -> load24 -> load32 and level -> incline5 -> "
             "incline10 -> incline15 -> incline20 (`examples/reproduce.sh`, `make reproduce`; "
-            "the two chains run at once, one core each).\n"
+            "the two chains run at once, one core each). Where a 5\u00b0 step was too large "
+            "for the search, intermediate stages were inserted, 5 -> 7.5 -> 8.75 -> 10 -> 12.5 "
+            "-> ... (a homotopy in the incline; `INCLINES` of examples/reproduce.sh): they are "
+            "ordinary conditions of the chain and are listed in the table below, but only the "
+            "paper's conditions are presets.\n"
+            "- **Beyond the paper** (`make reproduce-beyond`): downhill walking at -5 and "
+            "-10\u00b0, chained from the level gait, and the level gait at the target speeds "
+            "of Bovi 2011's other tasks (1.2, 0.85 and 1.96 m/s), each from the level gait and "
+            "ranked with its own speed band (target +/- 0.05 m/s); listed once run.\n"
             "- **Same objective everywhere.** Every condition is scored by the same objective "
             "with the same weights, R = 500000 J_fail + 50 J_vel + 25 J_head + J_effort "
             "(model.md sec. 11; J_effort per kg of body + load), 10 s simulated, target speed "
@@ -297,7 +317,7 @@ static int write_experiments(const char *path, const char *runs, const condition
             "every walker. The band orders candidates; it does not change R.\n"
             "- **Stop rule.** A condition stops once its best has not improved by more than a "
             "relative 1e-4 for 60 generations (`--patience 60 --patience-tol 1e-4`), or at the "
-            "generation cap (250); the column \"stop\" gives the rule that ended each run. The "
+            "generation cap (250 by default; each run's own cap is in its command); the column \"stop\" gives the rule that ended each run. The "
             "paper stopped after about %d generations without improvement; the shorter "
             "patience is a choice for this machine. The column \"last %d gens\" shows how flat "
             "the end was: the relative change of the best over the last %d generations (it "
@@ -322,6 +342,7 @@ static int write_experiments(const char *path, const char *runs, const condition
         double rel;
         for (j = 0; j < nr; j++)
             if (!strcmp(r[j].name, chain[i].name)) q = &r[j];
+        if (!q && !chain[i].paper) continue;
         for (j = 0; j < n; j++)
             if (!strcmp(c[j].name, chain[i].name) && c[j].evaluated) p = &c[j];
         if (p) {
@@ -330,9 +351,8 @@ static int write_experiments(const char *path, const char *runs, const condition
             snprintf(po, sizeof po, "%.6g%s", p->res.objective, same ? " (= best)" : "");
         } else snprintf(po, sizeof po, "not evaluated");
         if (!q) {
-            fprintf(f, "| %s | %s | **TO FILL** | **TO FILL** | **TO FILL** | **TO FILL** | "
-                    "**TO FILL** | **TO FILL** | **TO FILL** | %s |\n", chain[i].name,
-                    chain[i].start, po);
+            fprintf(f, "| %s | - | **TO FILL** | **TO FILL** | **TO FILL** | **TO FILL** | "
+                    "**TO FILL** | **TO FILL** | **TO FILL** | %s |\n", chain[i].name, po);
             continue;
         }
         fmt_wall(q->wall, w, sizeof w);
