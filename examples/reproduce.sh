@@ -28,9 +28,10 @@
 #   BAND       --speed-band of the search: walkers outside it rank behind
 #              those inside (1.45:1.55, the paper's band; "" = off)
 #   EXTRA      more optimiser options
-#   INCLINES   the incline chain's stages, deg ("5 10 15 20", the paper's;
-#              intermediate stages such as "5 7.5 10 12.5 15 17.5 20" make
-#              each step smaller: a homotopy, docs/results.md)
+#   INCLINES   the incline chain's stages, deg (default: the paper's 5 10
+#              15 20 with the intermediate stages that the search needed,
+#              "5 7.5 8.75 10 12.5 13.75 15 16.25 17.5 18.75 20": from 5 deg
+#              a 10 deg search found only a 1 m/s gait; docs/experiments.md)
 #   LOADS      the load chain's stages, kg ("8 16 24 32")
 #   DECLINES   the downhill chain's stages, deg down ("5 10")
 #   SPEEDS     the target speeds, m/s ("1.2 0.85 1.96": Bovi 2011's slow,
@@ -183,7 +184,7 @@ chain_load() {
 chain_incline() {
     first=${INCLINE_START:-}
     # shellcheck disable=SC2086
-    chain incline --incline ${INCLINES:-5 10 15 20}
+    chain incline --incline ${INCLINES:-5 7.5 8.75 10 12.5 13.75 15 16.25 17.5 18.75 20}
 }
 
 chain_decline() {

@@ -35,7 +35,8 @@ static const struct {
 } chain[] = {
     {"load8", 0, 1}, {"load16", 0, 1}, {"load24", 0, 1}, {"load32", 0, 1},
     {"incline5", 1, 1}, {"incline7.5", 1, 0}, {"incline8.75", 1, 0}, {"incline10", 1, 1},
-    {"incline12.5", 1, 0}, {"incline15", 1, 1}, {"incline17.5", 1, 0}, {"incline20", 1, 1},
+    {"incline12.5", 1, 0}, {"incline13.75", 1, 0}, {"incline15", 1, 1}, {"incline16.25", 1, 0},
+    {"incline17.5", 1, 0}, {"incline18.75", 1, 0}, {"incline20", 1, 1},
     {"decline5", 2, 0}, {"decline10", 2, 0},
     {"speed1.2", 3, 0}, {"speed0.85", 4, 0}, {"speed1.96", 5, 0},
 };
@@ -295,7 +296,7 @@ static int write_experiments(const char *path, const char *runs, const condition
             "incline10 -> incline15 -> incline20 (`examples/reproduce.sh`, `make reproduce`; "
             "the two chains run at once, one core each). Where a 5\u00b0 step was too large "
             "for the search, intermediate stages were inserted, 5 -> 7.5 -> 8.75 -> 10 -> 12.5 "
-            "-> ... (a homotopy in the incline; `INCLINES` of examples/reproduce.sh): they are "
+            "-> 13.75 -> 15 -> ... (a homotopy in the incline; `INCLINES` of examples/reproduce.sh): they are "
             "ordinary conditions of the chain and are listed in the table below, but only the "
             "paper's conditions are presets.\n"
             "- **Beyond the paper** (`make reproduce-beyond`): downhill walking at -5 and "
