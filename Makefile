@@ -39,6 +39,20 @@ ALL_CPPFLAGS = -I. $(CPPFLAGS)
 
 VERSION := $(shell sed -n 's/^\#define GAIT_VERSION_STRING "\([^"]*\)".*/\1/p' gait.h)
 
+# Shared-library names (docs/embedding.md): the file libgait.so.X.Y.Z, its
+# SONAME and the development link libgait.so. Before 1.0 every minor version
+# may change the ABI (the public structs are part of it), so the SONAME
+# carries the minor: libgait.so.0.1; from 1.0 on, the major alone.
+VERSION_MAJOR := $(word 1,$(subst ., ,$(VERSION)))
+VERSION_MINOR := $(word 2,$(subst ., ,$(VERSION)))
+SOVERSION ?= $(if $(filter 0,$(VERSION_MAJOR)),0.$(VERSION_MINOR),$(VERSION_MAJOR))
+SONAME := libgait.so.$(SOVERSION)
+SO_FILE := libgait.so.$(VERSION)
+SONAME_LDFLAGS ?= -Wl,-soname,$(SONAME)
+# The library's objects export only gait.h's functions (it marks them with
+# default visibility); every other symbol stays inside libgait.so.
+LIB_CFLAGS := -fvisibility=hidden
+
 # ------------------------------------------------------------------ sources
 # Wildcards, so new files in src/, tests/ and examples/ need no edit here.
 # Every object depends on every header (and .def table): a change to gait.h
@@ -88,7 +102,7 @@ ARCHIVE_CHECK ?= 1
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx \
         check-valgrind check-bits run bench reproduce results results-check install \
-        uninstall clean FORCE
+        uninstall check-install clean FORCE
 
 all: lib examples
 lib: $(LIB_A) $(LIB_SO)
@@ -103,20 +117,25 @@ $(FLAGS_STAMP): FORCE
 
 $(BUILD)/obj/static/%.o: src/%.c $(HEADERS) $(FLAGS_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -c -o $@ $<
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(LIB_CFLAGS) -c -o $@ $<
 
 $(BUILD)/obj/pic/%.o: src/%.c $(HEADERS) $(FLAGS_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -fPIC -c -o $@ $<
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(LIB_CFLAGS) -fPIC -c -o $@ $<
 
 $(LIB_A): $(OBJ)
 	@mkdir -p $(@D)
 	rm -f $@
 	$(AR) rcs $@ $(OBJ)
 
+# The file with its version, then the SONAME and libgait.so as symlinks, as
+# `make install` lays them out (so build/ programs find the SONAME too).
 $(LIB_SO): $(PIC_OBJ)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -shared $(LDFLAGS) -o $@ $(PIC_OBJ) $(LDLIBS) -lm
+	$(CC) $(ALL_CFLAGS) -shared $(SONAME_LDFLAGS) $(LDFLAGS) -o $(BUILD)/$(SO_FILE) \
+	    $(PIC_OBJ) $(LDLIBS) -lm
+	ln -sf $(SO_FILE) $(BUILD)/$(SONAME)
+	ln -sf $(SONAME) $@
 
 # --------------------------------------------------------------- examples
 # Each examples/NAME.c is one program, build/NAME, linked statically.
@@ -137,9 +156,13 @@ $(RUNNER): $(TEST_OBJ) $(LIB_A)
 	    $(LDLIBS) -lm
 
 test: $(RUNNER) $(LIB_A) $(EXAMPLES)
+ifeq ($(ARCHIVE_CHECK),1)
+test: $(LIB_SO)
+endif
 	$(RUNNER)
 ifeq ($(ARCHIVE_CHECK),1)
 	NM='$(NM)' sh tests/check_archive.sh $(LIB_A)
+	NM='$(NM)' CC='$(CC)' sh tests/check_exports.sh $(LIB_SO) $(SONAME)
 endif
 	@set -ex; $(EXAMPLE_SMOKE) :
 
@@ -244,11 +267,16 @@ include examples/web/web.mk
 
 # ---------------------------------------------------------------- install
 
+# libgait.so.X.Y.Z with the links libgait.so.SOVERSION (the SONAME, found by
+# the loader) and libgait.so (found by -lgait). Run ldconfig after installing
+# into a system directory; docs/embedding.md has the run path and --static.
 install: $(LIB_A) $(LIB_SO)
 	install -d $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR)/pkgconfig
 	install -m 644 gait.h $(DESTDIR)$(INCLUDEDIR)/gait.h
 	install -m 644 $(LIB_A) $(DESTDIR)$(LIBDIR)/libgait.a
-	install -m 755 $(LIB_SO) $(DESTDIR)$(LIBDIR)/libgait.so
+	install -m 755 $(BUILD)/$(SO_FILE) $(DESTDIR)$(LIBDIR)/$(SO_FILE)
+	ln -sf $(SO_FILE) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libgait.so
 	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
 	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g' \
 	    gait.pc.in > $(BUILD)/gait.pc
@@ -256,7 +284,25 @@ install: $(LIB_A) $(LIB_SO)
 
 uninstall:
 	rm -f $(DESTDIR)$(INCLUDEDIR)/gait.h $(DESTDIR)$(LIBDIR)/libgait.a \
+	    $(DESTDIR)$(LIBDIR)/$(SO_FILE) $(DESTDIR)$(LIBDIR)/$(SONAME) \
 	    $(DESTDIR)$(LIBDIR)/libgait.so $(DESTDIR)$(LIBDIR)/pkgconfig/gait.pc
+
+# A staged install (DESTDIR) and one into a prefix, each checked: the files
+# and links, the SONAME, a program built with the installed gait.pc linked
+# shared (run path) and static, the installed tools and their helpers, and
+# the sources built with gait.h in an include/ directory of its own.
+INSTALL_CHECK := $(BUILD)/install-check
+check-install: $(LIB_A) $(LIB_SO) $(BUILD)/gait $(BUILD)/optimize $(BUILD)/walk
+	rm -rf $(INSTALL_CHECK)
+	$(MAKE) --no-print-directory install DESTDIR=$(abspath $(INSTALL_CHECK))/stage PREFIX=/usr
+	$(MAKE) --no-print-directory install PREFIX=$(abspath $(INSTALL_CHECK))/prefix
+	CC='$(CC)' SONAME='$(SONAME)' SO_FILE='$(SO_FILE)' VERSION='$(VERSION)' \
+	    sh tests/check_install.sh $(INSTALL_CHECK)
+	$(MAKE) --no-print-directory uninstall DESTDIR=$(abspath $(INSTALL_CHECK))/stage PREFIX=/usr
+	@left=$$(find $(INSTALL_CHECK)/stage ! -type d); if [ -n "$$left" ]; then \
+	    echo "check-install: FAIL: uninstall left $$left"; exit 1; fi
+	@echo "check-install: OK"
+check: check-install
 
 clean:
 	rm -rf $(BUILD)

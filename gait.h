@@ -30,6 +30,13 @@
 extern "C" {
 #endif
 
+/* Every function declared in this header, and nothing else, is exported by
+ * libgait.so: the library is built with -fvisibility=hidden and these
+ * declarations carry default visibility (GCC and clang; docs/embedding.md). */
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)
+#endif
+
 /* ---------------------------------------------------------------- version */
 
 #define GAIT_VERSION_MAJOR 0
@@ -528,6 +535,10 @@ void gait_sim_result(const gait_sim *sim, gait_result *result);
  * parameter, invalid env) with result->objective = GAIT_OBJECTIVE_INVALID.
  * Uses about 38 kB of stack (measured peak; docs/performance.md). Thread-safe. */
 int gait_eval(const double *params, const gait_env *env, gait_result *result);
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }

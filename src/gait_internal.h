@@ -9,7 +9,16 @@
 #ifndef GAIT_INTERNAL_H
 #define GAIT_INTERNAL_H
 
-#include "../gait.h"
+/* Found on the include path (-I), not by a relative path, so that gait.h may
+ * live in an include/ directory apart from src/ (docs/embedding.md). */
+#include "gait.h"
+
+/* Nothing declared here leaves the library: hidden even when the sources are
+ * built without -fvisibility=hidden (the amalgamation in a host's shared
+ * object), so that only gait.h's functions are exported. */
+#if defined(__GNUC__)
+#pragma GCC visibility push(hidden)
+#endif
 
 /* Same bits on every IEEE-754 double machine (docs/determinism.md): no fused
  * multiply-add contraction in any library source, whatever flags the host
@@ -213,4 +222,7 @@ enum {
 
 int gait_isfinite(double x);
 
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 #endif
