@@ -304,6 +304,84 @@ int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end);
  * order; both continuous). Outside that interval it extrapolates. */
 void gait_ode_dense(const gait_ode *ode, double t, double *y);
 
+/* ------------------------------------------------------- the engine alone */
+
+/* The skeleton with its ground contact and soft joint limits, integrated
+ * under generalized forces the caller supplies, without the walker's
+ * muscles, reflexes, gait events or objective: for a program with its own
+ * controller (torque-driven, reinforcement learning). Generalized forces
+ * are those of gait_forward_dynamics: tau[i] along coordinate i's positive
+ * sense, N for x and y, N m for the angles. docs/embedding.md and
+ * examples/stand.c (standing under a PD controller) show the use. */
+
+/* Generalized forces of the soft joint limits of model.md section 4 at
+ * (q, qd): zero for x, y and the lean; at each hip, knee and ankle the
+ * spring-damper past a limit (2 N m/deg, 0.2 N m s/deg), pushing the joint
+ * back and never pulling it in. These are the walker's own limit torques:
+ * gait_frame.limit_torque[k] (increasing interior angle) equals
+ * -tau[GAIT_Q_HIP_R + k]. qd may be NULL (zero rates). Pure function, no
+ * status (inputs are not checked, NaN in gives NaN out). */
+void gait_joint_limit_torque(const double *q, const double *qd, double tau[GAIT_NQ]);
+
+/* Generalized contact force: the ground forces of gait_contact mapped to the
+ * coordinates, tau = sum over the spheres of J_s^T F_s, with F_s the world
+ * force on sphere s and J_s = d p / d q the Jacobian of the foot's material
+ * point at the sphere's contact point. The walker's dynamics applies the same
+ * forces (as body loads). Returns the number of spheres in contact. Pure
+ * function, no status (inputs are not checked). */
+int gait_contact_generalized(const gait_model *model, const double *q, const double *qd,
+                             double tau[GAIT_NQ]);
+
+/* What acts on the skeleton besides the caller's forces (bit flags). */
+#define GAIT_SKEL_GRAVITY 1 /* gravity, model->gravity along -y */
+#define GAIT_SKEL_CONTACT 2 /* ground contact (gait_contact_generalized) */
+#define GAIT_SKEL_LIMITS 4  /* soft joint limits (gait_joint_limit_torque) */
+#define GAIT_SKEL_ALL 7
+#define GAIT_SKEL_NSTATE (2 * GAIT_NQ) /* the state {q, qd} */
+
+/* The skeleton's state derivative: y = {q, qd} (GAIT_SKEL_NSTATE), dydt =
+ * {qd, qdd}, qdd the forward dynamics under tau (GAIT_NQ; NULL = zero) plus
+ * the forces that `forces` selects. A gait_ode_fn that calls it with
+ * forces computed from (t, y) integrates a controller that acts within the
+ * integrator's steps (gait_ode_init / gait_ode_step). Pure function, no
+ * status (inputs are not checked). */
+void gait_skeleton_deriv(const gait_model *model, const double *y, const double *tau, int forces,
+                         double *dydt);
+
+/* A skeleton run: its own copy of the model, the integrator and the forces
+ * held over the current interval. Pointer-free (about 5.8 kB); copy it to
+ * branch a run. Read the state from ode: q = ode.y, qd = ode.y + GAIT_NQ at
+ * time ode.t. */
+typedef struct gait_skeleton {
+    gait_model model;
+    gait_ode ode;        /* y = {q, qd}; t in s from 0 at init */
+    double tau[GAIT_NQ]; /* generalized forces held by the last advance;
+                            set them through gait_skeleton_advance */
+    int forces;          /* GAIT_SKEL_* flags */
+} gait_skeleton;
+
+/* Starts a skeleton run of model at (q, qd) (qd NULL = at rest), time 0,
+ * under `forces` (GAIT_SKEL_* flags, typically GAIT_SKEL_ALL), integrated
+ * with opt (NULL = gait_ode_options_default(); its budgets count from here).
+ * Returns GAIT_OK; GAIT_EINVAL for a NULL skel, model or q, a model not made
+ * by gait_model_init (changed tree, non-finite or non-positive masses), a
+ * non-finite q or qd, an unknown flag or invalid options (then skel is not
+ * usable: gait_skeleton_advance refuses it); GAIT_ENONFINITE if the
+ * derivative at the start is not finite. */
+int gait_skeleton_init(gait_skeleton *skel, const gait_model *model, const double *q,
+                       const double *qd, int forces, const gait_ode_options *opt);
+
+/* Integrates to time t_end (s) with the generalized forces tau (GAIT_NQ; NULL
+ * = zero) held constant over the interval (a zero-order hold, as a controller
+ * running at a fixed rate applies them: advance to k / rate at tick k).
+ * Adaptive steps; the last lands exactly on t_end. Returns GAIT_OK (also
+ * when t_end is the current time: nothing to do); GAIT_EINVAL for a NULL or
+ * uninitialised skel, non-finite tau or t_end, or t_end before the current
+ * time (nothing changed); or the integrator's GAIT_EMAXSTEPS, GAIT_EMAXEVALS,
+ * GAIT_EHMIN or GAIT_ENONFINITE, with the state at the last accepted step
+ * (ode.t < t_end). Re-entrant; touches only skel. */
+int gait_skeleton_advance(gait_skeleton *skel, const double *tau, double t_end);
+
 /* ---------------------------------------------------------- design vector */
 
 /* Number of design variables (GAIT_NPARAM). */
