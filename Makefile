@@ -3,9 +3,10 @@
 #   make                  libgait.a, libgait.so and every example, in build/
 #   make test             unit tests, archive check, example smoke runs
 #   make check            -Werror rebuild, ASan+UBSan, header as C++, valgrind,
-#                         same bits across compilers and platforms
+#                         same bits across compilers and platforms, installs
 #   make run              the main job: the shipped walking gait's summary
 #   make bench            speed, accuracy and memory figures
+#   make stack-sizes      stack needed per compiler and optimisation level
 #   make results          regenerate docs/results.md, its figures, experiments.md
 #   make web              the page build/web/gait.html (docs/web.md)
 #   make install          PREFIX=/usr/local, DESTDIR honoured
@@ -102,7 +103,7 @@ ARCHIVE_CHECK ?= 1
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx \
         check-valgrind check-bits run bench reproduce results results-check install \
-        uninstall check-install clean FORCE
+        uninstall check-install stack-sizes clean FORCE
 
 all: lib examples
 lib: $(LIB_A) $(LIB_SO)
@@ -215,6 +216,21 @@ run: $(BUILD)/walk
 # Speed, accuracy and memory figures (docs/performance.md); about 3 minutes.
 bench: $(BUILD)/bench
 	$(BUILD)/bench
+
+# Stack needed per compiler and optimisation level (docs/embedding.md, the
+# GAIT_*_STACK_SIZE of gait.h): the library and examples/stack.c built with
+# each in $(BUILD)/stack-sizes/, then run. Minutes; missing compilers skipped.
+STACK_CCS ?= gcc clang
+STACK_OPTS ?= -O0 -O2 -O3
+stack-sizes:
+	@for cc in $(STACK_CCS); do \
+	    if ! command -v $$cc >/dev/null 2>&1; then \
+	        echo "stack-sizes: $$cc not installed, skipped"; continue; fi; \
+	    for o in $(STACK_OPTS); do \
+	        $(MAKE) --no-print-directory -s BUILD=$(BUILD)/stack-sizes/$$cc$$o CC=$$cc \
+	            CFLAGS="$$o -g" $(BUILD)/stack-sizes/$$cc$$o/stack >/dev/null || exit 1; \
+	        $(BUILD)/stack-sizes/$$cc$$o/stack --label "$$cc $$o" || exit 1; \
+	    done; done
 
 # The paper's experiment chains, loads and inclines, re-optimised from the
 # level gait (docs/experiments.md): both chains at once, one core each,

@@ -379,7 +379,8 @@ int gait_skeleton_init(gait_skeleton *skel, const gait_model *model, const doubl
  * uninitialised skel, non-finite tau or t_end, or t_end before the current
  * time (nothing changed); or the integrator's GAIT_EMAXSTEPS, GAIT_EMAXEVALS,
  * GAIT_EHMIN or GAIT_ENONFINITE, with the state at the last accepted step
- * (ode.t < t_end). Re-entrant; touches only skel. */
+ * (ode.t < t_end). Re-entrant; touches only skel. Needs GAIT_SKEL_STACK_SIZE
+ * of stack (with skel in static or heap storage). */
 int gait_skeleton_advance(gait_skeleton *skel, const double *tau, double t_end);
 
 /* ---------------------------------------------------------- design vector */
@@ -611,8 +612,36 @@ void gait_sim_result(const gait_sim *sim, gait_result *result);
  * finite objective within env->max_evals derivative calls.
  * Returns GAIT_OK, or GAIT_EINVAL (NULL params or result, non-finite
  * parameter, invalid env) with result->objective = GAIT_OBJECTIVE_INVALID.
- * Uses about 38 kB of stack (measured peak; docs/performance.md). Thread-safe. */
+ * Its gait_sim lives on the stack: needs GAIT_EVAL_STACK_SIZE of it (below).
+ * Thread-safe. */
 int gait_eval(const double *params, const gait_env *env, gait_result *result);
+
+/* gait_eval with the simulation in caller-owned storage (static, heap or a
+ * pool) instead of on the stack, for small stacks (firmware, many threads):
+ * the same result, to the bit, with GAIT_SIM_STACK_SIZE of stack. *sim is
+ * overwritten by gait_sim_init and afterwards holds the finished run
+ * (gait_sim_frame, gait_sim_result read it). Returns as gait_eval, and
+ * GAIT_EINVAL also for a NULL sim (result as for invalid params). */
+int gait_eval_sim(gait_sim *sim, const double *params, const gait_env *env,
+                  gait_result *result);
+
+/* Stack the library needs, in bytes, with margin: enough for a thread made
+ * with pthread_attr_setstacksize(attr, size) to run the call to its end
+ * (glibc's thread descriptor and TLS at the top of the stack included).
+ * Measured on x86-64 (examples/stack.c, `make stack-sizes`), gcc 12 and
+ * clang 14 at -O0, -O2, -O3: gait_eval needs at most 47,168 B (clang -O2;
+ * gcc 44,288-44,480 B), 41.5 kB of it below the caller's frame;
+ * gait_eval_sim and the gait_sim_* calls at most 17,920 B (12.2 kB below the
+ * caller); the skeleton fits in PTHREAD_STACK_MIN (16,384 B; 9.1 kB below the
+ * caller). Sanitizer builds need far more. docs/embedding.md has the table;
+ * tests/test_stack.c runs each in a thread of exactly this size.
+ *   GAIT_EVAL_STACK_SIZE  gait_eval (its 29 kB gait_sim on the stack)
+ *   GAIT_SIM_STACK_SIZE   gait_eval_sim, and each gait_sim_* call, with the
+ *                         gait_sim in static or heap storage
+ *   GAIT_SKEL_STACK_SIZE  gait_skeleton_init and gait_skeleton_advance */
+#define GAIT_EVAL_STACK_SIZE 65536
+#define GAIT_SIM_STACK_SIZE 24576
+#define GAIT_SKEL_STACK_SIZE 20480
 
 #if defined(__GNUC__)
 #pragma GCC visibility pop

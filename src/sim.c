@@ -491,12 +491,12 @@ void gait_sim_result(const gait_sim *s, gait_result *r)
     r->evals = s->ode.evals;
 }
 
-int gait_eval(const double *params, const gait_env *env, gait_result *result)
+int gait_eval_sim(gait_sim *sim, const double *params, const gait_env *env,
+                  gait_result *result)
 {
-    gait_sim sim;
     int st;
     if (!result) return GAIT_EINVAL;
-    st = gait_sim_init(&sim, params, env);
+    st = gait_sim_init(sim, params, env);
     if (st != GAIT_OK) {
         memset(result, 0, sizeof *result);
         result->objective = GAIT_OBJECTIVE_INVALID;
@@ -504,7 +504,14 @@ int gait_eval(const double *params, const gait_env *env, gait_result *result)
         result->end_status = st;
         return st;
     }
-    gait_sim_run(&sim);
-    gait_sim_result(&sim, result);
+    gait_sim_run(sim);
+    gait_sim_result(sim, result);
     return GAIT_OK;
+}
+
+/* The simulation on this function's stack (sizeof(gait_sim) of it). */
+int gait_eval(const double *params, const gait_env *env, gait_result *result)
+{
+    gait_sim sim;
+    return gait_eval_sim(&sim, params, env, result);
 }

@@ -1,0 +1,298 @@
+/*
+ * stack.c - how much stack the library needs, measured (docs/embedding.md).
+ *
+ * For each way of running it, two figures:
+ *   depth   bytes of stack the call writes below its caller's frame: a thread
+ *           runs it on a 1 MiB stack painted with a pattern, and the deepest
+ *           byte no longer holding the pattern marks the peak (what an RTOS
+ *           task or any other stack must leave free for the call);
+ *   thread  the smallest pthread_attr_setstacksize with which a thread runs
+ *           the call to its end: a binary search to 64 bytes, each try in a
+ *           forked child whose thread has a 256 KiB guard, so an overflow
+ *           faults in the guard instead of writing past it. It includes
+ *           glibc's thread descriptor and static TLS, which sit at the top of
+ *           the thread's stack.
+ * The ways:
+ *   gait_eval        the simulation on the call's stack;
+ *   gait_eval_sim    the same evaluation with a static gait_sim;
+ *   step API         gait_sim_init, then gait_sim_step to the end with
+ *                    gait_sim_frame every 10 steps, and gait_sim_result,
+ *                    static gait_sim and gait_frame;
+ *   skeleton         gait_skeleton_init, then gait_skeleton_advance at 1 kHz
+ *                    under a PD law (examples/stand.c), static gait_skeleton.
+ * The walker runs the shipped gait in the default environment for --duration
+ * seconds (10, the default duration; every path the run takes is covered).
+ *
+ *   usage: stack [--duration S] [--label TEXT] [--no-search]
+ *
+ * `make stack-sizes` builds the library and this program with each compiler
+ * and optimisation level and prints the table of docs/embedding.md. Exit 0,
+ * or 1 if a run failed or a measurement could not be made.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <limits.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "gait.h"
+
+/* Sanitizers (make check-asan) grow every frame: the figures are reported,
+ * but not held against gait.h's. */
+#if defined(__SANITIZE_ADDRESS__)
+#define SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SANITIZED 1
+#endif
+#endif
+#ifndef SANITIZED
+#define SANITIZED 0
+#endif
+
+#define PAINT_BYTES (1u << 20)
+#define PAINT 0xA5
+#define GUARD_BYTES (256u << 10)
+#define SEARCH_STEP 64u
+
+enum { PATH_EVAL, PATH_EVAL_SIM, PATH_STEP, PATH_SKELETON, NPATH };
+static const char *const path_name[NPATH] = {"gait_eval", "gait_eval_sim", "step API",
+                                             "skeleton"};
+
+/* Caller-owned objects of the paths that keep them off the stack. */
+static gait_sim sim;
+static gait_frame frame;
+static gait_skeleton skel;
+
+typedef struct job {
+    int path;
+    double duration;
+    int ok;                /* the run reached its end */
+    const char *entry;     /* a local of the thread's first frame */
+} job;
+
+static int run_walker(const job *j)
+{
+    gait_env env;
+    gait_result r;
+    double p[GAIT_NPARAM];
+    long n = 0;
+    gait_params_default(p);
+    gait_env_default(&env);
+    env.duration = j->duration;
+    if (j->path == PATH_EVAL) {
+        if (gait_eval(p, &env, &r) != GAIT_OK) return 0;
+    } else if (j->path == PATH_EVAL_SIM) {
+        if (gait_eval_sim(&sim, p, &env, &r) != GAIT_OK) return 0;
+    } else {
+        if (gait_sim_init(&sim, p, &env) != GAIT_OK) return 0;
+        while (gait_sim_step(&sim) == GAIT_OK)
+            if (n++ % 10 == 0) gait_sim_frame(&sim, &frame);
+        gait_sim_frame(&sim, &frame);
+        gait_sim_result(&sim, &r);
+    }
+    return r.end_reason == GAIT_END_TIME;
+}
+
+/* The skeleton standing under the PD law of examples/stand.c. */
+static int run_skeleton(const job *j)
+{
+    static const double kp[3] = {1500, 1500, 2500}, kd[3] = {60, 60, 8};
+    gait_model m;
+    double ref[GAIT_NQ] = {0}, tau[GAIT_NQ], c[2], lowest = 1e300;
+    long k, ticks = (long)(j->duration * 1000.0 + 0.5);
+    int L, s, i;
+    gait_model_init(&m, 0.0, 0.0);
+    ref[GAIT_Q_LEAN] = 0.05;
+    for (L = 0; L < 2; L++) {
+        ref[GAIT_Q_HIP_R + 3 * L] = 0.15;
+        ref[GAIT_Q_KNEE_R + 3 * L] = 0.20;
+        ref[GAIT_Q_ANKLE_R + 3 * L] = 0.10;
+    }
+    for (s = 0; s < GAIT_NSPHERE; s++) {
+        gait_point(&m, ref, NULL, m.sphere_point[s], c, NULL);
+        if (c[1] < lowest) lowest = c[1];
+    }
+    ref[GAIT_Q_Y] = m.sphere_radius - lowest;
+    if (gait_skeleton_init(&skel, &m, ref, NULL, GAIT_SKEL_ALL, NULL) != GAIT_OK) return 0;
+    for (k = 0; k < ticks; k++) {
+        const double *q = skel.ode.y, *qd = skel.ode.y + GAIT_NQ;
+        for (i = 0; i < GAIT_NQ; i++) tau[i] = 0.0;
+        for (i = GAIT_Q_HIP_R; i < GAIT_NQ; i++) {
+            int a = (i - GAIT_Q_HIP_R) % 3;
+            tau[i] = kp[a] * (ref[i] - q[i]) - kd[a] * qd[i];
+            if (a == 2) tau[i] -= 300.0 * qd[GAIT_Q_LEAN];
+        }
+        if (gait_skeleton_advance(&skel, tau, (double)(k + 1) / 1000.0) != GAIT_OK) return 0;
+    }
+    return 1;
+}
+
+static void *job_thread(void *arg)
+{
+    job *j = (job *)arg;
+    volatile char mark = 0;
+    j->entry = (const char *)&mark;
+    j->ok = j->path == PATH_SKELETON ? run_skeleton(j) : run_walker(j);
+    return NULL;
+}
+
+/* Peak depth below the thread's first frame on a painted stack; -1 if the
+ * thread could not be made or the run failed. */
+static long paint_depth(int path, double duration)
+{
+    unsigned char *buf = NULL;
+    pthread_attr_t attr;
+    pthread_t th;
+    job j;
+    size_t i = 0;
+    long depth = -1;
+    void *mem;
+    if (posix_memalign(&mem, 4096, PAINT_BYTES) != 0) return -1;
+    buf = mem;
+    memset(buf, PAINT, PAINT_BYTES);
+    memset(&j, 0, sizeof j);
+    j.path = path;
+    j.duration = duration;
+    if (pthread_attr_init(&attr) == 0) {
+        if (pthread_attr_setstack(&attr, buf, PAINT_BYTES) == 0 &&
+            pthread_create(&th, &attr, job_thread, &j) == 0) {
+            pthread_join(th, NULL);
+            while (i < PAINT_BYTES && buf[i] == PAINT) i++;
+            if (j.ok) depth = (long)(j.entry - (const char *)(buf + i));
+        }
+        pthread_attr_destroy(&attr);
+    }
+    free(buf);
+    return depth;
+}
+
+/* 1 if a thread of the given stack size runs the path to its end, 0 if it
+ * dies or fails, -1 if no such thread can be made. In a forked child, so a
+ * fault ends the child only. */
+static int runs_with(int path, double duration, size_t size)
+{
+    pid_t pid;
+    int status;
+    fflush(stdout);
+    pid = fork();
+    if (pid < 0) return -1;
+    if (pid == 0) {
+        pthread_attr_t attr;
+        pthread_t th;
+        job j;
+        memset(&j, 0, sizeof j);
+        j.path = path;
+        j.duration = duration;
+        if (pthread_attr_init(&attr) != 0 || pthread_attr_setstacksize(&attr, size) != 0 ||
+            pthread_attr_setguardsize(&attr, GUARD_BYTES) != 0 ||
+            pthread_create(&th, &attr, job_thread, &j) != 0)
+            _exit(3);
+        pthread_join(th, NULL);
+        _exit(j.ok ? 0 : 1);
+    }
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR) return -1;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 3) return -1;
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+/* Smallest working thread stack size, to SEARCH_STEP bytes; 0 if the search
+ * failed. Starts from the painted depth (a lower bound, give or take the
+ * thread's own top of stack). */
+static size_t thread_minimum(int path, double duration, long depth)
+{
+    size_t lo, hi, min = (size_t)PTHREAD_STACK_MIN;
+    int r;
+    hi = ((size_t)(depth > 0 ? depth : 0) + 8192u + SEARCH_STEP - 1) / SEARCH_STEP * SEARCH_STEP;
+    if (hi < min) hi = min;
+    while ((r = runs_with(path, duration, hi)) == 0) {
+        if (hi >= (64u << 20)) return 0;
+        hi *= 2;
+    }
+    if (r < 0) return 0;
+    if (runs_with(path, duration, min) == 1) return min;
+    lo = min; /* fails */
+    while (hi - lo > SEARCH_STEP) {
+        size_t mid = lo + (hi - lo) / 2 / SEARCH_STEP * SEARCH_STEP;
+        if (mid <= lo) mid = lo + SEARCH_STEP;
+        r = runs_with(path, duration, mid);
+        if (r < 0) return 0;
+        if (r) hi = mid;
+        else lo = mid;
+    }
+    return hi;
+}
+
+static int parse_args(int argc, char **argv, double *duration, const char **label,
+                      int *search)
+{
+    int i;
+    for (i = 1; i < argc; i++) {
+        char *end;
+        if (!strcmp(argv[i], "--duration") && i + 1 < argc) {
+            *duration = strtod(argv[++i], &end);
+            if (*end || !(*duration > 0.0 && *duration <= 3600.0)) return 0;
+        } else if (!strcmp(argv[i], "--label") && i + 1 < argc) {
+            *label = argv[++i];
+        } else if (!strcmp(argv[i], "--no-search")) {
+            *search = 0;
+        } else {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+int main(int argc, char **argv)
+{
+    double duration = 10.0;
+    const char *label = "this build";
+    int search = 1, p, failed = 0;
+    if (!parse_args(argc, argv, &duration, &label, &search)) {
+        fprintf(stderr, "usage: %s [--duration S (0, 3600]] [--label TEXT] [--no-search]\n",
+                argv[0]);
+        return 2;
+    }
+    if (getenv("LD_PRELOAD") && strstr(getenv("LD_PRELOAD"), "vgpreload")) {
+        printf("stack: not measured under valgrind (it treats a finished thread's stack as"
+               " inaccessible)\n");
+        return 0;
+    }
+    printf("stack: %s (compiler %s), %g s runs; bytes\n", label,
+#ifdef __VERSION__
+           __VERSION__,
+#else
+           "unknown",
+#endif
+           duration);
+    if (SANITIZED) {
+        printf("  (a sanitizer build: depths only, not held against gait.h's figures)\n");
+        search = 0;
+    }
+    printf("  %-14s %8s %9s   stated (gait.h)\n", "path", "depth", "thread");
+    for (p = 0; p < NPATH; p++) {
+        long depth = paint_depth(p, duration);
+        size_t thread = depth > 0 && search ? thread_minimum(p, duration, depth) : 0;
+        long stated = p == PATH_EVAL ? GAIT_EVAL_STACK_SIZE
+                      : p == PATH_SKELETON ? GAIT_SKEL_STACK_SIZE : GAIT_SIM_STACK_SIZE;
+        int over = search && !SANITIZED && thread > (size_t)stated;
+        char th[32];
+        if (!search) snprintf(th, sizeof th, "-");
+        else snprintf(th, sizeof th, "%s%lu", thread == (size_t)PTHREAD_STACK_MIN ? "<=" : "",
+                      (unsigned long)thread);
+        if (depth <= 0 || (search && thread == 0)) failed = 1;
+        printf("  %-14s %8ld %9s   %ld%s\n", path_name[p], depth, th, stated,
+               over ? "  EXCEEDED" : "");
+        if (over) failed = 1;
+    }
+    printf("  (depth: below the caller's frame; thread: smallest pthread_attr_setstacksize,"
+           " <= for PTHREAD_STACK_MIN)\n");
+    return failed;
+}
