@@ -16,7 +16,7 @@
 
 WEB_CC ?= clang-14
 WEB_CFLAGS ?= -O3
-# A 1 MiB stack placed first in memory (gait_eval needs about 38 kB; wasm has
+# A 1 MiB stack placed first in memory (gait_eval needs about 42 kB natively; wasm has
 # no guard page, and a stack in front of the data traps on overflow instead of
 # overwriting it).
 WEB_FLAGS = --target=wasm32-wasi -mexec-model=reactor -std=c99 -pedantic -Wall -Wextra \
