@@ -633,7 +633,8 @@ int gait_eval_sim(gait_sim *sim, const double *params, const gait_env *env,
  * gcc 44,288-44,480 B), 41.5 kB of it below the caller's frame;
  * gait_eval_sim and the gait_sim_* calls at most 17,920 B (12.2 kB below the
  * caller); the skeleton fits in PTHREAD_STACK_MIN (16,384 B; 9.1 kB below the
- * caller). Sanitizer builds need far more. docs/embedding.md has the table;
+ * caller). Sanitizer builds need more (ASan -O1: 47.0, 17.4 and 15.6 kB
+ * below the caller) and are not covered. docs/embedding.md has the table;
  * tests/test_stack.c runs each in a thread of exactly this size.
  *   GAIT_EVAL_STACK_SIZE  gait_eval (its 29 kB gait_sim on the stack)
  *   GAIT_SIM_STACK_SIZE   gait_eval_sim, and each gait_sim_* call, with the
