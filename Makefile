@@ -3,9 +3,10 @@
 #   make                  libgait.a, libgait.so and every example, in build/
 #   make test             unit tests, archive check, example smoke runs
 #   make check            -Werror rebuild, ASan+UBSan, header as C++, valgrind,
-#                         same bits across compilers and platforms
+#                         same bits across compilers and platforms, installs
 #   make run              the main job: the shipped walking gait's summary
 #   make bench            speed, accuracy and memory figures
+#   make stack-sizes      stack needed per compiler and optimisation level
 #   make results          regenerate docs/results.md, its figures, experiments.md
 #   make web              the page build/web/gait.html (docs/web.md)
 #   make install          PREFIX=/usr/local, DESTDIR honoured
@@ -38,6 +39,20 @@ ALL_CFLAGS = $(CFLAGS) $(STD_CFLAGS) $(XCFLAGS)
 ALL_CPPFLAGS = -I. $(CPPFLAGS)
 
 VERSION := $(shell sed -n 's/^\#define GAIT_VERSION_STRING "\([^"]*\)".*/\1/p' gait.h)
+
+# Shared-library names (docs/embedding.md): the file libgait.so.X.Y.Z, its
+# SONAME and the development link libgait.so. Before 1.0 every minor version
+# may change the ABI (the public structs are part of it), so the SONAME
+# carries the minor: libgait.so.0.1; from 1.0 on, the major alone.
+VERSION_MAJOR := $(word 1,$(subst ., ,$(VERSION)))
+VERSION_MINOR := $(word 2,$(subst ., ,$(VERSION)))
+SOVERSION ?= $(if $(filter 0,$(VERSION_MAJOR)),0.$(VERSION_MINOR),$(VERSION_MAJOR))
+SONAME := libgait.so.$(SOVERSION)
+SO_FILE := libgait.so.$(VERSION)
+SONAME_LDFLAGS ?= -Wl,-soname,$(SONAME)
+# The library's objects export only gait.h's functions (it marks them with
+# default visibility); every other symbol stays inside libgait.so.
+LIB_CFLAGS := -fvisibility=hidden
 
 # ------------------------------------------------------------------ sources
 # Wildcards, so new files in src/, tests/ and examples/ need no edit here.
@@ -88,7 +103,7 @@ ARCHIVE_CHECK ?= 1
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx \
         check-valgrind check-bits run bench reproduce reproduce-beyond results results-check install \
-        uninstall clean FORCE
+        uninstall check-install stack-sizes clean FORCE
 
 all: lib examples
 lib: $(LIB_A) $(LIB_SO)
@@ -103,20 +118,25 @@ $(FLAGS_STAMP): FORCE
 
 $(BUILD)/obj/static/%.o: src/%.c $(HEADERS) $(FLAGS_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -c -o $@ $<
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(LIB_CFLAGS) -c -o $@ $<
 
 $(BUILD)/obj/pic/%.o: src/%.c $(HEADERS) $(FLAGS_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -fPIC -c -o $@ $<
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(LIB_CFLAGS) -fPIC -c -o $@ $<
 
 $(LIB_A): $(OBJ)
 	@mkdir -p $(@D)
 	rm -f $@
 	$(AR) rcs $@ $(OBJ)
 
+# The file with its version, then the SONAME and libgait.so as symlinks, as
+# `make install` lays them out (so build/ programs find the SONAME too).
 $(LIB_SO): $(PIC_OBJ)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -shared $(LDFLAGS) -o $@ $(PIC_OBJ) $(LDLIBS) -lm
+	$(CC) $(ALL_CFLAGS) -shared $(SONAME_LDFLAGS) $(LDFLAGS) -o $(BUILD)/$(SO_FILE) \
+	    $(PIC_OBJ) $(LDLIBS) -lm
+	ln -sf $(SO_FILE) $(BUILD)/$(SONAME)
+	ln -sf $(SONAME) $@
 
 # --------------------------------------------------------------- examples
 # Each examples/NAME.c is one program, build/NAME, linked statically.
@@ -137,9 +157,13 @@ $(RUNNER): $(TEST_OBJ) $(LIB_A)
 	    $(LDLIBS) -lm
 
 test: $(RUNNER) $(LIB_A) $(EXAMPLES)
+ifeq ($(ARCHIVE_CHECK),1)
+test: $(LIB_SO)
+endif
 	$(RUNNER)
 ifeq ($(ARCHIVE_CHECK),1)
 	NM='$(NM)' sh tests/check_archive.sh $(LIB_A)
+	NM='$(NM)' CC='$(CC)' sh tests/check_exports.sh $(LIB_SO) $(SONAME)
 endif
 	@set -ex; $(EXAMPLE_SMOKE) :
 
@@ -192,6 +216,21 @@ run: $(BUILD)/walk
 # Speed, accuracy and memory figures (docs/performance.md); about 3 minutes.
 bench: $(BUILD)/bench
 	$(BUILD)/bench
+
+# Stack needed per compiler and optimisation level (docs/embedding.md, the
+# GAIT_*_STACK_SIZE of gait.h): the library and examples/stack.c built with
+# each in $(BUILD)/stack-sizes/, then run. Minutes; missing compilers skipped.
+STACK_CCS ?= gcc clang
+STACK_OPTS ?= -O0 -O2 -O3
+stack-sizes:
+	@for cc in $(STACK_CCS); do \
+	    if ! command -v $$cc >/dev/null 2>&1; then \
+	        echo "stack-sizes: $$cc not installed, skipped"; continue; fi; \
+	    for o in $(STACK_OPTS); do \
+	        $(MAKE) --no-print-directory -s BUILD=$(BUILD)/stack-sizes/$$cc$$o CC=$$cc \
+	            CFLAGS="$$o -g" $(BUILD)/stack-sizes/$$cc$$o/stack >/dev/null || exit 1; \
+	        $(BUILD)/stack-sizes/$$cc$$o/stack --label "$$cc $$o" || exit 1; \
+	    done; done
 
 # The paper's experiment chains, loads and inclines, re-optimised from the
 # level gait (docs/experiments.md): both chains at once, one core each,
@@ -250,11 +289,16 @@ include examples/web/web.mk
 
 # ---------------------------------------------------------------- install
 
+# libgait.so.X.Y.Z with the links libgait.so.SOVERSION (the SONAME, found by
+# the loader) and libgait.so (found by -lgait). Run ldconfig after installing
+# into a system directory; docs/embedding.md has the run path and --static.
 install: $(LIB_A) $(LIB_SO)
 	install -d $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR)/pkgconfig
 	install -m 644 gait.h $(DESTDIR)$(INCLUDEDIR)/gait.h
 	install -m 644 $(LIB_A) $(DESTDIR)$(LIBDIR)/libgait.a
-	install -m 755 $(LIB_SO) $(DESTDIR)$(LIBDIR)/libgait.so
+	install -m 755 $(BUILD)/$(SO_FILE) $(DESTDIR)$(LIBDIR)/$(SO_FILE)
+	ln -sf $(SO_FILE) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libgait.so
 	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
 	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g' \
 	    gait.pc.in > $(BUILD)/gait.pc
@@ -262,7 +306,25 @@ install: $(LIB_A) $(LIB_SO)
 
 uninstall:
 	rm -f $(DESTDIR)$(INCLUDEDIR)/gait.h $(DESTDIR)$(LIBDIR)/libgait.a \
+	    $(DESTDIR)$(LIBDIR)/$(SO_FILE) $(DESTDIR)$(LIBDIR)/$(SONAME) \
 	    $(DESTDIR)$(LIBDIR)/libgait.so $(DESTDIR)$(LIBDIR)/pkgconfig/gait.pc
+
+# A staged install (DESTDIR) and one into a prefix, each checked: the files
+# and links, the SONAME, a program built with the installed gait.pc linked
+# shared (run path) and static, the installed tools and their helpers, and
+# the sources built with gait.h in an include/ directory of its own.
+INSTALL_CHECK := $(BUILD)/install-check
+check-install: $(LIB_A) $(LIB_SO) $(BUILD)/gait $(BUILD)/optimize $(BUILD)/walk
+	rm -rf $(INSTALL_CHECK)
+	$(MAKE) --no-print-directory install DESTDIR=$(abspath $(INSTALL_CHECK))/stage PREFIX=/usr
+	$(MAKE) --no-print-directory install PREFIX=$(abspath $(INSTALL_CHECK))/prefix
+	CC='$(CC)' SONAME='$(SONAME)' SO_FILE='$(SO_FILE)' VERSION='$(VERSION)' \
+	    sh tests/check_install.sh $(INSTALL_CHECK)
+	$(MAKE) --no-print-directory uninstall DESTDIR=$(abspath $(INSTALL_CHECK))/stage PREFIX=/usr
+	@left=$$(find $(INSTALL_CHECK)/stage ! -type d); if [ -n "$$left" ]; then \
+	    echo "check-install: FAIL: uninstall left $$left"; exit 1; fi
+	@echo "check-install: OK"
+check: check-install
 
 clean:
 	rm -rf $(BUILD)

@@ -30,6 +30,13 @@
 extern "C" {
 #endif
 
+/* Every function declared in this header, and nothing else, is exported by
+ * libgait.so: the library is built with -fvisibility=hidden and these
+ * declarations carry default visibility (GCC and clang; docs/embedding.md). */
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)
+#endif
+
 /* ---------------------------------------------------------------- version */
 
 #define GAIT_VERSION_MAJOR 0
@@ -297,6 +304,85 @@ int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end);
  * order; both continuous). Outside that interval it extrapolates. */
 void gait_ode_dense(const gait_ode *ode, double t, double *y);
 
+/* ------------------------------------------------------- the engine alone */
+
+/* The skeleton with its ground contact and soft joint limits, integrated
+ * under generalized forces the caller supplies, without the walker's
+ * muscles, reflexes, gait events or objective: for a program with its own
+ * controller (torque-driven, reinforcement learning). Generalized forces
+ * are those of gait_forward_dynamics: tau[i] along coordinate i's positive
+ * sense, N for x and y, N m for the angles. docs/embedding.md and
+ * examples/stand.c (standing under a PD controller) show the use. */
+
+/* Generalized forces of the soft joint limits of model.md section 4 at
+ * (q, qd): zero for x, y and the lean; at each hip, knee and ankle the
+ * spring-damper past a limit (2 N m/deg, 0.2 N m s/deg), pushing the joint
+ * back and never pulling it in. These are the walker's own limit torques:
+ * gait_frame.limit_torque[k] (increasing interior angle) equals
+ * -tau[GAIT_Q_HIP_R + k]. qd may be NULL (zero rates). Pure function, no
+ * status (inputs are not checked, NaN in gives NaN out). */
+void gait_joint_limit_torque(const double *q, const double *qd, double tau[GAIT_NQ]);
+
+/* Generalized contact force: the ground forces of gait_contact mapped to the
+ * coordinates, tau = sum over the spheres of J_s^T F_s, with F_s the world
+ * force on sphere s and J_s = d p / d q the Jacobian of the foot's material
+ * point at the sphere's contact point. The walker's dynamics applies the same
+ * forces (as body loads). Returns the number of spheres in contact. Pure
+ * function, no status (inputs are not checked). */
+int gait_contact_generalized(const gait_model *model, const double *q, const double *qd,
+                             double tau[GAIT_NQ]);
+
+/* What acts on the skeleton besides the caller's forces (bit flags). */
+#define GAIT_SKEL_GRAVITY 1 /* gravity, model->gravity along -y */
+#define GAIT_SKEL_CONTACT 2 /* ground contact (gait_contact_generalized) */
+#define GAIT_SKEL_LIMITS 4  /* soft joint limits (gait_joint_limit_torque) */
+#define GAIT_SKEL_ALL 7
+#define GAIT_SKEL_NSTATE (2 * GAIT_NQ) /* the state {q, qd} */
+
+/* The skeleton's state derivative: y = {q, qd} (GAIT_SKEL_NSTATE), dydt =
+ * {qd, qdd}, qdd the forward dynamics under tau (GAIT_NQ; NULL = zero) plus
+ * the forces that `forces` selects. A gait_ode_fn that calls it with
+ * forces computed from (t, y) integrates a controller that acts within the
+ * integrator's steps (gait_ode_init / gait_ode_step). Pure function, no
+ * status (inputs are not checked). */
+void gait_skeleton_deriv(const gait_model *model, const double *y, const double *tau, int forces,
+                         double *dydt);
+
+/* A skeleton run: its own copy of the model, the integrator and the forces
+ * held over the current interval. Pointer-free (about 5.8 kB); copy it to
+ * branch a run. Read the state from ode: q = ode.y, qd = ode.y + GAIT_NQ at
+ * time ode.t. */
+typedef struct gait_skeleton {
+    gait_model model;
+    gait_ode ode;        /* y = {q, qd}; t in s from 0 at init */
+    double tau[GAIT_NQ]; /* generalized forces held by the last advance;
+                            set them through gait_skeleton_advance */
+    int forces;          /* GAIT_SKEL_* flags */
+} gait_skeleton;
+
+/* Starts a skeleton run of model at (q, qd) (qd NULL = at rest), time 0,
+ * under `forces` (GAIT_SKEL_* flags, typically GAIT_SKEL_ALL), integrated
+ * with opt (NULL = gait_ode_options_default(); its budgets count from here).
+ * Returns GAIT_OK; GAIT_EINVAL for a NULL skel, model or q, a model not made
+ * by gait_model_init (changed tree, non-finite or non-positive masses), a
+ * non-finite q or qd, an unknown flag or invalid options (then skel is not
+ * usable: gait_skeleton_advance refuses it); GAIT_ENONFINITE if the
+ * derivative at the start is not finite. */
+int gait_skeleton_init(gait_skeleton *skel, const gait_model *model, const double *q,
+                       const double *qd, int forces, const gait_ode_options *opt);
+
+/* Integrates to time t_end (s) with the generalized forces tau (GAIT_NQ; NULL
+ * = zero) held constant over the interval (a zero-order hold, as a controller
+ * running at a fixed rate applies them: advance to k / rate at tick k).
+ * Adaptive steps; the last lands exactly on t_end. Returns GAIT_OK (also
+ * when t_end is the current time: nothing to do); GAIT_EINVAL for a NULL or
+ * uninitialised skel, non-finite tau or t_end, or t_end before the current
+ * time (nothing changed); or the integrator's GAIT_EMAXSTEPS, GAIT_EMAXEVALS,
+ * GAIT_EHMIN or GAIT_ENONFINITE, with the state at the last accepted step
+ * (ode.t < t_end). Re-entrant; touches only skel. Needs GAIT_SKEL_STACK_SIZE
+ * of stack (with skel in static or heap storage). */
+int gait_skeleton_advance(gait_skeleton *skel, const double *tau, double t_end);
+
 /* ---------------------------------------------------------- design vector */
 
 /* Number of design variables (GAIT_NPARAM). */
@@ -526,8 +612,41 @@ void gait_sim_result(const gait_sim *sim, gait_result *result);
  * finite objective within env->max_evals derivative calls.
  * Returns GAIT_OK, or GAIT_EINVAL (NULL params or result, non-finite
  * parameter, invalid env) with result->objective = GAIT_OBJECTIVE_INVALID.
- * Uses about 38 kB of stack (measured peak; docs/performance.md). Thread-safe. */
+ * Its gait_sim lives on the stack: needs GAIT_EVAL_STACK_SIZE of it (below).
+ * Thread-safe. */
 int gait_eval(const double *params, const gait_env *env, gait_result *result);
+
+/* gait_eval with the simulation in caller-owned storage (static, heap or a
+ * pool) instead of on the stack, for small stacks (firmware, many threads):
+ * the same result, to the bit, with GAIT_SIM_STACK_SIZE of stack. *sim is
+ * overwritten by gait_sim_init and afterwards holds the finished run
+ * (gait_sim_frame, gait_sim_result read it). Returns as gait_eval, and
+ * GAIT_EINVAL also for a NULL sim (result as for invalid params). */
+int gait_eval_sim(gait_sim *sim, const double *params, const gait_env *env,
+                  gait_result *result);
+
+/* Stack the library needs, in bytes, with margin: enough for a thread made
+ * with pthread_attr_setstacksize(attr, size) to run the call to its end
+ * (glibc's thread descriptor and TLS at the top of the stack included).
+ * Measured on x86-64 (examples/stack.c, `make stack-sizes`), gcc 12 and
+ * clang 14 at -O0, -O2, -O3: gait_eval needs at most 47,168 B (clang -O2;
+ * gcc 44,288-44,480 B), 41.5 kB of it below the caller's frame;
+ * gait_eval_sim and the gait_sim_* calls at most 17,920 B (12.2 kB below the
+ * caller); the skeleton fits in PTHREAD_STACK_MIN (16,384 B; 9.1 kB below the
+ * caller). Sanitizer builds need more (ASan -O1: 47.0, 17.4 and 15.6 kB
+ * below the caller) and are not covered. docs/embedding.md has the table;
+ * tests/test_stack.c runs each in a thread of exactly this size.
+ *   GAIT_EVAL_STACK_SIZE  gait_eval (its 29 kB gait_sim on the stack)
+ *   GAIT_SIM_STACK_SIZE   gait_eval_sim, and each gait_sim_* call, with the
+ *                         gait_sim in static or heap storage
+ *   GAIT_SKEL_STACK_SIZE  gait_skeleton_init and gait_skeleton_advance */
+#define GAIT_EVAL_STACK_SIZE 65536
+#define GAIT_SIM_STACK_SIZE 24576
+#define GAIT_SKEL_STACK_SIZE 20480
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }
