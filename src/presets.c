@@ -36,9 +36,13 @@ static const double load32_params[GAIT_NPARAM] = {
 static const double incline5_params[GAIT_NPARAM] = {
 #include "preset_incline5.def"
 };
+static const double incline10_params[GAIT_NPARAM] = {
+#include "preset_incline10.def"
+};
 
 /* Chain order (docs/experiments.md): level -> load8 -> load16 -> load24 ->
- * load32, and level -> incline5 -> incline10 -> incline15 -> incline20; the
+ * load32, and level -> incline5 -> incline10 -> incline15 -> incline20, with
+ * intermediate stages (7.5, 8.75, 12.5, ... deg) that are not presets; the
  * loads are 10, 20, 30, 40 % of the 80 kg body. */
 static const preset presets[] = {
     {"level", "level ground, unloaded (the shipped default)", 0.0, 0.0, level_params},
@@ -47,6 +51,7 @@ static const preset presets[] = {
     {"load24", "level ground, 24 kg backpack (30 % of body mass)", 0.0, 24.0, load24_params},
     {"load32", "level ground, 32 kg backpack (40 % of body mass)", 0.0, 32.0, load32_params},
     {"incline5", "5 deg uphill, unloaded", 5.0, 0.0, incline5_params},
+    {"incline10", "10 deg uphill, unloaded", 10.0, 0.0, incline10_params},
 };
 
 #define NPRESET ((int)(sizeof presets / sizeof presets[0]))
