@@ -251,7 +251,7 @@ reproduce-beyond: $(BUILD)/optimize
 # and docs/results_notes.md (hand-written interpretation) if they exist.
 # RESULTS_ARGS adds conditions, e.g. RESULTS_ARGS='try:5:0:best.txt'.
 # incline10_partial: the 10 deg search as far as it got (not a preset; docs/results_notes.md)
-RESULTS_ARGS ?=
+RESULTS_ARGS ?= decline5:-5:0:docs/runs/decline5.txt
 results: $(BUILD)/results
 	$(BUILD)/results --out docs \
 	    $(if $(wildcard docs/experiments.txt),--runs docs/experiments.txt) \
