@@ -20,6 +20,14 @@
  *   - Re-entrant and thread-safe: functions touch only the objects passed to
  *     them. A const object may be shared between threads.
  *   - Deterministic: the same inputs give bit-identical outputs.
+ *   - A pointer argument may be NULL only where its comment says what a NULL
+ *     does; the pure functions (dynamics, contact) do not check pointers.
+ *   - Floating-point environment: the library expects the C default (round
+ *     to nearest, no exception traps); results are bit-identical only
+ *     there. With FE_INVALID traps on, input checks never trap (NaN and Inf
+ *     are recognised from their bits before any arithmetic), and the
+ *     shipped gaits raise no FE_INVALID; a finite but absurd vector may
+ *     (docs/hardening.md, "Floating-point environment").
  */
 #ifndef GAIT_H
 #define GAIT_H
@@ -56,7 +64,10 @@ enum gait_status {
     GAIT_EHMIN = -4,       /* integrator: step size fell below the minimum */
     GAIT_ENONFINITE = -5,  /* a derivative or state was not finite */
     GAIT_EDONE = -6,       /* simulation already finished; nothing to advance */
-    GAIT_EPARSE = -7       /* text could not be parsed (see the line number) */
+    GAIT_EPARSE = -7,      /* text could not be parsed (see the line number) */
+    GAIT_ETIME = -8        /* a time out of reach: before the time a simulation
+                              has already been advanced to, or outside its
+                              last step (gait_sim_advance, gait_sim_frame_at) */
 };
 
 /* A static, human-readable description of a status code (never NULL; unknown
@@ -193,7 +204,8 @@ void gait_body_point(const gait_model *model, const double *q, const double *qd,
 void gait_com(const gait_model *model, const double *q, const double *qd,
               double pos[2], double vel[2]);
 
-/* Kinetic and potential energy (J); potential is m g y summed over bodies. */
+/* Kinetic and potential energy (J); potential is m g y summed over bodies.
+ * Either output may be NULL (not written). */
 void gait_energy(const gait_model *model, const double *q, const double *qd,
                  double *kinetic, double *potential);
 
@@ -250,7 +262,7 @@ typedef struct gait_ode_options {
 
 /* Defaults: rtol 1e-6, atol 1e-9, h_init 1e-3, h_min 1e-12, h_max 1e300,
  * safety 0.9, fac_min 0.2, fac_max 5, beta 0.04, max_steps 1e7, max_evals 1e8,
- * method GAIT_ODE_DOPRI5, rkc_max_stages 0 (200). */
+ * method GAIT_ODE_DOPRI5, rkc_max_stages 0 (200). A NULL opt does nothing. */
 void gait_ode_options_default(gait_ode_options *opt);
 
 /* Integrator state: Dormand-Prince 5(4) (Dormand & Prince 1980; Hairer,
@@ -289,12 +301,15 @@ int gait_ode_init(gait_ode *ode, const gait_ode_options *opt, int n, double t0,
  * it; a clipped last step may be shorter than h_min). Returns GAIT_OK, or
  * GAIT_EMAXSTEPS / GAIT_EMAXEVALS / GAIT_EHMIN / GAIT_ENONFINITE with ode->t,
  * ode->y left at the last accepted state, GAIT_EDONE if ode->t >= t_end
- * already, or GAIT_EINVAL for a NULL ode or f or a NaN t_end. */
+ * already, or GAIT_EINVAL (nothing done, f not called) for a NULL ode or f,
+ * a non-finite t_end (NaN or +-Inf), or a span t_end - ode->t that
+ * overflows, so that no stage time can be infinite. */
 int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end);
 
 /* Dense output: the state at t in [ode->t_prev, ode->t] (DOPRI5: 4th-order
  * accurate; RKC: cubic Hermite from the step's end values and slopes, 3rd
- * order; both continuous). Outside that interval it extrapolates. */
+ * order; both continuous). Outside that interval it extrapolates. A NULL ode
+ * or y, or an ode whose n is out of range, does nothing. */
 void gait_ode_dense(const gait_ode *ode, double t, double *y);
 
 /* ---------------------------------------------------------- design vector */
@@ -308,28 +323,35 @@ const char *gait_param_unit(int i);
 double gait_param_guess(int i);
 double gait_param_lower(int i);
 double gait_param_upper(int i);
-/* Index of a named variable, or -1. */
+/* Index of a named variable, or -1 (also for NULL). */
 int gait_param_index(const char *name);
-/* Copies the initial guess of model.md section 9.1 into p[GAIT_NPARAM]. */
+/* Copies the initial guess of model.md section 9.1 into p[GAIT_NPARAM]; a
+ * NULL p does nothing. */
 void gait_params_guess(double *p);
-/* Copies the shipped walking gait (the optimised default) into p. */
+/* Copies the shipped walking gait (the optimised default) into p; a NULL p
+ * does nothing. */
 void gait_params_default(double *p);
 
 
 /* Parses text of "name value" lines ('#' starts a comment; blank lines
  * ignored) into p, which should hold a starting vector: variables not named
  * keep their value. On error returns GAIT_EPARSE (unknown name, bad number,
- * trailing garbage) and, if line is not NULL, the 1-based line; p is then
- * unchanged. len is the text's length (the text need not be NUL-terminated).
- * Numbers use the C conventions ('.' as the decimal point) whatever the
- * host's locale; a ',' is a parse error. Not safe against a concurrent
- * setlocale in another thread (localeconv is read). */
+ * trailing garbage) and, if line is not NULL, the 1-based line (INT_MAX for
+ * any line beyond INT_MAX); p is then unchanged. len is the text's length
+ * (the text need not be NUL-terminated); (NULL, 0) is the empty text.
+ * GAIT_EINVAL for a NULL p, or a NULL text with len > 0. Numbers are C
+ * floating constants as strtod reads them, of any length (hexadecimal ones
+ * up to 127 characters), using the C conventions ('.' as the decimal point)
+ * whatever the host's locale; a ',' is a parse error. Not safe against a
+ * concurrent setlocale in another thread (localeconv is read). */
 int gait_params_parse(const char *text, size_t len, double *p, int *line);
 
 /* Writes p as "name value" lines (values to 17 significant digits, so parsing
  * gives the same bits) into buf of capacity cap, NUL-terminated. Returns the
- * length the full text needs (excluding the NUL), like snprintf. The
- * decimal point is '.' whatever the host's locale. */
+ * length the full text needs (excluding the NUL), as snprintf does; a text
+ * that does not fit is cut at the end of a line. A NULL buf (any cap) only
+ * measures; a NULL p writes "" (if cap > 0) and returns 0. The decimal point
+ * is '.' whatever the host's locale. */
 size_t gait_params_format(const double *p, char *buf, size_t cap);
 
 /* ------------------------------------------------------------ environment */
@@ -343,11 +365,15 @@ typedef struct gait_env {
     double rtol;         /* integrator relative tolerance, in [1e-12, 1] */
     double atol;         /* integrator absolute tolerance, in [1e-15, 1] */
     double h_init;       /* s, first step, in (0, h_max] */
-    double h_min;        /* s, minimum step, in (0, h_max] */
+    double h_min;        /* s, minimum step (the step-size floor, a budget),
+                            in (0, h_max] */
     double h_max;        /* s, maximum step, in (0, 0.005] (the sensor delays
                             need h <= 5 ms) */
-    long max_steps;      /* integrator steps, >= 1 */
-    long max_evals;      /* derivative calls, >= 7 */
+    long max_steps;      /* integrator steps (accepted + rejected), >= 1, or
+                            0 (the default): scaled with the duration, see
+                            GAIT_STEPS_PER_S */
+    long max_evals;      /* derivative calls, >= 7, or 0 (the default):
+                            scaled with the duration, see GAIT_EVALS_PER_S */
     long integrator;     /* GAIT_ODE_DOPRI5 (0, default) or GAIT_ODE_RKC;
                             with RKC the step is also capped at
                             GAIT_RKC_H_MAX, so that the gait events, found
@@ -356,8 +382,19 @@ typedef struct gait_env {
 
 #define GAIT_RKC_H_MAX 0.001 /* s */
 
+/* The budgets that max_steps = 0 and max_evals = 0 stand for, per simulated
+ * second: GAIT_STEPS_PER_S steps, or 2 / h_max if more (twice the steps of
+ * h_max), and GAIT_EVALS_PER_S derivative calls, or 12 / h_max if more (6 a
+ * step); times max(duration, 0.01 s), rounded up, at most LONG_MAX. At the
+ * default 10 s that is 1e6 steps and 4e6 calls; the shipped gaits need about
+ * 6,000 steps and 36,000 calls a second, so a run that walks is not stopped
+ * by them, at any duration. */
+#define GAIT_STEPS_PER_S 100000L
+#define GAIT_EVALS_PER_S 400000L
+
 /* The default environment: level, unloaded, 10 s, 1.5 m/s, and the default
- * integration settings (docs/integrator.md). */
+ * integration settings (docs/integrator.md); budgets 0 (scaled with the
+ * duration). A NULL env does nothing. */
 void gait_env_default(gait_env *env);
 
 /* Checks an environment: GAIT_OK or GAIT_EINVAL (also for NULL). The ranges
@@ -392,20 +429,34 @@ int gait_preset_index(const char *name);
 int gait_preset(int i, double *params, gait_env *env);
 
 /* Sets one environment field from text, e.g. ("incline", "0.0873"). Keys are
- * the field names. Returns GAIT_OK, GAIT_EINVAL (unknown key) or GAIT_EPARSE
- * (value not a number). The value is not range-checked here. Numbers use
- * the C conventions ('.') whatever the host's locale. */
+ * the field names. Returns GAIT_OK, GAIT_EINVAL (NULL env, key or value, or
+ * an unknown key) or GAIT_EPARSE (value not a number; env unchanged). The
+ * value is one number as in gait_params_parse, with optional white space
+ * before and after it; max_steps and max_evals take an integer in
+ * [0, 2147483647], integrator also "dopri5" or "rkc". Otherwise values are
+ * not range-checked here (gait_env_check does). Numbers use the C
+ * conventions ('.') whatever the host's locale. */
 int gait_env_set(gait_env *env, const char *key, const char *value);
 
 /* ---------------------------------------------------------------- results */
 
-/* Why a simulation ended. */
+/* Why a simulation ended. FALL, RANGE and INTEGRATOR are failures of the
+ * gait; BUDGET is not: the run was stopped before its end by a limit of the
+ * environment, so how it would have gone is unknown. All four are scored
+ * as a fall at t_end (model.md sec. 11), so no stopped run looks like a
+ * good walk; gait_eval and gait_sim_run also return the budget's status. */
 enum gait_end {
     GAIT_END_NONE = 0,    /* still running */
     GAIT_END_TIME,        /* reached the duration */
     GAIT_END_FALL,        /* COM height fell below 0.7 m */
     GAIT_END_RANGE,       /* a joint left its range (range stop) */
-    GAIT_END_INTEGRATOR   /* the integrator gave up (see end_status) */
+    GAIT_END_INTEGRATOR,  /* the state, its derivative or a derived position
+                             was not finite (end_status GAIT_ENONFINITE), or
+                             gait_sim_init failed (GAIT_EINVAL) */
+    GAIT_END_BUDGET       /* stopped by a budget, not a fall: max_steps,
+                             max_evals or the step-size floor h_min
+                             (end_status GAIT_EMAXSTEPS, GAIT_EMAXEVALS or
+                             GAIT_EHMIN) */
 };
 
 /* The outcome of a simulation (model.md section 11). */
@@ -415,10 +466,12 @@ typedef struct gait_result {
     double j_vel;         /* (m/s)^2 */
     double j_head;        /* (m/s)^2 */
     double j_effort;      /* W/kg (metabolic + 0.005 HPE per kg) */
-    double t_fall;        /* s, time the run stopped if it fell, else duration */
+    double t_fall;        /* s, time the run stopped early (any end but
+                             GAIT_END_TIME, a budget too), else duration */
     double t_end;         /* s, simulated time reached */
     int end_reason;       /* enum gait_end */
-    int end_status;       /* integrator status when end_reason is INTEGRATOR */
+    int end_status;       /* GAIT_OK, or the status of an INTEGRATOR or
+                             BUDGET end */
     double distance;      /* m, forward COM displacement */
     double speed;         /* m/s, distance / t_end */
     int heel_strikes;     /* both legs */
@@ -443,8 +496,12 @@ typedef struct gait_result {
 
 /* A running simulation: everything that evolves, pointer-free (about 28 kB;
  * copy it to branch a run). Fields are documented in src/gait_internal.h;
- * read them through the functions below. */
+ * read them through the functions below. Only gait_sim_init makes a sim:
+ * every other gait_sim_ function refuses one it did not initialise (a
+ * zero-filled or never-initialised object), as for a NULL sim. */
 typedef struct gait_sim {
+    unsigned int magic;        /* set by gait_sim_init; a sim without it is
+                                  refused */
     gait_model model;
     gait_env env;
     double param[GAIT_NPARAM];
@@ -468,6 +525,11 @@ typedef struct gait_sim {
     int heel_strikes[2];
     int end_reason, end_status;
     double t_end;
+    /* the host's time and the gait state during the last step (frames) */
+    double t_advance;          /* s, latest time gait_sim_advance was given */
+    int step_mode[2];          /* mode, last_hs, th_to as they were while the */
+    double step_last_hs[2];    /* last step was integrated (events change */
+    double step_th_to[2];      /* them at its end) */
 } gait_sim;
 
 /* Derived quantities at the current state of a simulation. */
@@ -496,26 +558,65 @@ typedef struct gait_frame {
 
 /* Starts a simulation of params (GAIT_NPARAM) in env (NULL = defaults).
  * Returns GAIT_OK or GAIT_EINVAL (NULL sim/params, non-finite parameter, bad
- * env; sim is then set to a finished state). */
+ * env; a non-NULL sim is then set to a finished state whose result is
+ * gait_eval's GAIT_EINVAL result). */
 int gait_sim_init(gait_sim *sim, const double *params, const gait_env *env);
 
 /* Advances by one accepted integration step and updates the gait events and
  * the objective. Returns GAIT_OK while the run goes on, GAIT_EDONE once it has
- * ended (duration reached, fall, range stop or integrator failure; see
- * gait_sim_result). */
+ * ended (duration reached, fall, range stop, integrator failure or budget;
+ * see gait_sim_result), GAIT_EINVAL for a NULL or uninitialised sim. */
 int gait_sim_step(gait_sim *sim);
 
-/* Runs until the end. Returns GAIT_OK. */
+/* Runs until the end. Returns what gait_eval returns: GAIT_OK, or the
+ * budget's status (GAIT_EMAXSTEPS, GAIT_EMAXEVALS, GAIT_EHMIN) if a budget
+ * stopped the run; GAIT_EINVAL for a NULL or uninitialised sim, or one whose
+ * init failed. */
 int gait_sim_run(gait_sim *sim);
 
-/* Current simulated time (s); whether the run has ended. */
+/* Advances the run in the host's time: takes accepted steps, exactly as
+ * gait_sim_step does, until the simulation covers time t (s), that is
+ * gait_sim_time(sim) >= t, so that gait_sim_frame_at(sim, t, ...) can give the
+ * state at t from the integrator's dense output. No step is shortened to land
+ * on t, so the run, its events and its result are bit-identical however it
+ * is advanced (gait_sim_run, gait_sim_step, or gait_sim_advance in any
+ * increments); the integrator time may be up to one step (h_max) ahead of t.
+ * For a host loop at a fixed rate, call it with t_k = k / rate (computed, not
+ * summed). Returns GAIT_OK (t covered, the run goes on), GAIT_EDONE (the run
+ * ended at or before t; see gait_sim_result), GAIT_ETIME (t earlier than the
+ * latest t already passed here; nothing done) or GAIT_EINVAL (NULL or
+ * uninitialised sim, t NaN or infinite). */
+int gait_sim_advance(gait_sim *sim, double t);
+
+/* Current simulated time (s): the end of the last accepted step (0 for a
+ * NULL or uninitialised sim); whether the run has ended (1 for a NULL or
+ * uninitialised sim). */
 double gait_sim_time(const gait_sim *sim);
 int gait_sim_done(const gait_sim *sim);
 
-/* Derived quantities at the current state. */
+/* Derived quantities at the current state, gait_sim_time(sim); the same as
+ * gait_sim_frame_at(sim, gait_sim_time(sim), frame). A NULL frame does
+ * nothing; a NULL or uninitialised sim gives a zero frame. */
 void gait_sim_frame(const gait_sim *sim, gait_frame *frame);
 
-/* The objective and metrics so far (final once gait_sim_done()). */
+/* The frame at time t (frame->t == t exactly) inside the last accepted step,
+ * [start of the step, gait_sim_time(sim)]: q, qd, activations and fibre
+ * lengths from the integrator's dense output (4th order; bit for bit the
+ * states at the step's ends), the rest computed from them with the gait
+ * modes that held during the step, as the integrator evaluated them; at
+ * gait_sim_time(sim) itself, with those after the step's events, as
+ * gait_sim_frame does (docs/step.md). Returns GAIT_OK; GAIT_EDONE with the
+ * final frame (frame->t = the end time) if the run ended before t;
+ * GAIT_ETIME if t is outside the last step and the run goes on (advance
+ * first; frame not written); GAIT_ENONFINITE if a quantity of the frame is
+ * not finite (frame written; a running sim never gives one: its run ends
+ * first); GAIT_EINVAL for a NULL sim or frame, an uninitialised sim, or a
+ * NaN or infinite t (frame not written). Thread-safe for a const sim. */
+int gait_sim_frame_at(const gait_sim *sim, double t, gait_frame *frame);
+
+/* The objective and metrics so far (final once gait_sim_done()). A NULL
+ * result does nothing; a NULL or uninitialised sim gives gait_eval's
+ * GAIT_EINVAL result (objective GAIT_OBJECTIVE_INVALID). */
 void gait_sim_result(const gait_sim *sim, gait_result *result);
 
 /* ------------------------------------------------------------- evaluation */
@@ -523,9 +624,15 @@ void gait_sim_result(const gait_sim *sim, gait_result *result);
 /* Simulates params (GAIT_NPARAM design variables, in the order of the
  * gait_param_* table) in env (NULL = gait_env_default()) and writes the
  * objective and its terms into *result. Any finite parameter vector gives a
- * finite objective within env->max_evals derivative calls.
- * Returns GAIT_OK, or GAIT_EINVAL (NULL params or result, non-finite
- * parameter, invalid env) with result->objective = GAIT_OBJECTIVE_INVALID.
+ * finite objective within the budget of derivative calls (env->max_evals,
+ * or for 0 the budget scaled with the duration).
+ * Returns GAIT_OK (the run reached the duration, fell, left its range or
+ * diverged: a complete evaluation); GAIT_EMAXSTEPS, GAIT_EMAXEVALS or
+ * GAIT_EHMIN if that budget stopped the run first (result filled:
+ * end_reason GAIT_END_BUDGET, objective scored as a fall at t_end, an
+ * incomplete evaluation; docs/step.md); or GAIT_EINVAL (NULL
+ * params or result, non-finite parameter, invalid env) with
+ * result->objective = GAIT_OBJECTIVE_INVALID.
  * Uses about 38 kB of stack (measured peak; docs/performance.md). Thread-safe. */
 int gait_eval(const double *params, const gait_env *env, gait_result *result);
 

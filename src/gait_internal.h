@@ -181,6 +181,10 @@ void gaitR_laws(const double *p, int mode, int trailing, double th_to,
                 const gaitR_sense *in, double u[8]);
 /* All 16 excitations at time t from the simulation's modes and history. */
 void gaitR_excitations(const gait_sim *s, double t, double u[GAIT_NMUSCLE]);
+/* The same with the gait state given (modes, last heel strikes, lean at
+ * toe-off): the one that held during the last step, for frames inside it. */
+void gaitR_excitations_in(const gait_sim *s, const int mode[2], const double last_hs[2],
+                          const double th_to[2], double t, double u[GAIT_NMUSCLE]);
 
 /* -------------------------------------------------------------- the sim */
 
@@ -198,6 +202,14 @@ typedef struct gait_eval_out {
 
 /* Evaluates the full right-hand side at (t, y). */
 void gait_rhs_eval(const gait_sim *s, double t, const double *y, gait_eval_out *o);
+/* The same with the gait state of the last step (gait_sim.step_mode, ...):
+ * what the integrator evaluated inside that step. */
+void gait_rhs_eval_step(const gait_sim *s, double t, const double *y, gait_eval_out *o);
+
+/* gait_params_parse with the line count starting after line0 (the public
+ * function passes 0), so that a test can reach the lines past INT_MAX
+ * without a text of 2 GB. */
+int gaitP_params_parse(const char *text, size_t len, double *p, int *line, size_t line0);
 
 /* Parameter indices used by the controller (model.md section 9.1). */
 enum {
@@ -211,6 +223,11 @@ enum {
     P_D_SWING, P_Q0 = 56, P_QD0 = 65
 };
 
+/* 1 if x is finite, from its bits alone: no floating-point operation, so it
+ * raises no exception even for a signalling NaN (hosts may trap FE_INVALID). */
 int gait_isfinite(double x);
+
+/* gait_sim.magic of a sim that gait_sim_init has set up ("gait"). */
+#define GAIT_SIM_MAGIC 0x67616974u
 
 #endif

@@ -20,6 +20,7 @@
  * No allocation, no globals, no mutable static data, no recursion, no output.
  */
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 #include "gait_internal.h"
 
@@ -53,19 +54,31 @@ static const double D1 = -12715105075.0 / 11282082432.0,
 /* Derivative calls per attempted step (stage 1 is the previous stage 7). */
 #define EVALS_PER_STEP 6
 
-/* 1 if v[0..n-1] are all finite: x * 0 is +-0 for finite x, NaN otherwise. */
+/* 1 if v[0..n-1] are all finite, from the bits (as gait_isfinite): no
+ * floating-point operation, so no FE_INVALID for an infinite or NaN stage
+ * (a host may trap it). */
 static int all_finite(const double *v, int n)
 {
-    double s = 0.0;
-    int i;
-    for (i = 0; i < n; i++)
-        s += v[i] * 0.0;
-    return s == 0.0;
+    const uint64_t exponent = UINT64_C(0x7ff0000000000000);
+    uint64_t bits;
+    int i, bad = 0;
+    for (i = 0; i < n; i++) {
+        memcpy(&bits, &v[i], sizeof bits);
+        bad |= (bits & exponent) == exponent;
+    }
+    return !bad;
 }
 
+/* Range checks test finiteness first, so a NaN is never compared (an
+ * ordered comparison with NaN raises FE_INVALID). */
 static int finite_pos(double x)
 {
-    return isfinite(x) && x > 0.0;
+    return gait_isfinite(x) && x > 0.0;
+}
+
+static int finite_in(double x, double lo, double hi)
+{
+    return gait_isfinite(x) && x > lo && x < hi;
 }
 
 /* One derivative call, counted; 0 on success, 1 on failure or non-finite. */
@@ -104,23 +117,22 @@ int gait_ode_init(gait_ode *ode, const gait_ode_options *opt, int n, double t0,
     int i;
 
     if (!ode || !opt || !y0 || !f || n < 1 || n > GAIT_ODE_MAXDIM ||
-        !isfinite(t0))
+        !gait_isfinite(t0))
         return GAIT_EINVAL;
     if (!finite_pos(opt->rtol) || !finite_pos(opt->atol) ||
         !finite_pos(opt->h_init) || !finite_pos(opt->h_min) ||
         !finite_pos(opt->h_max) || !(opt->h_min <= opt->h_max) ||
-        !(opt->safety > 0.0 && opt->safety < 1.0) ||
-        !(opt->fac_min > 0.0 && opt->fac_min < 1.0) ||
-        !(opt->fac_max > 1.0) || !isfinite(opt->fac_max) ||
-        !(opt->beta >= 0.0 && opt->beta <= 0.2) ||
+        !finite_in(opt->safety, 0.0, 1.0) || !finite_in(opt->fac_min, 0.0, 1.0) ||
+        !finite_pos(opt->fac_max) || !(opt->fac_max > 1.0) ||
+        !gait_isfinite(opt->beta) || !(opt->beta >= 0.0 && opt->beta <= 0.2) ||
         opt->max_steps < 1 || opt->max_evals < 1 ||
         (opt->method != GAIT_ODE_DOPRI5 && opt->method != GAIT_ODE_RKC) ||
         opt->rkc_max_stages < 0 || opt->rkc_max_stages == 1 ||
         opt->rkc_max_stages > 1000)
         return GAIT_EINVAL;
     for (i = 0; i < n; i++)
-        if (!(opt->atol_scale[i] >= 0.0) || !isfinite(opt->atol_scale[i]) ||
-            !isfinite(y0[i]))
+        if (!gait_isfinite(opt->atol_scale[i]) || !(opt->atol_scale[i] >= 0.0) ||
+            !gait_isfinite(y0[i]))
             return GAIT_EINVAL;
 
     /* Copy first: opt or y0 may point into *ode (re-initialisation). */
@@ -206,10 +218,14 @@ int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
     double h_prop;
     int n, i;
 
-    if (!ode || !f || isnan(t_end) || ode->n < 1 || ode->n > GAIT_ODE_MAXDIM)
+    /* A non-finite t_end, or a span that overflows, would make a stage time
+     * or the step infinite: refused before f is called. */
+    if (!ode || !f || !gait_isfinite(t_end) || ode->n < 1 || ode->n > GAIT_ODE_MAXDIM)
         return GAIT_EINVAL;
     if (!(t_end > ode->t))
         return GAIT_EDONE;
+    if (!gait_isfinite(t_end - ode->t))
+        return GAIT_EINVAL;
     if (ode->opt.method == GAIT_ODE_RKC)
         return rkc_step(ode, f, user, t_end);
     n = ode->n;
@@ -280,7 +296,7 @@ int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
             }
         }
         err = sqrt(sum / n);
-        if (!isfinite(err))
+        if (!gait_isfinite(err))
             goto failed;
         /* PI step-size control (Hairer & Wanner's dopri5, "Lund stabilisation"):
          * fac = safety err^-(1/5 - 3/4 beta) err_old^beta, with err_old the
@@ -434,7 +450,7 @@ static int rkc_rho(gait_ode *ode, gait_ode_fn f, void *user)
         }
     }
     for (i = 0; i < n; i++) ode->v[i] = v[i] - y[i];
-    if (!isfinite(ode->rho))
+    if (!gait_isfinite(ode->rho))
         return 1;
     ode->rho_age = 0;
     return 0;
@@ -574,7 +590,7 @@ static int rkc_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
             }
         }
         err = sqrt(sum / n);
-        if (!isfinite(err))
+        if (!gait_isfinite(err))
             goto failed;
 
         if (err <= 1.0) {

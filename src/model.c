@@ -5,14 +5,19 @@
  *
  * Reference: Geyer & Herr 2010, IEEE TNSRE 18(3):263-273 (segments);
  * Dorn et al. 2015, PLoS ONE 10(4):e0121407 (load and incline).
- * Units: kg, m, kg m^2, rad. Writes every field of gait_model.
+ * Units: kg, m, kg m^2, rad. Writes every byte of gait_model.
  */
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 #include "gait_internal.h"
 
 int gait_isfinite(double x)
 {
-    return x - x == 0.0;
+    const uint64_t exponent = UINT64_C(0x7ff0000000000000);
+    uint64_t bits;
+    memcpy(&bits, &x, sizeof bits);
+    return (bits & exponent) != exponent;
 }
 
 /* Body table of model.md section 2: mass, inertia, COM, proximal joint in the
@@ -78,6 +83,8 @@ int gait_model_init(gait_model *m, double incline, double load)
     if (!(fabs(incline) <= incline_max) || !(load >= 0.0 && load <= load_max))
         return GAIT_EINVAL;
 
+    /* padding too, so that equal inputs give equal bytes (memcmp, hashing) */
+    memset(m, 0, sizeof *m);
     m->body_mass_noload = 0.0;
     for (b = 0; b < GAIT_NBODY; b++) {
         m->body_parent[b] = body_def[b].parent;

@@ -5,6 +5,7 @@
  *
  * Reads and writes only caller-owned buffers; the tables are const.
  */
+#include <limits.h>
 #include <locale.h>
 #include <math.h>
 #include <stddef.h>
@@ -67,17 +68,18 @@ static const char *locale_point(void)
     return lc && lc->decimal_point && lc->decimal_point[0] ? lc->decimal_point : ".";
 }
 
-/* strtod with the C conventions whatever the host's locale: the whole of s
- * (shorter than 128 bytes) must be one finite number written with '.'. s is
- * rewritten into the locale's form for strtod; text containing the locale's
- * own decimal point (e.g. ',') is rejected, as in the C locale. 1 = parsed. */
-static int c_strtod(const char *s, double *v)
+/* strtod with the C conventions whatever the host's locale, for [s, e)
+ * shorter than 128 bytes, which must be one finite number written with '.'.
+ * It is rewritten into the locale's form for strtod; text containing the
+ * locale's own decimal point (e.g. ',') is rejected, as in the C locale.
+ * 1 = parsed. Used for what c_number does not take apart (hexadecimal). */
+static int c_strtod(const char *s, const char *e, double *v)
 {
     char buf[128 + 8], *end;
     const char *dp = locale_point();
     size_t dl = strlen(dp), n = 0;
-    for (; *s; s++) {
-        if (dp[0] != '.' && strncmp(s, dp, dl) == 0) return 0;
+    for (; s < e; s++) {
+        if (dp[0] != '.' && (size_t)(e - s) >= dl && strncmp(s, dp, dl) == 0) return 0;
         if (*s == '.') {
             if (n + dl >= 128) return 0;
             memcpy(buf + n, dp, dl);
@@ -89,6 +91,84 @@ static int c_strtod(const char *s, double *v)
     }
     buf[n] = '\0';
     if (n == 0) return 0;
+    *v = strtod(buf, &end);
+    return *end == '\0' && gait_isfinite(*v);
+}
+
+static int is_c_space(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
+}
+
+static int is_digit(char c) { return c >= '0' && c <= '9'; }
+
+/* Significant digits kept of a decimal number: more than the 767 that can
+ * decide the rounding of a double; later digits only matter as "some were
+ * not zero", which one extra digit 1 records. */
+#define NUM_DIGITS 800
+/* Beyond this decimal exponent every kept mantissa over- or underflows. */
+#define NUM_EXP_LIMIT 100000LL
+
+/* One number, [s, e), exactly as strtod reads it in the C locale: leading
+ * white space skipped, then a decimal floating constant of any length (or a
+ * hexadecimal one, through c_strtod), and nothing after it. The decimal form
+ * is rewritten as [-]digits e exponent, without a decimal point, which
+ * strtod reads alike in every locale and which rounds as the original (the
+ * dropped digits leave the same side of every rounding boundary). 1 = a
+ * finite number. */
+static int c_number(const char *s, const char *e, double *v)
+{
+    char buf[1 + NUM_DIGITS + 1 + 24], *end;
+    long long exp10 = 0, written = 0;
+    size_t nd = 0;
+    int any = 0, sticky = 0, frac = 0, neg = 0;
+    const char *num;
+    while (s < e && is_c_space(*s)) s++;
+    num = s;
+    if (s < e && (*s == '+' || *s == '-')) neg = *s++ == '-';
+    if (e - s >= 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) return c_strtod(num, e, v);
+    for (; s < e; s++) {
+        if (*s == '.' && !frac) {
+            frac = 1;
+            continue;
+        }
+        if (!is_digit(*s)) break;
+        any = 1;
+        if (nd == 0 && *s == '0') {
+            exp10 -= frac; /* a leading zero: only its place counts */
+        } else if (nd < NUM_DIGITS) {
+            buf[1 + nd++] = *s;
+            exp10 -= frac;
+        } else {
+            exp10 += !frac; /* a dropped digit of the integer part */
+            sticky |= *s != '0';
+        }
+    }
+    if (!any) return 0;
+    if (s < e && (*s == 'e' || *s == 'E')) {
+        int eneg = 0, edigits = 0;
+        s++;
+        if (s < e && (*s == '+' || *s == '-')) eneg = *s++ == '-';
+        for (; s < e && is_digit(*s); s++, edigits++)
+            if (written < 1000000000000000LL) written = 10 * written + (*s - '0');
+        if (!edigits) return 0;
+        if (eneg) written = -written;
+    }
+    if (s != e) return 0;
+    if (sticky) {
+        buf[1 + nd++] = '1';
+        exp10--;
+    }
+    buf[0] = neg ? '-' : '+';
+    if (nd == 0) {
+        buf[1] = '0';
+        buf[2] = '\0';
+    } else {
+        long long x = written + exp10;
+        if (x > NUM_EXP_LIMIT) x = NUM_EXP_LIMIT;
+        if (x < -NUM_EXP_LIMIT) x = -NUM_EXP_LIMIT;
+        snprintf(buf + 1 + nd, sizeof buf - 1 - nd, "e%ld", (long)x);
+    }
     *v = strtod(buf, &end);
     return *end == '\0' && gait_isfinite(*v);
 }
@@ -128,7 +208,7 @@ static int is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
  * -1 = error. */
 static int parse_line(const char *s, const char *e, int *index, double *value)
 {
-    char name[64], num[64];
+    char name[64];
     const char *t;
     while (s < e && is_space(*s)) s++;
     if (s == e || *s == '#') return 0;
@@ -138,17 +218,21 @@ static int parse_line(const char *s, const char *e, int *index, double *value)
     if (*index < 0) return -1;
     for (s = t; s < e && is_space(*s); s++) {}
     for (t = s; t < e && !is_space(*t) && *t != '#'; t++) {}
-    if (!token_copy(s, t, num, sizeof num)) return -1;
-    if (!c_strtod(num, value)) return -1;
+    if (t == s || !c_number(s, t, value)) return -1;
     for (s = t; s < e && is_space(*s); s++) {}
     return (s == e || *s == '#') ? 1 : -1;
 }
 
 int gait_params_parse(const char *text, size_t len, double *p, int *line)
 {
+    return gaitP_params_parse(text, len, p, line, 0);
+}
+
+int gaitP_params_parse(const char *text, size_t len, double *p, int *line, size_t line0)
+{
     double tmp[GAIT_NPARAM];
     const char *s, *end;
-    int ln = 0;
+    size_t ln = line0; /* not an int: texts may have more than INT_MAX lines */
     if (line) *line = 0;
     if (!p || (!text && len)) return GAIT_EINVAL;
     if (len == 0) return GAIT_OK; /* text may be NULL: no pointer arithmetic on it */
@@ -164,7 +248,7 @@ int gait_params_parse(const char *text, size_t len, double *p, int *line)
         if (memchr(s, '\0', (size_t)(e - s))) r = -1;
         else r = parse_line(s, e, &idx, &v);
         if (r < 0) {
-            if (line) *line = ln;
+            if (line) *line = ln < (size_t)INT_MAX ? (int)ln : INT_MAX;
             return GAIT_EPARSE;
         }
         if (r > 0) tmp[idx] = v;
@@ -198,6 +282,7 @@ size_t gait_params_format(const double *p, char *buf, size_t cap)
 void gait_env_default(gait_env *env)
 {
     if (!env) return;
+    memset(env, 0, sizeof *env); /* padding too (32-bit hosts have some) */
     env->incline = 0.0;
     env->load = 0.0;
     env->duration = 10.0;
@@ -207,8 +292,8 @@ void gait_env_default(gait_env *env)
     env->h_init = 1e-4;
     env->h_min = 1e-9;
     env->h_max = 0.005;
-    env->max_steps = 1000000;
-    env->max_evals = 4000000;
+    env->max_steps = 0; /* scaled with the duration (GAIT_STEPS_PER_S) */
+    env->max_evals = 0; /* scaled with the duration (GAIT_EVALS_PER_S) */
     env->integrator = GAIT_ODE_DOPRI5;
 }
 
@@ -220,7 +305,8 @@ void gait_env_default(gait_env *env)
  * double nearest pi/4, which lies below pi/4, so (-pi/4, pi/4) holds all
  * doubles up to it in magnitude. */
 enum { ENV_DOUBLE, ENV_LONG };
-enum { UPPER_FIXED, UPPER_H_MAX }; /* h_init, h_min are bounded by h_max */
+enum { UPPER_FIXED, UPPER_H_MAX, ZERO_OK }; /* h_init, h_min are bounded by
+                                              h_max; budgets may be 0 */
 static const struct env_field {
     const char *name;
     size_t offset;
@@ -247,10 +333,10 @@ static const struct env_field {
      "(0, h_max] s"},
     {"h_max", offsetof(gait_env, h_max), ENV_DOUBLE, 0.0, 0.005, 1, 0, UPPER_FIXED,
      "(0, 0.005] s"},
-    {"max_steps", offsetof(gait_env, max_steps), ENV_LONG, 1.0, 0.0, 0, 0, UPPER_FIXED,
-     ">= 1"},
-    {"max_evals", offsetof(gait_env, max_evals), ENV_LONG, 7.0, 0.0, 0, 0, UPPER_FIXED,
-     ">= 7"},
+    {"max_steps", offsetof(gait_env, max_steps), ENV_LONG, 1.0, 0.0, 0, 0, ZERO_OK,
+     ">= 1, or 0 (scaled with the duration)"},
+    {"max_evals", offsetof(gait_env, max_evals), ENV_LONG, 7.0, 0.0, 0, 0, ZERO_OK,
+     ">= 7, or 0 (scaled with the duration)"},
     {"integrator", offsetof(gait_env, integrator), ENV_LONG, GAIT_ODE_DOPRI5, GAIT_ODE_RKC, 0,
      0, UPPER_FIXED, "0 (GAIT_ODE_DOPRI5) or 1 (GAIT_ODE_RKC)"},
 };
@@ -265,11 +351,15 @@ static int env_field_ok(const gait_env *e, const struct env_field *f)
     if (f->type == ENV_LONG) {
         long n;
         memcpy(&n, base, sizeof n);
+        if (n == 0 && f->upper == ZERO_OK) return 1;
         return (double)n >= f->lo && (f->hi < f->lo || (double)n <= f->hi);
     }
     memcpy(&v, base, sizeof v);
     if (!gait_isfinite(v)) return 0;
     if (f->lo_open ? !(v > f->lo) : !(v >= f->lo)) return 0;
+    /* a NaN or infinite h_max is h_max's fault, and must not be compared
+     * (an ordered comparison with NaN raises FE_INVALID) */
+    if (f->upper == UPPER_H_MAX && !gait_isfinite(e->h_max)) return 1;
     hi = f->upper == UPPER_H_MAX ? e->h_max : f->hi;
     return f->hi_open ? v < hi : v <= hi;
 }
@@ -295,6 +385,13 @@ int gait_env_check(const gait_env *e)
     return gait_env_invalid(e, NULL) ? GAIT_EINVAL : GAIT_OK;
 }
 
+/* 1 if [s, e) is the word w. */
+static int is_word(const char *s, const char *e, const char *w)
+{
+    size_t n = strlen(w);
+    return (size_t)(e - s) == n && memcmp(s, w, n) == 0;
+}
+
 int gait_env_set(gait_env *env, const char *key, const char *value)
 {
     static const char *const keys[] = {"incline", "load", "duration", "target_speed",
@@ -302,6 +399,7 @@ int gait_env_set(gait_env *env, const char *key, const char *value)
                                        "max_steps", "max_evals", "integrator"};
     double *fields[9];
     double v;
+    const char *end;
     int i;
     if (!env || !key || !value) return GAIT_EINVAL;
     fields[0] = &env->incline, fields[1] = &env->load, fields[2] = &env->duration;
@@ -310,18 +408,23 @@ int gait_env_set(gait_env *env, const char *key, const char *value)
     for (i = 0; i < 12; i++)
         if (strcmp(key, keys[i]) == 0) break;
     if (i == 12) return GAIT_EINVAL;
+    /* white space around the value, as a line read from a file has */
+    end = value + strlen(value);
+    while (end > value && is_c_space(end[-1])) end--;
+    while (value < end && is_c_space(*value)) value++;
     if (i == 11) { /* a method name or its number */
-        if (strcmp(value, "dopri5") == 0 || strcmp(value, "0") == 0) env->integrator = GAIT_ODE_DOPRI5;
-        else if (strcmp(value, "rkc") == 0 || strcmp(value, "1") == 0) env->integrator = GAIT_ODE_RKC;
+        if (is_word(value, end, "dopri5") || is_word(value, end, "0"))
+            env->integrator = GAIT_ODE_DOPRI5;
+        else if (is_word(value, end, "rkc") || is_word(value, end, "1"))
+            env->integrator = GAIT_ODE_RKC;
         else return GAIT_EPARSE;
         return GAIT_OK;
     }
-    while (*value == ' ' || *value == '\t') value++;
-    if (!c_strtod(value, &v)) return GAIT_EPARSE;
+    if (!c_number(value, end, &v)) return GAIT_EPARSE;
     if (i < 9) {
         *fields[i] = v;
     } else {
-        if (!(v >= 1.0 && v <= 2147483647.0) || v != floor(v)) return GAIT_EPARSE;
+        if (!(v >= 0.0 && v <= 2147483647.0) || v != floor(v)) return GAIT_EPARSE;
         if (i == 9) env->max_steps = (long)v;
         else env->max_evals = (long)v;
     }

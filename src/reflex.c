@@ -207,16 +207,22 @@ void gaitR_laws(const double *p, int mode, int trailing, double th_to, const gai
     for (i = 0; i < 8; i++) u[i] = clamp_u(u[i]);
 }
 
-void gaitR_excitations(const gait_sim *s, double t, double u[GAIT_NMUSCLE])
+void gaitR_excitations_in(const gait_sim *s, const int mode[2], const double last_hs[2],
+                          const double th_to[2], double t, double u[GAIT_NMUSCLE])
 {
     int L;
-    int both = s->mode[0] == GAIT_MODE_STANCE && s->mode[1] == GAIT_MODE_STANCE;
+    int both = mode[0] == GAIT_MODE_STANCE && mode[1] == GAIT_MODE_STANCE;
     delay_set ds;
     delay_set_locate(s, t, &ds);
     for (L = 0; L < 2; L++) {
         gaitR_sense in;
-        int trailing = both && s->last_hs[L] < s->last_hs[1 - L];
+        int trailing = both && last_hs[L] < last_hs[1 - L];
         sense_from(&ds, L, &in);
-        gaitR_laws(s->param, s->mode[L], trailing, s->th_to[L], &in, u + 8 * L);
+        gaitR_laws(s->param, mode[L], trailing, th_to[L], &in, u + 8 * L);
     }
+}
+
+void gaitR_excitations(const gait_sim *s, double t, double u[GAIT_NMUSCLE])
+{
+    gaitR_excitations_in(s, s->mode, s->last_hs, s->th_to, t, u);
 }

@@ -2,14 +2,18 @@
  * sim.c - the simulation loop: the right-hand side of the 50-state ODE, the
  * initial state, the gait state machine (heel strike, toe-off debounce, late
  * swing), the 100 Hz objective samples and the objective of docs/model.md
- * section 11, and gait_eval().
+ * section 11, the step API in the host's time (gait_sim_advance, frames at
+ * given times from the dense output; docs/step.md), the ends of a run (a
+ * budget stop apart from a fall) and gait_eval().
  *
  * State y: q[9], qdot[9], activation a[16], CE length l_CE[16] (m).
  * Events are evaluated at the end of accepted integrator steps only, so the
  * right-hand side is a pure function of (t, y) and the discrete state.
  * Reference: Dorn, Wang, Hicks & Delp 2015, PLoS ONE 10(4):e0121407.
  */
+#include <limits.h>
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 #include "gait_internal.h"
 
@@ -29,7 +33,9 @@ static const double range_knee_hi = 185.0, range_hip_hi = 260.0;
 
 /* ------------------------------------------------------- right-hand side */
 
-void gait_rhs_eval(const gait_sim *s, double t, const double *y, gait_eval_out *o)
+/* The right-hand side with the controller's gait state given. */
+static void rhs_eval(const gait_sim *s, const int mode[2], const double last_hs[2],
+                     const double th_to[2], double t, const double *y, gait_eval_out *o)
 {
     const gait_model *m = &s->model;
     const double *q = y + Y_Q, *qd = y + Y_QD, *act = y + Y_ACT, *lce = y + Y_LCE;
@@ -56,7 +62,7 @@ void gait_rhs_eval(const gait_sim *s, double t, const double *y, gait_eval_out *
     gaitM_joints_from_kin(q, qd, &o->kin, &o->jnt);
     gaitM_limits(&o->jnt, o->limit);
     gaitM_eval(&o->jnt, act, lce, &o->mus);
-    gaitR_excitations(s, t, o->u);
+    gaitR_excitations_in(s, mode, last_hs, th_to, t, o->u);
 
     /* a torque increasing phi is minus the generalized force (model.md sec. 1) */
     tau[GAIT_Q_X] = tau[GAIT_Q_Y] = tau[GAIT_Q_LEAN] = 0.0;
@@ -70,6 +76,16 @@ void gait_rhs_eval(const gait_sim *s, double t, const double *y, gait_eval_out *
         o->dy[Y_ACT + i] = gaitM_activation_rate(o->u[i], act[i]);
         o->dy[Y_LCE + i] = o->mus.vce[i];
     }
+}
+
+void gait_rhs_eval(const gait_sim *s, double t, const double *y, gait_eval_out *o)
+{
+    rhs_eval(s, s->mode, s->last_hs, s->th_to, t, y, o);
+}
+
+void gait_rhs_eval_step(const gait_sim *s, double t, const double *y, gait_eval_out *o)
+{
+    rhs_eval(s, s->step_mode, s->step_last_hs, s->step_th_to, t, y, o);
 }
 
 static int rhs(double t, const double *y, double *dydt, void *user)
@@ -96,6 +112,54 @@ static double Q(double d, double e)
 static double capped(double x)
 {
     return gait_isfinite(x) && x < term_cap ? x : term_cap;
+}
+
+/* 1 if x is not finite (gait_isfinite's test, inlined for the loops below). */
+static int bad_bits(double x)
+{
+    const uint64_t exponent = UINT64_C(0x7ff0000000000000);
+    uint64_t bits;
+    memcpy(&bits, &x, sizeof bits);
+    return (bits & exponent) == exponent;
+}
+
+/* 1 if what frames show of a state is finite: the bodies' angles, positions
+ * and velocities, the COM, the head point and the sensor signals (muscle
+ * forces and lengths among them). A finite state can overflow in these (a
+ * start 1e308 m above the ground has an infinite COM), and the integrator
+ * checks only the state and its derivative. */
+static int derived_finite(const gait_model *m, const gaitK_kin *k, const double com[2],
+                          const double comv[2], const double *sig)
+{
+    double head[2], headv[2];
+    int b, i, bad = 0;
+    gaitK_point(k, m->point_body[GAIT_PT_HEAD], m->point_local[GAIT_PT_HEAD], head, headv);
+    for (b = 0; b < GAIT_NBODY; b++)
+        bad |= bad_bits(k->th[b]) | bad_bits(k->w[b]) | bad_bits(k->org[b][0]) |
+               bad_bits(k->org[b][1]) | bad_bits(k->org_v[b][0]) | bad_bits(k->org_v[b][1]);
+    for (i = 0; i < 2; i++)
+        bad |= bad_bits(com[i]) | bad_bits(comv[i]) | bad_bits(head[i]) | bad_bits(headv[i]);
+    for (i = 0; i < GAIT_NSIGNAL; i++) bad |= bad_bits(sig[i]);
+    return !bad;
+}
+
+/* A budget status of the integrator (the run was stopped, it did not fail). */
+static int is_budget(int status)
+{
+    return status == GAIT_EMAXSTEPS || status == GAIT_EMAXEVALS || status == GAIT_EHMIN;
+}
+
+/* A budget of 0 in gait_env (gait.h): per simulated second the larger of
+ * `rate` and per_step / h_max (so that a small h_max, which needs 1 / h_max
+ * steps a second, gets twice that), times the duration (at least 0.01 s),
+ * rounded up, at most LONG_MAX. */
+static long auto_budget(long budget, double rate, double per_step, const gait_env *env)
+{
+    double per_s = per_step / env->h_max, b;
+    if (budget > 0) return budget;
+    if (per_s < rate) per_s = rate;
+    b = ceil(per_s * (env->duration > 0.01 ? env->duration : 0.01));
+    return b < (double)LONG_MAX ? (long)b : LONG_MAX;
 }
 
 /* State at time t within the last accepted step. */
@@ -233,11 +297,21 @@ static void initial_modes(gait_sim *s)
 
 /* ------------------------------------------------------------------- API */
 
+/* Keeps the gait state the next step is integrated with, for frames inside
+ * it once its events have changed the state. */
+static void keep_step_state(gait_sim *s)
+{
+    memcpy(s->step_mode, s->mode, sizeof s->step_mode);
+    memcpy(s->step_last_hs, s->last_hs, sizeof s->step_last_hs);
+    memcpy(s->step_th_to, s->th_to, sizeof s->step_th_to);
+}
+
 /* The finished state of a failed init: a valid model and env, so that
  * gait_sim_frame stays finite and gait_sim_result reports GAIT_EINVAL. */
 static int init_failed(gait_sim *s)
 {
     memset(s, 0, sizeof *s);
+    s->magic = GAIT_SIM_MAGIC;
     gait_env_default(&s->env);
     gait_model_init(&s->model, 0.0, 0.0);
     s->ode.n = GAIT_NSTATE;
@@ -265,6 +339,7 @@ int gait_sim_init(gait_sim *s, const double *params, const gait_env *env)
         if (!gait_isfinite(params[i])) return init_failed(s);
     memset(s, 0, sizeof *s);
     if (gait_model_init(&s->model, env->incline, env->load) != GAIT_OK) return init_failed(s);
+    s->magic = GAIT_SIM_MAGIC;
     s->env = *env;
     memcpy(s->param, params, sizeof s->param);
 
@@ -277,6 +352,7 @@ int gait_sim_init(gait_sim *s, const double *params, const gait_env *env)
     s->hist_count = 1;
     s->head_t = 0.0;
     initial_modes(s);
+    keep_step_state(s);
     s->x0 = s->step_x0 = com_forward(&s->model, s->ode.y);
     s->end_reason = GAIT_END_NONE;
     s->end_status = GAIT_OK;
@@ -287,8 +363,8 @@ int gait_sim_init(gait_sim *s, const double *params, const gait_env *env)
     opt.h_init = env->h_init;
     opt.h_min = env->h_min;
     opt.h_max = env->h_max;
-    opt.max_steps = env->max_steps;
-    opt.max_evals = env->max_evals;
+    opt.max_steps = auto_budget(env->max_steps, (double)GAIT_STEPS_PER_S, 2.0, env);
+    opt.max_evals = auto_budget(env->max_evals, (double)GAIT_EVALS_PER_S, 12.0, env);
     opt.method = (int)env->integrator;
     if (opt.method == GAIT_ODE_RKC && opt.h_max > GAIT_RKC_H_MAX) {
         opt.h_max = GAIT_RKC_H_MAX;
@@ -308,6 +384,18 @@ int gait_sim_init(gait_sim *s, const double *params, const gait_env *env)
         s->t_end = 0.0;
         return GAIT_OK;
     }
+    {
+        gait_eval_out o;
+        double com[2], comv[2];
+        event_eval(&s->model, s->ode.y, &o);
+        gaitK_com(&s->model, &o.kin, com, comv);
+        if (!derived_finite(&s->model, &o.kin, com, comv, s->head_sig)) {
+            s->end_reason = GAIT_END_INTEGRATOR;
+            s->end_status = GAIT_ENONFINITE;
+            s->t_end = 0.0;
+            return GAIT_OK;
+        }
+    }
     take_sample(s, 0.0, s->ode.y);
     return GAIT_OK;
 }
@@ -316,7 +404,7 @@ int gait_sim_init(gait_sim *s, const double *params, const gait_env *env)
 static void after_step(gait_sim *s)
 {
     const gait_model *m = &s->model;
-    double t1 = s->ode.t, y[GAIT_NSTATE], ankle[2], com[2], x;
+    double t1 = s->ode.t, y[GAIT_NSTATE], ankle[2], com[2], comv[2], x;
     gait_eval_out o;
     int touch[2], L, a;
 
@@ -338,9 +426,14 @@ static void after_step(gait_sim *s)
     gaitD_signals(m, s->ode.y, s->head_sig);
     s->head_t = t1;
 
-    /* fall and joint-range stop */
+    /* a state whose derived positions overflow, then the fall and the
+     * joint-range stop */
     event_eval(m, s->ode.y, &o);
-    gaitK_com(m, &o.kin, com, NULL);
+    gaitK_com(m, &o.kin, com, comv);
+    if (!derived_finite(m, &o.kin, com, comv, s->head_sig)) {
+        finish(s, GAIT_END_INTEGRATOR, GAIT_ENONFINITE);
+        return;
+    }
     if (com[1] - com[0] * gaitF_tan(m->incline) < fall_height) {
         finish(s, GAIT_END_FALL, GAIT_OK);
         return;
@@ -386,44 +479,86 @@ static void after_step(gait_sim *s)
     if (t1 >= s->env.duration) finish(s, GAIT_END_TIME, GAIT_OK);
 }
 
+/* 1 for a sim that gait_sim_init has set up (not NULL, not zero-filled). */
+static int sim_ok(const gait_sim *s)
+{
+    return s && s->magic == GAIT_SIM_MAGIC;
+}
+
 int gait_sim_step(gait_sim *s)
 {
     int st;
-    if (!s) return GAIT_EINVAL;
+    if (!sim_ok(s)) return GAIT_EINVAL;
     if (s->end_reason != GAIT_END_NONE) return GAIT_EDONE;
+    keep_step_state(s);
     st = gait_ode_step(&s->ode, rhs, s, s->env.duration);
     if (st != GAIT_OK) {
-        finish(s, GAIT_END_INTEGRATOR, st);
+        finish(s, is_budget(st) ? GAIT_END_BUDGET : GAIT_END_INTEGRATOR, st);
         return GAIT_EDONE;
     }
     after_step(s);
     return s->end_reason == GAIT_END_NONE ? GAIT_OK : GAIT_EDONE;
 }
 
-int gait_sim_run(gait_sim *s)
+/* What gait_eval returns for a finished sim: the budget's status, GAIT_EINVAL
+ * after a failed init, else GAIT_OK. */
+static int end_return(const gait_sim *s)
 {
-    if (!s) return GAIT_EINVAL;
-    while (gait_sim_step(s) == GAIT_OK) {}
+    if (s->end_reason == GAIT_END_BUDGET) return s->end_status;
+    if (s->end_reason == GAIT_END_INTEGRATOR && s->end_status == GAIT_EINVAL) return GAIT_EINVAL;
     return GAIT_OK;
 }
 
-double gait_sim_time(const gait_sim *s) { return s ? s->ode.t : 0.0; }
-
-int gait_sim_done(const gait_sim *s) { return !s || s->end_reason != GAIT_END_NONE; }
-
-void gait_sim_frame(const gait_sim *s, gait_frame *f)
+int gait_sim_run(gait_sim *s)
 {
-    const gait_model *m;
+    if (!sim_ok(s)) return GAIT_EINVAL;
+    while (gait_sim_step(s) == GAIT_OK) {}
+    return end_return(s);
+}
+
+int gait_sim_advance(gait_sim *s, double t)
+{
+    if (!sim_ok(s) || !gait_isfinite(t)) return GAIT_EINVAL;
+    if (t < s->t_advance) return GAIT_ETIME;
+    s->t_advance = t;
+    while (s->end_reason == GAIT_END_NONE && s->ode.t < t) gait_sim_step(s);
+    return s->end_reason == GAIT_END_NONE ? GAIT_OK : GAIT_EDONE;
+}
+
+double gait_sim_time(const gait_sim *s) { return sim_ok(s) ? s->ode.t : 0.0; }
+
+int gait_sim_done(const gait_sim *s) { return !sim_ok(s) || s->end_reason != GAIT_END_NONE; }
+
+/* 1 if every double of the frame is finite. */
+static int frame_finite(const gait_frame *f)
+{
+    int i, bad = 0;
+    bad |= bad_bits(f->t) | bad_bits(f->metabolic);
+    for (i = 0; i < GAIT_NQ; i++) bad |= bad_bits(f->q[i]) | bad_bits(f->qd[i]);
+    for (i = 0; i < 6; i++) bad |= bad_bits(f->moment[i]) | bad_bits(f->limit_torque[i]);
+    for (i = 0; i < GAIT_NMUSCLE; i++)
+        bad |= bad_bits(f->muscle_force[i]) | bad_bits(f->muscle_act[i]) |
+               bad_bits(f->muscle_exc[i]) | bad_bits(f->muscle_len[i]) | bad_bits(f->muscle_vel[i]);
+    for (i = 0; i < 2; i++)
+        bad |= bad_bits(f->grf[i][0]) | bad_bits(f->grf[i][1]) | bad_bits(f->com[i]) |
+               bad_bits(f->com_vel[i]) | bad_bits(f->head_vel[i]);
+    return !bad;
+}
+
+/* The frame of state y at time t, with the gait state of the last step
+ * (inside it) or the current one (at its end). */
+static void frame_of(const gait_sim *s, double t, const double *y, int inside, gait_frame *f)
+{
+    const gait_model *m = &s->model;
     gait_eval_out o;
     double hpe;
     int i, L, a;
-    if (!s || !f) return;
-    m = &s->model;
     memset(f, 0, sizeof *f);
-    f->t = s->ode.t;
-    gait_rhs_eval(s, s->ode.t, s->ode.y, &o);
-    memcpy(f->q, s->ode.y + Y_Q, sizeof f->q);
-    memcpy(f->qd, s->ode.y + Y_QD, sizeof f->qd);
+    f->t = t;
+    if (inside) gait_rhs_eval_step(s, t, y, &o);
+    else gait_rhs_eval(s, t, y, &o);
+    memcpy(f->q, y + Y_Q, sizeof f->q);
+    memcpy(f->qd, y + Y_QD, sizeof f->qd);
     for (L = 0; L < 2; L++)
         for (a = 0; a < GAIT_NJ; a++) {
             f->moment[3 * L + a] = o.mus.torque[L][a] + o.limit[L][a];
@@ -431,7 +566,7 @@ void gait_sim_frame(const gait_sim *s, gait_frame *f)
         }
     for (i = 0; i < GAIT_NMUSCLE; i++) {
         f->muscle_force[i] = o.mus.force[i];
-        f->muscle_act[i] = s->ode.y[Y_ACT + i];
+        f->muscle_act[i] = y[Y_ACT + i];
         f->muscle_exc[i] = o.u[i];
         f->muscle_len[i] = o.mus.lnorm[i];
         f->muscle_vel[i] = o.mus.vce[i];
@@ -441,13 +576,39 @@ void gait_sim_frame(const gait_sim *s, gait_frame *f)
         f->grf[i / 2][1] += o.cforce[i][1];
     }
     for (L = 0; L < 2; L++) {
-        f->mode[L] = s->mode[L];
+        f->mode[L] = inside ? s->step_mode[L] : s->mode[L];
         f->touch[L] = o.cforce[2 * L][1] > 0.0 || o.cforce[2 * L + 1][1] > 0.0;
     }
     gaitK_com(m, &o.kin, f->com, f->com_vel);
     gaitK_point(&o.kin, m->point_body[GAIT_PT_HEAD], m->point_local[GAIT_PT_HEAD], NULL,
                 f->head_vel);
-    effort_terms(&o, s->ode.y, &f->metabolic, &hpe);
+    effort_terms(&o, y, &f->metabolic, &hpe);
+}
+
+int gait_sim_frame_at(const gait_sim *s, double t, gait_frame *f)
+{
+    double y[GAIT_NSTATE];
+    int st = GAIT_OK;
+    if (!sim_ok(s) || !f || !gait_isfinite(t)) return GAIT_EINVAL;
+    if (t > s->ode.t && s->end_reason != GAIT_END_NONE) {
+        t = s->ode.t; /* after the end: the final frame */
+        st = GAIT_EDONE;
+    }
+    if (t < s->ode.t_prev || t > s->ode.t) return GAIT_ETIME;
+    /* dense output, which gives the step's end states bit for bit */
+    state_at(s, t, y);
+    frame_of(s, t, y, t < s->ode.t, f);
+    return frame_finite(f) ? st : GAIT_ENONFINITE;
+}
+
+void gait_sim_frame(const gait_sim *s, gait_frame *f)
+{
+    if (!f) return;
+    if (!sim_ok(s)) {
+        memset(f, 0, sizeof *f);
+        return;
+    }
+    gait_sim_frame_at(s, s->ode.t, f);
 }
 
 void gait_sim_result(const gait_sim *s, gait_result *r)
@@ -456,16 +617,17 @@ void gait_sim_result(const gait_sim *s, gait_result *r)
     int fell;
     if (!r) return;
     memset(r, 0, sizeof *r);
-    if (!s) return;
-    if (s->end_reason == GAIT_END_INTEGRATOR && s->end_status == GAIT_EINVAL) {
+    if (!sim_ok(s) || (s->end_reason == GAIT_END_INTEGRATOR && s->end_status == GAIT_EINVAL)) {
         r->objective = GAIT_OBJECTIVE_INVALID; /* as gait_eval reports it */
         r->end_reason = GAIT_END_INTEGRATOR;
         r->end_status = GAIT_EINVAL;
         return;
     }
+    /* a budget stop is not a fall, but is charged as one at t_end (model.md
+     * sec. 11): nothing unfinished scores like a walk */
     T = s->env.duration;
     fell = s->end_reason == GAIT_END_FALL || s->end_reason == GAIT_END_RANGE ||
-           s->end_reason == GAIT_END_INTEGRATOR;
+           s->end_reason == GAIT_END_INTEGRATOR || s->end_reason == GAIT_END_BUDGET;
     r->t_end = s->end_reason == GAIT_END_NONE ? s->ode.t : s->t_end;
     tf = fell ? r->t_end : T;
     r->t_fall = tf;
@@ -504,7 +666,7 @@ int gait_eval(const double *params, const gait_env *env, gait_result *result)
         result->end_status = st;
         return st;
     }
-    gait_sim_run(&sim);
+    st = gait_sim_run(&sim);
     gait_sim_result(&sim, result);
-    return GAIT_OK;
+    return st;
 }

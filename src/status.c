@@ -27,7 +27,8 @@ static const char *const status_text[] = {
     "integrator: step size fell below the minimum",
     "non-finite derivative or state",
     "simulation already finished",
-    "parse error"
+    "parse error",
+    "time out of reach (before the time already reached, or outside the last step)"
 };
 
 const char *gait_status_string(int status)

@@ -4,7 +4,9 @@
  *   - the range checks do not depend on excess precision: the default (and
  *     the exact bounds written as literals) pass, also when this file is
  *     compiled for x87 (FLT_EVAL_METHOD 2);
- *   - incline = M_PI/4 (a double just below pi/4) is inside (-pi/4, pi/4). */
+ *   - incline = M_PI/4 (a double just below pi/4) is inside (-pi/4, pi/4);
+ *   - the budgets 0 (scaled with the duration) are valid;
+ *   - gait_model_init and gait_env_default write every byte, padding too. */
 #include <float.h>
 #include <string.h>
 #include "harness.h"
@@ -63,8 +65,14 @@ void test_env(void)
     e = d; e.h_init = 0.006; CHECK(named(&e, "h_init"));
     e = d; e.h_min = -1e-9; CHECK(named(&e, "h_min"));
     e = d; e.h_max = 0.01; e.h_init = 1e-4; CHECK(named(&e, "h_max"));
-    e = d; e.max_steps = 0; CHECK(named(&e, "max_steps"));
+    e = d; e.max_steps = -1; CHECK(named(&e, "max_steps"));
     e = d; e.max_evals = 6; CHECK(named(&e, "max_evals"));
+    e = d; e.max_evals = 1; CHECK(named(&e, "max_evals"));
+    e = d; e.max_evals = -7; CHECK(named(&e, "max_evals"));
+    /* 0: the budgets scaled with the duration (the default) */
+    CHECK(d.max_steps == 0 && d.max_evals == 0);
+    e = d; e.max_steps = 0; e.max_evals = 0; CHECK(gait_env_check(&e) == GAIT_OK);
+    e = d; e.max_steps = 1; e.max_evals = 7; CHECK(gait_env_check(&e) == GAIT_OK);
     e = d; e.integrator = 2; CHECK(named(&e, "integrator"));
     e = d; e.integrator = -1; CHECK(named(&e, "integrator"));
     e = d; e.integrator = GAIT_ODE_RKC; CHECK(gait_env_check(&e) == GAIT_OK);
@@ -76,4 +84,24 @@ void test_env(void)
     CHECK(range && strcmp(range, "[0, 1000] kg") == 0);
     e = d; e.h_max = 0.01; gait_env_invalid(&e, &range);
     CHECK(range && strcmp(range, "(0, 0.005] s") == 0);
+    e = d; e.max_evals = 3; gait_env_invalid(&e, &range);
+    CHECK(range && strstr(range, ">= 7") && strstr(range, "or 0"));
+
+    /* equal inputs, equal bytes: padding written too (issue 11: the model
+     * had 4 bytes after sphere_point left as they were, so two models of the
+     * same incline and load differed by memcmp) */
+    {
+        static gait_model ma, mb;
+        gait_env ea, eb;
+        memset(&ma, 0xa5, sizeof ma);
+        memset(&mb, 0x5a, sizeof mb);
+        CHECK(gait_model_init(&ma, 0.0523, 12.5) == GAIT_OK);
+        CHECK(gait_model_init(&mb, 0.0523, 12.5) == GAIT_OK);
+        CHECK(memcmp(&ma, &mb, sizeof ma) == 0);
+        memset(&ea, 0xa5, sizeof ea);
+        memset(&eb, 0x5a, sizeof eb);
+        gait_env_default(&ea);
+        gait_env_default(&eb);
+        CHECK(memcmp(&ea, &eb, sizeof ea) == 0);
+    }
 }

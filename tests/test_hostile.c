@@ -89,11 +89,11 @@ static int canary_ok(const unsigned char *c, int salt)
 }
 
 /* Which status codes some test has seen (index -status). */
-static int seen_status[8];
+static int seen_status[9];
 
 static void saw(int st)
 {
-    if (st <= 0 && st > -8) seen_status[-st] = 1;
+    if (st <= 0 && st > -9) seen_status[-st] = 1;
 }
 
 /* Failures of one kind, counted, with the first few examples printed. */
@@ -163,13 +163,14 @@ static void test_status_strings(void)
         {GAIT_ENONFINITE, "finite"},
         {GAIT_EDONE, "finished"},
         {GAIT_EPARSE, "parse"},
+        {GAIT_ETIME, "time"},
     };
     const int n = (int)(sizeof codes / sizeof codes[0]);
     const char *unknown = gait_status_string(INT_MIN);
     int i, j;
     CHECK(unknown != NULL && strcmp(unknown, gait_status_string(INT_MAX)) == 0);
     CHECK(strcmp(unknown, gait_status_string(1)) == 0);
-    CHECK(strcmp(unknown, gait_status_string(-8)) == 0);
+    CHECK(strcmp(unknown, gait_status_string(-9)) == 0);
     for (i = 0; i < n; i++) {
         const char *s = gait_status_string(codes[i].code);
         CHECK(s != NULL && strlen(s) > 1 && strcmp(s, unknown) != 0);
@@ -496,7 +497,7 @@ static void test_integrator_hostile(void)
     CHECK(box.ode.t == 0.25);
     CHECK(gait_ode_step(&box.ode, ode_fn, &u, 0.25) == GAIT_EDONE);
     CHECK(gait_ode_step(&box.ode, ode_fn, &u, -1.0) == GAIT_EDONE);
-    CHECK(gait_ode_step(&box.ode, ode_fn, &u, -INFINITY) == GAIT_EDONE);
+    CHECK(gait_ode_step(&box.ode, ode_fn, &u, -INFINITY) == GAIT_EINVAL);
     CHECK(gait_ode_step(&box.ode, ode_fn, &u, NAN) == GAIT_EINVAL);
     CHECK(gait_ode_step(&box.ode, NULL, &u, 1.0) == GAIT_EINVAL);
     box.ode.n = 0;
@@ -518,8 +519,32 @@ static void test_integrator_hostile(void)
     u.mode = 0;
     u.rate = 1e-30;
     CHECK(gait_ode_init(&box.ode, &bad, 1, 1e20, y0, ode_fn, &u) == GAIT_OK);
-    CHECK(ode_run(&box.ode, &u, INFINITY, 1000) == GAIT_EHMIN);
+    CHECK(ode_run(&box.ode, &u, 1e30, 1000) == GAIT_EHMIN);
     CHECK(box.ode.t == 1e20);
+
+    /* the review's case: t_end = +Inf from t0 = 1e308 with h = 1e308 called
+     * f at t = +Inf until max_steps; now a non-finite t_end, or a span
+     * t_end - t that overflows, is refused before f is called */
+    bad = opt;
+    bad.h_init = bad.h_max = 1e308;
+    u.rate = 0.0;
+    CHECK(gait_ode_init(&box.ode, &bad, 1, 1e308, y0, ode_fn, &u) == GAIT_OK);
+    {
+        long calls = u.calls, evals = box.ode.evals;
+        static gait_ode before;
+        before = box.ode;
+        CHECK(gait_ode_step(&box.ode, ode_fn, &u, INFINITY) == GAIT_EINVAL);
+        CHECK(u.calls == calls && box.ode.evals == evals);
+        CHECK(memcmp(&before, &box.ode, sizeof before) == 0);
+        /* a finite t_end: the step lands on it, no infinite time */
+        CHECK(gait_ode_step(&box.ode, ode_fn, &u, DBL_MAX) == GAIT_OK);
+        CHECK(box.ode.t == DBL_MAX && is_finite(box.ode.y[0]));
+        CHECK(gait_ode_init(&box.ode, &bad, 1, -1e308, y0, ode_fn, &u) == GAIT_OK);
+        calls = u.calls;
+        CHECK(gait_ode_step(&box.ode, ode_fn, &u, 1e308) == GAIT_EINVAL); /* span 2e308 */
+        CHECK(u.calls == calls && box.ode.t == -1e308);
+        saw(GAIT_EINVAL);
+    }
 
     /* GAIT_EMAXSTEPS and GAIT_EMAXEVALS at their smallest values */
     u.rate = 2.385;
@@ -753,7 +778,7 @@ static void gen_env(rng *r, gait_env *e)
 }
 
 typedef struct sweep_stats {
-    long runs, invalid, end_reason[5], integrator_status[8], negative, evals;
+    long runs, invalid, end_reason[6], integrator_status[8], negative, evals;
     failure_log fail;
 } sweep_stats;
 
@@ -785,10 +810,11 @@ static void sweep_one(sweep_stats *s, const double *p, const gait_env *e, const 
         bad |= failure_add(&s->fail, "eval: env changed");
     why = check_eval_result(pcopy, &ecopy, st, &box.res);
     if (why) bad |= failure_add(&s->fail, why);
-    if (st == GAIT_OK) {
+    if (st != GAIT_EINVAL) {
         const gait_result *r = &box.res;
-        if (r->end_reason >= 0 && r->end_reason < 5) s->end_reason[r->end_reason]++;
-        if (r->end_reason == GAIT_END_INTEGRATOR && r->end_status <= 0 && r->end_status > -8) {
+        if (r->end_reason >= 0 && r->end_reason < 6) s->end_reason[r->end_reason]++;
+        if ((r->end_reason == GAIT_END_INTEGRATOR || r->end_reason == GAIT_END_BUDGET) &&
+            r->end_status <= 0 && r->end_status > -8) {
             s->integrator_status[-r->end_status]++;
             saw(r->end_status);
         }
@@ -843,20 +869,22 @@ static void test_eval_sweep(void)
     CHECK(failure_total(&s.fail) == 0);
     CHECK(s.runs == nfixed + SWEEP_RUNS);
     printf("info: hostile sweep: %ld runs (%ld fixed + %d random), %ld invalid, ends: time %ld, "
-           "fall %ld, range %ld, integrator %ld (maxsteps %ld, maxevals %ld, hmin %ld, "
-           "nonfinite %ld), %ld negative objectives, %.2g derivative calls, %ld failures, in "
-           "%.2f s\n",
+           "fall %ld, range %ld, integrator %ld (nonfinite %ld), budget %ld (maxsteps %ld, "
+           "maxevals %ld, hmin %ld), %ld negative objectives, %.2g derivative calls, %ld "
+           "failures, in %.2f s\n",
            s.runs, nfixed, SWEEP_RUNS, s.invalid, s.end_reason[GAIT_END_TIME],
            s.end_reason[GAIT_END_FALL], s.end_reason[GAIT_END_RANGE],
-           s.end_reason[GAIT_END_INTEGRATOR], s.integrator_status[2], s.integrator_status[3],
-           s.integrator_status[4], s.integrator_status[5], s.negative, (double)s.evals,
-           failure_total(&s.fail), now_s() - t0);
+           s.end_reason[GAIT_END_INTEGRATOR], s.integrator_status[5],
+           s.end_reason[GAIT_END_BUDGET], s.integrator_status[2], s.integrator_status[3],
+           s.integrator_status[4], s.negative, (double)s.evals, failure_total(&s.fail),
+           now_s() - t0);
 }
 
 /* ------------------------------------ integrator statuses via gait_eval */
 
 /* GAIT_EMAXEVALS, GAIT_EMAXSTEPS and GAIT_EHMIN reach the caller as
- * end_status with end_reason GAIT_END_INTEGRATOR; gait_eval still says OK. */
+ * end_status with end_reason GAIT_END_BUDGET (not a fall), and as gait_eval's
+ * return value; GAIT_ENONFINITE is an integrator end, gait_eval says OK. */
 static void test_eval_integrator_ends(void)
 {
     double p[GAIT_NPARAM];
@@ -868,8 +896,8 @@ static void test_eval_integrator_ends(void)
         gait_env_default(&e);
         e.duration = 0.5;
         e.max_evals = k;
-        CHECK(gait_eval(p, &e, &r) == GAIT_OK);
-        CHECK(r.end_reason == GAIT_END_INTEGRATOR && r.end_status == GAIT_EMAXEVALS);
+        CHECK(gait_eval(p, &e, &r) == GAIT_EMAXEVALS);
+        CHECK(r.end_reason == GAIT_END_BUDGET && r.end_status == GAIT_EMAXEVALS);
         CHECK(r.evals <= k && r.evals > k - 6);
         CHECK(is_finite(r.objective) && r.t_end < e.duration && r.t_fall == r.t_end);
         saw(r.end_status);
@@ -878,8 +906,8 @@ static void test_eval_integrator_ends(void)
         gait_env_default(&e);
         e.duration = 0.5;
         e.max_steps = k;
-        CHECK(gait_eval(p, &e, &r) == GAIT_OK);
-        CHECK(r.end_reason == GAIT_END_INTEGRATOR && r.end_status == GAIT_EMAXSTEPS);
+        CHECK(gait_eval(p, &e, &r) == GAIT_EMAXSTEPS);
+        CHECK(r.end_reason == GAIT_END_BUDGET && r.end_status == GAIT_EMAXSTEPS);
         CHECK(r.steps + r.rejected == k);
         CHECK(is_finite(r.objective));
         saw(r.end_status);
@@ -890,8 +918,8 @@ static void test_eval_integrator_ends(void)
     e.rtol = 1e-12;
     e.atol = 1e-15;
     e.h_min = e.h_max = e.h_init = 0.005;
-    CHECK(gait_eval(p, &e, &r) == GAIT_OK);
-    CHECK(r.end_reason == GAIT_END_INTEGRATOR && r.end_status == GAIT_EHMIN);
+    CHECK(gait_eval(p, &e, &r) == GAIT_EHMIN);
+    CHECK(r.end_reason == GAIT_END_BUDGET && r.end_status == GAIT_EHMIN);
     CHECK(r.rejected >= 1 && is_finite(r.objective));
     saw(r.end_status);
     /* the guess times 1e6: the muscle forces overflow at once */
@@ -911,7 +939,7 @@ static void test_eval_integrator_ends(void)
             gait_env_default(&e);
             e.duration = 1.0;
             e.max_evals = k;
-            CHECK(gait_eval(p, &e, &r) == GAIT_OK);
+            CHECK(gait_eval(p, &e, &r) == GAIT_EMAXEVALS);
             CHECK(r.j_fail < last);
             last = r.j_fail;
         }
@@ -961,6 +989,7 @@ typedef struct sim_box {
     unsigned char c2[CANARY];
     gait_result res;
     unsigned char c3[CANARY];
+    gait_frame frame2;
 } sim_box;
 
 static void sim_box_arm(sim_box *b)
@@ -1022,8 +1051,8 @@ static void sim_one(failure_log *fl, long run, const double *p, const gait_env *
     static gait_sim after;
     gait_result ref;
     double t_last = 0.0;
-    int st, valid, bad = 0;
-    long k, limit = e->max_steps < 100000 ? e->max_steps + 2 : 100000;
+    int st, ref_st, valid, bad = 0;
+    long k, limit = e->max_steps > 0 && e->max_steps < 100000 ? e->max_steps + 2 : 100000;
     const char *why = NULL;
     sim_box_arm(&box);
     st = gait_sim_init(&box.sim, p, e);
@@ -1031,8 +1060,9 @@ static void sim_one(failure_log *fl, long run, const double *p, const gait_env *
     valid = check_env_documented(e);
     for (k = 0; k < GAIT_NPARAM; k++)
         if (!is_finite(p[k])) valid = 0;
-    gait_eval(p, e, &ref);
-    if (st != (valid ? GAIT_OK : GAIT_EINVAL)) why = "sim_init status differs from gait_eval";
+    ref_st = gait_eval(p, e, &ref);
+    if (st != (valid ? GAIT_OK : GAIT_EINVAL) || (st == GAIT_EINVAL) != (ref_st == GAIT_EINVAL))
+        why = "sim_init status differs from gait_eval";
     else if (!valid) sim_failed_init(fl, &box, &ref, &bad);
     /* step until the end; every 16th frame between canaries */
     for (k = 0; valid && !why && k < limit; k++) {
@@ -1045,9 +1075,14 @@ static void sim_one(failure_log *fl, long run, const double *p, const gait_env *
         t_last = gait_sim_time(&box.sim);
         if (!why && (k % 16 == 0 || st == GAIT_EDONE)) {
             gait_sim_frame(&box.sim, &box.frame);
+            int fst = gait_sim_frame_at(&box.sim, gait_sim_time(&box.sim), &box.frame2);
             if (box.frame.t != gait_sim_time(&box.sim)) why = "frame time";
-            else if (params_in_range(p) && !frame_finite(&box.frame))
-                why = "non-finite frame of an in-range vector";
+            else if ((params_in_range(p) || st == GAIT_OK) && !frame_finite(&box.frame))
+                why = "non-finite frame of a running sim or an in-range vector";
+            else if ((fst == GAIT_ENONFINITE) != !frame_finite(&box.frame))
+                why = "gait_sim_frame_at: GAIT_ENONFINITE not exactly for a non-finite frame";
+            else if (memcmp(&box.frame, &box.frame2, sizeof box.frame) != 0)
+                why = "gait_sim_frame_at(time) differs from gait_sim_frame";
         }
         if (st == GAIT_EDONE) break;
     }
@@ -1057,11 +1092,25 @@ static void sim_one(failure_log *fl, long run, const double *p, const gait_env *
         after = box.sim;
         if (gait_sim_step(&box.sim) != GAIT_EDONE) why = "step after the end not EDONE";
         else if (memcmp(&after, &box.sim, sizeof after) != 0) why = "step after the end wrote";
-        else if (gait_sim_run(&box.sim) != GAIT_OK) why = "run after the end not OK";
+        else if (gait_sim_run(&box.sim) != ref_st) why = "run after the end not gait_eval's status";
     }
     if (valid && !why) {
         gait_sim_result(&box.sim, &box.res);
         if (memcmp(&box.res, &ref, sizeof ref) != 0) why = "stepped result differs from gait_eval";
+    }
+    if (valid && !why) {
+        /* advanced in the host's time, in 7 uneven increments past the end */
+        double t = 0.0;
+        CHECK(gait_sim_init(&box.sim, p, e) == GAIT_OK);
+        for (k = 1; k <= 7 && !why; k++) {
+            t = e->duration * (double)(k * k) / 40.0;
+            st = gait_sim_advance(&box.sim, t);
+            if (st != (gait_sim_done(&box.sim) ? GAIT_EDONE : GAIT_OK)) why = "advance status";
+            else if (st == GAIT_OK && gait_sim_time(&box.sim) < t) why = "advance fell short";
+        }
+        gait_sim_result(&box.sim, &box.res);
+        if (!why && memcmp(&box.res, &ref, sizeof ref) != 0)
+            why = "result advanced in increments differs from gait_eval";
     }
     if (!sim_box_intact(&box)) why = "canary around sim/frame/result overwritten";
     if (why) bad |= failure_add(fl, why);
@@ -1108,6 +1157,18 @@ static void test_sim_hostile(void)
     gait_sim_result(&branch, &r2);
     CHECK(memcmp(&r1, &r2, sizeof r1) == 0);
     CHECK(sim_box_intact(&box));
+    /* the host's time: backwards and NaN refused, the sim untouched */
+    CHECK(gait_sim_init(&box.sim, p, &e) == GAIT_OK);
+    CHECK(gait_sim_advance(&box.sim, 0.02) == GAIT_OK);
+    branch = box.sim;
+    {
+        int st = gait_sim_advance(&box.sim, 0.0199);
+        saw(st);
+        CHECK(st == GAIT_ETIME);
+    }
+    CHECK(gait_sim_advance(&box.sim, NAN) == GAIT_EINVAL);
+    CHECK(gait_sim_frame_at(&box.sim, -1.0, &box.frame) == GAIT_ETIME);
+    CHECK(memcmp(&branch, &box.sim, sizeof branch) == 0 && sim_box_intact(&box));
     /* re-initialising a sim from its own parameters and env (aliasing) */
     CHECK(gait_sim_init(&box.sim, p, &e) == GAIT_OK);
     CHECK(gait_sim_init(&box.sim, box.sim.param, &box.sim.env) == GAIT_OK);
@@ -1230,6 +1291,7 @@ static void test_parse_hostile(void)
     failure_log fl;
     rng r = {0x7e47ull};
     double start[GAIT_NPARAM], p[GAIT_NPARAM], expect[GAIT_NPARAM];
+    gait_env e;
     int i, k, line, st, bad_line;
     long texts = 0, t_ok = 0;
     size_t n;
@@ -1323,11 +1385,91 @@ static void test_parse_hostile(void)
     CHECK(memcmp(p, start, sizeof p) == 0);
     CHECK(parse_exact(text_buf, n - 6, p, &line, &fl) == GAIT_OK);
     CHECK(p[16] == 1.25 && p[20] == 2.5);
-    /* a token of 63 characters is read; the name and number must be whole */
+    /* more than INT_MAX lines, for real: a 2 GB text, about 25 s, so only
+     * with GAIT_TEST_BIG=1 (test_sim.c checks the count past INT_MAX fast) */
+    if (getenv("GAIT_TEST_BIG")) {
+        size_t big = (size_t)INT_MAX + 3;
+        char *t = (char *)malloc(big + 8);
+        if (!t) {
+            printf("info: GAIT_TEST_BIG: no 2 GB buffer, skipped\n");
+        } else {
+            memset(t, '\n', big);
+            memcpy(t + big, "G_SOL x\n", 8);
+            memcpy(p, start, sizeof p);
+            CHECK(gait_params_parse(t, big + 8, p, &line) == GAIT_EPARSE && line == INT_MAX);
+            free(t);
+            printf("info: GAIT_TEST_BIG: %zu lines parsed, error reported at line %d\n", big + 1,
+                   line);
+        }
+    }
+    /* a number of 63 characters is read, and (issue 11) so are longer ones,
+     * to strtod's bits: 64 and 200,000 characters, 1000 significant digits
+     * on either side of a rounding boundary, 100,000 leading zeros */
     n = put(text_buf, 0, "G_SOL 1.");
     for (k = 0; k < 61; k++) text_buf[n++] = '0';
     memcpy(p, start, sizeof p);
     CHECK(parse_exact(text_buf, n, p, &line, &fl) == GAIT_OK && p[16] == 1.0);
+    text_buf[n++] = '0';
+    CHECK(parse_exact(text_buf, n, p, &line, &fl) == GAIT_OK && p[16] == 1.0);
+    for (k = 0; k < 200000; k++) text_buf[n++] = k % 7 ? '0' : '3';
+    CHECK(parse_exact(text_buf, n, p, &line, &fl) == GAIT_OK);
+    text_buf[n] = '\0';
+    CHECK(p[16] == strtod(text_buf + 6, NULL));
+    {
+        /* 1 + 2^-53 is halfway between 1 and the next double: its 54 digits
+         * round to even (1), any nonzero digit after them rounds up */
+        static const char half[] = "1.00000000000000011102230246251565404236316680908203125";
+        char num[1200];
+        double v, w;
+        for (k = 0; k < 3; k++) {
+            size_t m = strlen(half);
+            memcpy(num, half, m);
+            while (m < 1100) num[m++] = '0';
+            if (k == 1) num[m - 1] = '1';
+            if (k == 2) num[54] = '4', memset(num + 55, '9', m - 55); /* just below */
+            num[m] = '\0';
+            n = put(text_buf, 0, "G_SOL ");
+            n = put(text_buf, n, num);
+            v = strtod(num, NULL);
+            CHECK(parse_exact(text_buf, n, p, &line, &fl) == GAIT_OK);
+            CHECK(memcmp(&p[16], &v, sizeof v) == 0);
+            gait_env_default(&e);
+            CHECK(gait_env_set(&e, "load", num) == GAIT_OK);
+            w = e.load;
+            CHECK(memcmp(&w, &v, sizeof v) == 0);
+        }
+        CHECK(strtod(num, NULL) == 1.0 && p[16] == 1.0); /* k = 2 rounds down */
+        /* 2^-1075, halfway between 0 and the smallest denormal: all its 751
+         * significant digits decide (ties to even: 0); one more nonzero
+         * digit far behind them rounds up */
+        {
+            static const char tiny[] =
+                "2.4703282292062327208828439643411068618252990130716238221279284125033775363510437"
+                "593264991818081799618989828234772285886546332835517796989819938739800539093906315"
+                "035659515570226392290858392449105184435931802849936536152500319370457678249219365"
+                "623669863658480757001585769269903706311928279558551332927834338409351978015531246"
+                "597263579574622766465272827220056374006485499977096599470454020828166226237857393"
+                "450736339007967761930577506740176324673600968951340535537458516661134223766678604"
+                "162159680461914467291840300530057530849048765391711386591646239524912623653881879"
+                "636239373280423891018672348497668235089863388587925628302755995657524455507255189"
+                "313690836254779186948667994968324049705821028513185451396213837722826145437693412"
+                "532098591327667236328125";
+            size_t m = strlen(tiny);
+            memcpy(num, tiny, m);
+            strcpy(num + m, "e-324");
+            gait_env_default(&e);
+            CHECK(gait_env_set(&e, "load", num) == GAIT_OK && e.load == 0.0);
+            memcpy(num + m, "0000000000000001e-324", 22);
+            CHECK(gait_env_set(&e, "load", num) == GAIT_OK && e.load == 4.9406564584124654e-324);
+            CHECK(strtod(num, NULL) == e.load);
+        }
+    }
+    n = put(text_buf, 0, "G_SOL 0.");
+    for (k = 0; k < 100000; k++) text_buf[n++] = '0';
+    n = put(text_buf, n, "2385e100001");
+    CHECK(parse_exact(text_buf, n, p, &line, &fl) == GAIT_OK && p[16] == 2.385);
+    n = put(text_buf, n, "0"); /* 10 times larger exponent: overflow */
+    CHECK(parse_exact(text_buf, n, p, &line, &fl) == GAIT_EPARSE);
     CHECK(parse_exact("G_SOL 1 ", 7, p, &line, &fl) == GAIT_OK);
     CHECK(parse_exact("G_SOL", 5, p, &line, &fl) == GAIT_EPARSE && line == 1);
     CHECK(parse_exact("G_SOLX 1", 6, p, &line, &fl) == GAIT_EPARSE);
@@ -1595,7 +1737,7 @@ void test_hostile(void)
     test_determinism();
     test_fuzz_replay();
     /* every status the library can return was provoked somewhere above */
-    for (i = 0; i < 8; i++) {
+    for (i = 0; i < 9; i++) {
         if (!seen_status[i]) printf("FAIL hostile: status %d never provoked\n", -i);
         CHECK(seen_status[i]);
     }

@@ -1,7 +1,9 @@
 /* test_presets.c - every shipped preset walks in its own environment: it
  * stays up for the whole 10 s, its heel strikes alternate between the legs,
  * and its mean forward speed is in the paper's 1.45-1.55 m/s band. Also the
- * preset API: names, lookup, environments, bad indices. */
+ * preset API: names, lookup, environments, bad indices. None of the runs
+ * raises FE_INVALID. */
+#include <fenv.h>
 #include <string.h>
 #include "harness.h"
 #include "../gait.h"
@@ -73,5 +75,8 @@ void test_presets(void)
     CHECK(gait_preset_index(NULL) == -1 && gait_preset_index("no such preset") == -1);
     CHECK(gait_preset(0, NULL, NULL) == GAIT_OK);
 
+    /* no preset raises FE_INVALID (a host may trap it; docs/hardening.md) */
+    feclearexcept(FE_ALL_EXCEPT);
     for (k = 0; k < n; k++) check_walks(k);
+    CHECK(fetestexcept(FE_INVALID) == 0);
 }

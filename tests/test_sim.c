@@ -12,6 +12,7 @@
  *     vectors);
  *   - bad input and extreme parameter vectors;
  *   - the parameter table, its text form and the environment setters. */
+#include <limits.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
@@ -132,6 +133,7 @@ static void test_initial_state(void)
 static void crafted(gait_sim *s, double load)
 {
     memset(s, 0, sizeof *s);
+    s->magic = GAIT_SIM_MAGIC;
     gait_env_default(&s->env);
     s->env.load = load;
     CHECK(gait_model_init(&s->model, 0.0, load) == GAIT_OK);
@@ -170,6 +172,17 @@ static void test_objective_terms(void)
     s.t_end = 0.0123;
     gait_sim_result(&s, &r);
     CHECK_REL(r.j_fail, (10.0 - 0.0123) / 0.0123, 1e-15, 0);
+    /* a budget stop is no fall, but it is charged as one at t_end, with
+     * its reason and status passed on (model.md sec. 11) */
+    s.end_reason = GAIT_END_BUDGET;
+    s.end_status = GAIT_EMAXEVALS;
+    s.t_end = 7.385;
+    gait_sim_result(&s, &r);
+    CHECK_REL(r.j_fail, (10.0 - 7.385) / 7.385, 1e-15, 0);
+    CHECK(r.t_fall == 7.385 && r.t_end == 7.385);
+    CHECK(r.end_reason == GAIT_END_BUDGET && r.end_status == GAIT_EMAXEVALS);
+    CHECK(r.objective > 500000.0 * 0.35);
+    s.end_status = GAIT_OK;
 
     /* reaching the duration: no failure term; J_vel is the mean sample;
      * the effort is per kg of body plus load */
@@ -211,10 +224,13 @@ static void test_objective_terms(void)
     s.effort_sum = 0.0, s.end_reason = GAIT_END_FALL, s.t_end = 5.0;
     gait_sim_result(&s, &r);
     CHECK_REL(r.objective, 500000 * 1.0, 1e-15, 0);
-    /* NULL-safe */
+    /* NULL-safe; a NULL or never-initialised sim is not a perfect score */
     gait_sim_result(&s, NULL);
     gait_sim_result(NULL, &r);
-    CHECK(r.objective == 0.0);
+    CHECK(r.objective == GAIT_OBJECTIVE_INVALID && r.end_status == GAIT_EINVAL);
+    s.magic = 0;
+    gait_sim_result(&s, &r);
+    CHECK(r.objective == GAIT_OBJECTIVE_INVALID && r.end_status == GAIT_EINVAL);
 }
 
 /* J_vel's step rules through real short runs of the guess (its first heel
@@ -659,16 +675,18 @@ static void test_bad_input(void)
     e = env, e.h_init = 2 * env.h_max, expect_invalid(p, &e);
     e = env, e.h_min = 0.0, expect_invalid(p, &e);
     e = env, e.max_evals = 6, expect_invalid(p, &e);
-    e = env, e.max_steps = 0, expect_invalid(p, &e);
+    e = env, e.max_evals = -1, expect_invalid(p, &e);
+    e = env, e.max_steps = -1, expect_invalid(p, &e);
     e = env, e.target_speed = -0.1, expect_invalid(p, &e);
     CHECK(gait_env_check(&env) == GAIT_OK);
     CHECK(gait_env_check(NULL) == GAIT_EINVAL);
 
     /* max_evals = 7 is valid: one start call, one step, then the budget
-     * ends the run as an integrator failure, with a finite objective */
+     * stops the run (a budget end, its status returned), with a finite
+     * objective charged as a fall */
     e = env, e.max_evals = 7;
-    CHECK(gait_eval(p, &e, &r) == GAIT_OK);
-    CHECK(r.evals <= 7 && r.end_reason == GAIT_END_INTEGRATOR);
+    CHECK(gait_eval(p, &e, &r) == GAIT_EMAXEVALS);
+    CHECK(r.evals <= 7 && r.end_reason == GAIT_END_BUDGET);
     CHECK(r.end_status == GAIT_EMAXEVALS);
     CHECK(gait_isfinite(r.objective) && r.objective > 500000.0 * 1000);
 
@@ -689,7 +707,7 @@ static void test_extreme(void)
     unsigned long seed = 2385u;
     gait_env env;
     gait_result r;
-    int c, i;
+    int c, i, st;
     gait_env_default(&env);
     env.duration = 1.0;
     env.max_evals = 30000;
@@ -703,7 +721,8 @@ static void test_extreme(void)
             else if (c == 4) p[i] = gait_param_guess(i) + (double)((long)(seed >> 44) - 524288) * 1e-4;
             else p[i] = (i % 2 ? 1.79e308 : -1.79e308);
         }
-        CHECK(gait_eval(p, &env, &r) == GAIT_OK);
+        st = gait_eval(p, &env, &r);
+        CHECK(st == (r.end_reason == GAIT_END_BUDGET ? r.end_status : GAIT_OK));
         CHECK(gait_isfinite(r.objective) && r.objective >= 0.0);
         CHECK(gait_isfinite(r.j_vel) && gait_isfinite(r.j_head) && gait_isfinite(r.j_effort));
         CHECK(gait_isfinite(r.distance) && gait_isfinite(r.speed));
@@ -849,6 +868,27 @@ static void test_param_text(void)
         CHECK(memcmp(p, keep, sizeof p) == 0);
         CHECK(gait_params_parse("G_SOL 1\n", 8, NULL, &line) == GAIT_EINVAL);
     }
+
+    /* the line count past INT_MAX (issue 11: an int counter overflowed, a
+     * UBSan abort): counted in a size_t, reported as INT_MAX beyond it. The
+     * internal entry starts the count at line0, so no 2 GB text is needed;
+     * GAIT_TEST_BIG=1 runs the real one in the hostile suite. */
+    {
+        const char *t = "\nG_SOL 2\nG_SOL x\n";
+        gait_params_guess(p);
+        memcpy(keep, p, sizeof keep);
+        line = 0;
+        CHECK(gaitP_params_parse(t, strlen(t), p, &line, (size_t)INT_MAX - 3) == GAIT_EPARSE);
+        CHECK(line == INT_MAX - 0); /* the third line is line INT_MAX */
+        CHECK(gaitP_params_parse(t, strlen(t), p, &line, (size_t)INT_MAX - 2) == GAIT_EPARSE);
+        CHECK(line == INT_MAX); /* line INT_MAX + 1, reported as INT_MAX */
+        CHECK(gaitP_params_parse(t, strlen(t), p, &line, (size_t)INT_MAX + 1000) == GAIT_EPARSE);
+        CHECK(line == INT_MAX);
+        CHECK(gaitP_params_parse(t, strlen(t), p, &line, (size_t)INT_MAX - 4) == GAIT_EPARSE);
+        CHECK(line == INT_MAX - 1);
+        CHECK(memcmp(p, keep, sizeof p) == 0);
+        CHECK(gaitP_params_parse(t, 9, p, &line, (size_t)INT_MAX) == GAIT_OK && p[16] == 2.0);
+    }
 }
 
 static void test_env(void)
@@ -860,7 +900,7 @@ static void test_env(void)
     gait_env_default(&d);
     CHECK(d.incline == 0.0 && d.load == 0.0 && d.duration == 10.0 && d.target_speed == 1.5);
     CHECK(d.h_max <= 0.005 && d.h_min <= d.h_init && d.h_init <= d.h_max);
-    CHECK(d.max_evals >= 7 && d.max_steps >= 1);
+    CHECK(d.max_evals == 0 && d.max_steps == 0); /* scaled with the duration */
     CHECK(gait_env_check(&d) == GAIT_OK);
     for (i = 0; i < 9; i++) {
         double *f[9];
@@ -877,7 +917,12 @@ static void test_env(void)
     CHECK(gait_env_set(&e, "max_evals", "123457") == GAIT_OK && e.max_evals == 123457);
     CHECK(gait_env_set(&e, "max_steps", "98765") == GAIT_OK && e.max_steps == 98765);
     CHECK(gait_env_set(&e, "max_steps", "12.5") == GAIT_EPARSE && e.max_steps == 98765);
-    CHECK(gait_env_set(&e, "max_evals", "0") == GAIT_EPARSE);
+    CHECK(gait_env_set(&e, "max_evals", "0") == GAIT_OK && e.max_evals == 0);
+    CHECK(gait_env_set(&e, "max_evals", "-1") == GAIT_EPARSE && e.max_evals == 0);
+    CHECK(gait_env_set(&e, "max_steps", " 12 \n") == GAIT_OK && e.max_steps == 12);
+    CHECK(gait_env_set(&e, "integrator", " rkc\t") == GAIT_OK && e.integrator == GAIT_ODE_RKC);
+    CHECK(gait_env_set(&e, "integrator", "r kc") == GAIT_EPARSE);
+    e.integrator = GAIT_ODE_DOPRI5;
     CHECK(gait_env_set(&e, "load", "") == GAIT_EPARSE);
     CHECK(gait_env_set(&e, "load", "nan") == GAIT_EPARSE);
     CHECK(gait_env_set(&e, "Load", "1") == GAIT_EINVAL);

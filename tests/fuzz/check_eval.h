@@ -10,16 +10,19 @@
  *   bytes 664..679  env max_steps, max_evals (int64)
  * To keep one execution cheap, duration is clamped to <= FUZZ_MAX_DURATION and
  * max_evals to <= FUZZ_MAX_EVALS (larger values, +inf included, are lowered to
- * them; NaN, zero and negative values are kept and must give GAIT_EINVAL).
+ * them; NaN and negative values are kept and must give GAIT_EINVAL; 0 is the
+ * budget scaled with the duration).
  *
  * Properties (docs/hardening.md): GAIT_EINVAL and GAIT_OBJECTIVE_INVALID
  * exactly when a parameter is non-finite or the env is outside the ranges
- * documented in gait.h; otherwise GAIT_OK with finite objective, terms and
- * metrics, a documented end reason and status, the budgets kept, t_end <=
- * duration; inputs never written. */
+ * documented in gait.h; otherwise GAIT_OK, or the budget's status exactly
+ * when a budget stopped the run (GAIT_END_BUDGET), with finite objective,
+ * terms and metrics, a documented end reason and status, the budgets kept,
+ * t_end <= duration; inputs never written. */
 #ifndef GAIT_CHECK_EVAL_H
 #define GAIT_CHECK_EVAL_H
 
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -55,7 +58,17 @@ static int check_env_documented(const gait_env *e)
            e->h_max > 0.0 && e->h_max <= 0.005 &&
            e->h_init > 0.0 && e->h_init <= e->h_max &&
            e->h_min > 0.0 && e->h_min <= e->h_max &&
-           e->max_steps >= 1 && e->max_evals >= 7;
+           (e->max_steps >= 1 || e->max_steps == 0) && (e->max_evals >= 7 || e->max_evals == 0);
+}
+
+/* The budget a run gets (gait.h): b, or for b = 0 the larger of rate and
+ * per_step / h_max per simulated second, times max(duration, 0.01 s),
+ * rounded up (at most LONG_MAX). */
+static long check_budget(long b, double rate, double per_step, const gait_env *e)
+{
+    double r = per_step / e->h_max > rate ? per_step / e->h_max : rate;
+    double n = ceil(r * (e->duration > 0.01 ? e->duration : 0.01));
+    return b ? b : n < 9.2e18 && n < (double)LONG_MAX ? (long)n : LONG_MAX;
 }
 
 static int check_finite(double x) { return x - x == 0.0; }
@@ -77,7 +90,11 @@ static const char *check_eval_result(const double *params, const gait_env *env, 
             return "invalid input: objective is not GAIT_OBJECTIVE_INVALID";
         return NULL;
     }
-    if (st != GAIT_OK) return "valid input: status is not GAIT_OK";
+    if (r->end_reason == GAIT_END_BUDGET) {
+        if (st != r->end_status) return "budget stop: status is not the budget's";
+    } else if (st != GAIT_OK) {
+        return "valid input: status is not GAIT_OK";
+    }
     if (!check_finite(r->objective)) return "non-finite objective";
     if (!check_finite(r->j_fail) || !check_finite(r->j_vel) || !check_finite(r->j_head) ||
         !check_finite(r->j_effort))
@@ -86,17 +103,22 @@ static const char *check_eval_result(const double *params, const gait_env *env, 
     if (!check_finite(r->distance) || !check_finite(r->speed)) return "non-finite distance/speed";
     if (!check_finite(r->metabolic) || !check_finite(r->hpe)) return "non-finite metabolic/hpe";
     if (r->objective >= GAIT_OBJECTIVE_INVALID) return "valid run with objective >= INVALID";
-    if (r->evals > env->max_evals) return "evals > max_evals";
-    if (r->steps + r->rejected > env->max_steps) return "steps + rejected > max_steps";
+    if (r->evals > check_budget(env->max_evals, 400000.0, 12.0, env))
+        return "evals > max_evals";
+    if (r->steps + r->rejected > check_budget(env->max_steps, 100000.0, 2.0, env))
+        return "steps + rejected > max_steps";
     if (r->evals < 0 || r->steps < 0 || r->rejected < 0) return "negative counters";
     if (!(r->t_end >= 0.0 && r->t_end <= env->duration)) return "t_end outside [0, duration]";
     if (!(r->t_fall >= 0.0 && r->t_fall <= env->duration)) return "t_fall outside [0, duration]";
-    if (r->end_reason < GAIT_END_TIME || r->end_reason > GAIT_END_INTEGRATOR)
+    if (r->end_reason < GAIT_END_TIME || r->end_reason > GAIT_END_BUDGET)
         return "end_reason not a documented final reason";
     if (r->end_reason == GAIT_END_INTEGRATOR) {
+        if (r->end_status != GAIT_ENONFINITE) return "integrator end with another status";
+    } else if (r->end_reason == GAIT_END_BUDGET) {
         if (r->end_status != GAIT_EMAXSTEPS && r->end_status != GAIT_EMAXEVALS &&
-            r->end_status != GAIT_EHMIN && r->end_status != GAIT_ENONFINITE)
-            return "integrator end with a non-integrator status";
+            r->end_status != GAIT_EHMIN)
+            return "budget end with a non-budget status";
+        if (r->t_fall != r->t_end) return "budget end not charged as a fall at t_end";
     } else if (r->end_status != GAIT_OK) {
         return "end_status set although the integrator did not fail";
     }

@@ -9,7 +9,9 @@
  *      unchanged; on GAIT_OK every value finite; the same with line = NULL;
  *   2. split at the first '=' into key and value for gait_env_set (each cut at
  *      its first NUL): GAIT_EINVAL exactly for an unknown key, otherwise
- *      GAIT_OK (the field set to strtod's value, nothing else changed) or
+ *      GAIT_OK exactly when strtod reads the value, white space around it
+ *      allowed, to a finite number (an integer in [0, 2^31 - 1] for the
+ *      counts), the field set to that value and nothing else changed, or
  *      GAIT_EPARSE (env unchanged);
  *   3. the vector from 1 goes through gait_params_format -> gait_params_parse
  *      and must come back bit for bit; a truncated gait_params_format (cap
@@ -100,29 +102,68 @@ static const char *check_format_roundtrip(const double *p, size_t cap)
     return NULL;
 }
 
-/* The env keys gait.h documents (the field names of struct gait_env). */
+/* The env keys gait.h documents (the field names of struct gait_env);
+ * "integrator" (a method name) is 11. */
 static int check_env_key(const char *key)
 {
     static const char *const keys[] = {"incline", "load", "duration", "target_speed", "rtol",
                                        "atol", "h_init", "h_min", "h_max", "max_steps",
-                                       "max_evals"};
+                                       "max_evals", "integrator"};
     int i;
-    for (i = 0; i < 11; i++)
+    for (i = 0; i < 12; i++)
         if (strcmp(key, keys[i]) == 0) return i;
     return -1;
+}
+
+static int check_c_space(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
+}
+
+/* What gait_env_set must answer for a number field: 1 if strtod (C locale)
+ * reads all of value but white space around it to a finite number (an
+ * integer in [0, 2^31 - 1] for a count), 0 if not, -1 if not decided here
+ * (a hexadecimal number of 128 or more characters, which the library may
+ * refuse). */
+static int check_env_value_ok(const char *value, int count)
+{
+    char buf[4096], *end;
+    size_t n = strlen(value), b = 0;
+    const char *h;
+    double v;
+    while (n > 0 && check_c_space(value[n - 1])) n--;
+    while (b < n && check_c_space(value[b])) b++;
+    if (n - b >= sizeof buf) return -1;
+    memcpy(buf, value + b, n - b);
+    buf[n - b] = '\0';
+    h = buf + (buf[0] == '+' || buf[0] == '-');
+    if (h[0] == '0' && (h[1] == 'x' || h[1] == 'X') && n - b >= 128) return -1;
+    if (buf[0] == '\0') return 0;
+    v = strtod(buf, &end);
+    if (*end != '\0' || !check_parse_finite(v)) return 0;
+    return !count || (v >= 0.0 && v <= 2147483647.0 && v == floor(v));
 }
 
 static const char *check_env_set(const char *key, const char *value)
 {
     gait_env env, before;
-    int st, k = check_env_key(key);
+    int st, ok, k = check_env_key(key);
     gait_env_default(&env);
     before = env;
     st = gait_env_set(&env, key, value);
+    if (k == 11) {
+        if (st != GAIT_OK && st != GAIT_EPARSE) return "env_set: integrator neither OK nor EPARSE";
+        if (st != GAIT_OK && memcmp(&env, &before, sizeof env) != 0)
+            return "env_set: env changed on error";
+        return NULL;
+    }
     if (k < 0) {
         if (st != GAIT_EINVAL) return "env_set: unknown key not GAIT_EINVAL";
     } else if (st != GAIT_OK && st != GAIT_EPARSE) {
         return "env_set: known key gives neither OK nor EPARSE";
+    } else if ((ok = check_env_value_ok(value, k >= 9)) >= 0 && ok != (st == GAIT_OK)) {
+        return ok ? "env_set: refused a number strtod reads (white space around it allowed)"
+                  : "env_set: accepted what strtod does not read as one finite number";
     }
     if (st != GAIT_OK) {
         if (memcmp(&env, &before, sizeof env) != 0) return "env_set: env changed on error";
@@ -131,7 +172,7 @@ static const char *check_env_set(const char *key, const char *value)
     {
         /* exactly the named field may change, to strtod's (finite) value */
         gait_env expect = before;
-        double v = strtod(value, NULL);
+        double v = strtod(value, NULL); /* strtod skips the leading space */
         double *d[9];
         d[0] = &expect.incline, d[1] = &expect.load, d[2] = &expect.duration;
         d[3] = &expect.target_speed, d[4] = &expect.rtol, d[5] = &expect.atol;
@@ -140,7 +181,7 @@ static const char *check_env_set(const char *key, const char *value)
         if (k < 9) *d[k] = v;
         else if (k == 9) expect.max_steps = (long)v;
         else expect.max_evals = (long)v;
-        if (k >= 9 && (v != floor(v) || v < 1.0)) return "env_set: accepted a bad count";
+        if (k >= 9 && (v != floor(v) || v < 0.0)) return "env_set: accepted a bad count";
         if (memcmp(&env, &expect, sizeof env) != 0) return "env_set: not exactly the field set";
     }
     return NULL;
