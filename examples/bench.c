@@ -142,8 +142,8 @@ static void init_state_names(void)
 
 static const char *end_name(int reason)
 {
-    static const char *names[] = {"running", "time", "fall", "range", "integrator"};
-    return reason >= 0 && reason <= GAIT_END_INTEGRATOR ? names[reason] : "?";
+    static const char *names[] = {"running", "time", "fall", "range", "integrator", "budget"};
+    return reason >= 0 && reason <= GAIT_END_BUDGET ? names[reason] : "?";
 }
 
 /* ========================================================== settings */

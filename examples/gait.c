@@ -13,7 +13,8 @@
  * where a format says otherwise (docs/cli.md). Exit codes: 0 walked the whole
  * duration, 1 the walker fell (or stopped at a joint range or the integrator
  * gave up), 2 bad command line or environment, 3 a file could not be read,
- * parsed or written, 127 a helper program was not found; `optimize` and
+ * parsed or written, 4 a budget (--max-evals, max_steps, h_min) stopped the
+ * run before its end, 127 a helper program was not found; `optimize` and
  * `report` otherwise pass on the helper's own exit code.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -29,11 +30,13 @@
 #include <unistd.h>
 
 #include "gait.h"
+#include "env_error.h"
 #include "gait_export.h"
 
 #define EXIT_FELL 1
 #define EXIT_USAGE 2
 #define EXIT_FILE 3
+#define EXIT_BUDGET 4
 #define EXIT_NOTFOUND 127
 #define SKIP_STRIDES 2     /* transient strides left out of the stride figures */
 #define BASAL_W_PER_KG 1.51
@@ -102,6 +105,7 @@ static const char *end_name(int reason)
     case GAIT_END_FALL: return "fall";
     case GAIT_END_RANGE: return "range";
     case GAIT_END_INTEGRATOR: return "integrator";
+    case GAIT_END_BUDGET: return "budget";
     default: return "running";
     }
 }
@@ -113,11 +117,25 @@ static const char *end_text(const gait_result *r)
     case GAIT_END_FALL: return "FELL: COM height below 0.7 m";
     case GAIT_END_RANGE: return "FELL: a joint left its range (range stop)";
     case GAIT_END_INTEGRATOR: return "FELL: the integrator gave up";
+    case GAIT_END_BUDGET:
+        switch (r->end_status) {
+        case GAIT_EMAXEVALS: return "STOPPED, not a fall: out of derivative calls (raise --max-evals)";
+        case GAIT_EMAXSTEPS: return "STOPPED, not a fall: out of steps (raise --env max_steps)";
+        default: return "STOPPED, not a fall: the step fell below h_min (lower --env h_min)";
+        }
     default: return "still running";
     }
 }
 
 static int walked(const gait_result *r) { return r->end_reason == GAIT_END_TIME; }
+
+/* The exit code of a run: 0 walked, EXIT_BUDGET stopped by a budget (an
+ * incomplete run, scored as a fall), EXIT_FELL otherwise. */
+static int run_exit(const gait_result *r)
+{
+    if (walked(r)) return 0;
+    return r->end_reason == GAIT_END_BUDGET ? EXIT_BUDGET : EXIT_FELL;
+}
 
 /* ===================================================== the common options */
 
@@ -143,7 +161,8 @@ static const char common_help[] =
 "  --rtol X           integrator relative tolerance (default 1e-5)\n"
 "  --atol X           integrator absolute tolerance\n"
 "  --h-max S          largest integrator step in s (<= 0.005)\n"
-"  --max-evals N      budget of derivative calls\n"
+"  --max-evals N      budget of derivative calls (default 0: 400000 per\n"
+"                     simulated second)\n"
 "  --integrator NAME  dopri5 (default) or rkc (docs/integrator.md)\n"
 "  --env KEY=VALUE    any gait_env field in SI units (radians for incline)\n";
 
@@ -187,6 +206,7 @@ static int apply_env(const char *verb, const char *opt, const char *val, gait_en
                                          {"--integrator", "integrator"}};
     double d = 0.0;
     size_t k;
+    int st;
     if (!strcmp(opt, "--env")) {
         char name[64];
         const char *eq = strchr(val, '=');
@@ -196,8 +216,10 @@ static int apply_env(const char *verb, const char *opt, const char *val, gait_en
         }
         memcpy(name, val, (size_t)(eq - val));
         name[eq - val] = '\0';
-        if (gait_env_set(env, name, eq + 1) != GAIT_OK) {
-            errmsg(verb, "--env: cannot set '%s' (see gait_env in gait.h)", val);
+        if ((st = gait_env_set(env, name, eq + 1)) != GAIT_OK) {
+            errmsg(verb, st == GAIT_EINVAL ? "--env: no gait_env field '%s' (see gait.h)"
+                                           : "--env: '%s' is not a number (see gait_env in gait.h)",
+                   st == GAIT_EINVAL ? name : eq + 1);
             return EXIT_USAGE;
         }
         return 0;
@@ -263,13 +285,10 @@ static int make_gait(const char *verb, const gaitspec *g, double *p, gait_env *e
     }
     for (k = 0; k < g->nenv; k++)
         if ((st = apply_env(verb, g->env_args[k][0], g->env_args[k][1], env)) != 0) return st;
-    if (gait_env_check(env) != GAIT_OK) {
-        fprintf(stderr, "%s %s: invalid environment: incline %g deg (in (-45, 45)), load %g kg "
-                        "(in [0, 1000]), duration %g s (in (0, 3600]), speed %g m/s (in [0, 10]), "
-                        "rtol %g, atol %g, h_max %g s (<= 0.005), max_evals %ld\n",
-                prog, verb, env->incline * GX_DEG, env->load, env->duration, env->target_speed,
-                env->rtol, env->atol, env->h_max, env->max_evals);
-        return EXIT_USAGE;
+    {
+        char prefix[64];
+        snprintf(prefix, sizeof prefix, "%s %s", prog, verb);
+        if (env_error(stderr, prefix, env)) return EXIT_USAGE;
     }
     return 0;
 }
@@ -389,7 +408,7 @@ static const char eval_help[] =
 "  --json             print one JSON object instead of text\n"
 "%s"
 "exit: 0 walked the whole duration, 1 fell, 2 bad option or environment,\n"
-"      3 parameter file unreadable or invalid\n";
+"      3 parameter file unreadable or invalid, 4 stopped by a budget\n";
 
 static int cmd_eval(int argc, char **argv)
 {
@@ -429,7 +448,7 @@ static int cmd_eval(int argc, char **argv)
         printf("\n");
         print_result_text(stdout, &r, &sd, wall);
     }
-    return walked(&r) ? 0 : EXIT_FELL;
+    return run_exit(&r);
 }
 
 /* =============================================================== simulate */
@@ -456,7 +475,8 @@ static const char simulate_help[] =
 "  --quiet            no messages on stderr\n"
 "%s"
 "exit: 0 walked the whole duration, 1 fell (the files are still written),\n"
-"      2 bad option or environment, 3 a file could not be read or written\n";
+"      2 bad option or environment, 3 a file could not be read or written,\n"
+"      4 stopped by a budget (the files are still written)\n";
 
 static int write_one(const char *path, const char *what, int kind, const gx_track *tr,
                      const gx_meta *meta, int degrees, const gx_svg_opts *so, int quiet)
@@ -583,7 +603,7 @@ static int cmd_simulate(int argc, char **argv)
         if (out[k] && !rc) rc = write_one(out[k], what[k], k, &tr, &meta, degrees, &so, quiet);
     gx_track_free(&tr);
     if (rc) return rc;
-    return walked(&r) ? 0 : EXIT_FELL;
+    return run_exit(&r);
 }
 
 /* ================================================================ presets */

@@ -45,6 +45,7 @@
 #include <unistd.h>
 
 #include "gait.h"
+#include "env_error.h"
 
 #define OPT_PI 3.14159265358979323846
 /* The initial joint rates qdot(0) (9 variables: x, y, lean, hip/knee/ankle
@@ -1078,10 +1079,17 @@ typedef struct pool {
     pthread_mutex_t lock;
 } pool;
 
+/* A run a budget stopped: gait_eval's objective charges it as a fall at the
+ * time reached (model.md sec. 11), which the search uses as it is. */
+static int budget_stop(int st)
+{
+    return st == GAIT_EMAXEVALS || st == GAIT_EMAXSTEPS || st == GAIT_EHMIN;
+}
+
 static void eval_one(pool *p, int i)
 {
     int st = gait_eval(p->X + (size_t)i * GAIT_NPARAM, p->env, &p->res[i]);
-    if (st != GAIT_OK || !isfinite(p->res[i].objective))
+    if ((st != GAIT_OK && !budget_stop(st)) || !isfinite(p->res[i].objective))
         p->res[i].objective = GAIT_OBJECTIVE_INVALID;
     p->status[i] = st;
 }
@@ -1526,7 +1534,7 @@ int main(int argc, char **argv)
         s.lambda = o.lambda;
         init_search(&o, &s);
     }
-    if (gait_env_check(&o.env) != GAIT_OK) die("%s", "invalid environment (see gait_env in gait.h)");
+    if (env_error(stderr, "optimize", &o.env)) exit(2);
     n = s.n;
     lambda = s.lambda;
     derive_box(&s);
@@ -1573,7 +1581,10 @@ int main(int argc, char **argv)
         int st;
         double t0 = now_s();
         st = gait_eval(s.start, &o.env, &s.best_res);
-        if (st != GAIT_OK || !isfinite(s.best_res.objective)) {
+        if (budget_stop(st))
+            fprintf(stderr, "optimize: warning: the start vector was stopped by a budget: %s (scored "
+                            "as a fall at %.3f s)\n", gait_status_string(st), s.best_res.t_end);
+        else if (st != GAIT_OK || !isfinite(s.best_res.objective)) {
             fprintf(stderr, "optimize: warning: evaluating the start vector: %s\n", gait_status_string(st));
             s.best_res.objective = GAIT_OBJECTIVE_INVALID;
             s.ninvalid++;
@@ -1601,7 +1612,7 @@ int main(int argc, char **argv)
     for (;;) {
         double tg0, tg, rate, med, gbest_f, iqr, meandiag, psn, hsig, delta_h;
         double c_old;
-        int nvalid, ninv, gbest, improved = 0, kflat;
+        int nvalid, ninv, nbudget, gbest, improved = 0, kflat;
         const char *why;
 
         /* ---- the stop rules, from the (checkpointed) state: the whole
@@ -1670,10 +1681,13 @@ int main(int argc, char **argv)
         /* ---- objective statistics */
         ninv = 0;
         nvalid = 0;
+        nbudget = 0;
         gbest = 0;
         for (k = 0; k < lambda; k++) {
             fraw[k] = res[k].objective;
-            if (status[k] != GAIT_OK || fraw[k] >= GAIT_OBJECTIVE_INVALID) ninv++;
+            nbudget += budget_stop(status[k]);
+            if ((status[k] != GAIT_OK && !budget_stop(status[k])) || fraw[k] >= GAIT_OBJECTIVE_INVALID)
+                ninv++;
             else sorted[nvalid++] = fraw[k];
             if (band_key(&o, &res[k], fraw[k]) < band_key(&o, &res[gbest], fraw[gbest])) gbest = k;
         }
@@ -1822,6 +1836,7 @@ int main(int argc, char **argv)
                    left < left_run ? " (budget)" : o.restarts > 0 ? " (run)" : "");
             if (o.restarts > 0) printf("  [run %d, lambda %d]", s.restart, lambda);
             if (ninv) printf("  (%d invalid)", ninv);
+            if (nbudget) printf("  (%d stopped by a budget, scored as falls)", nbudget);
             if (improved) printf("  *");
             printf("\n");
             fflush(stdout);

@@ -32,6 +32,7 @@
 #include <sys/stat.h>
 
 #include "gait.h"
+#include "env_error.h"
 #include "gaitcycle.h"
 #include "bovi2011_medium.h"
 #include "emg_onoff.h"
@@ -186,9 +187,10 @@ static int add_extra(condition *c, const char *arg)
     gait_env_default(&c->env);
     c->env.incline = c->incline_deg / GC_RAD2DEG;
     c->env.load = c->load;
-    if (gait_env_check(&c->env) != GAIT_OK) {
-        fprintf(stderr, "results: %s: incline or load out of range\n", c->name);
-        return -1;
+    {
+        char prefix[96];
+        snprintf(prefix, sizeof prefix, "results: %s", c->name);
+        if (env_error(stderr, prefix, &c->env)) return -1;
     }
     gait_params_default(c->params);
     if (f[3][0]) {
@@ -313,6 +315,10 @@ static const char *end_text(const condition *c, char *buf, size_t cap)
     case GAIT_END_RANGE: snprintf(buf, cap, "FELL at %.2f s (range stop)", c->res.t_fall); break;
     case GAIT_END_INTEGRATOR:
         snprintf(buf, cap, "FELL at %.2f s (integrator: %s)", c->res.t_fall,
+                 gait_status_string(c->res.end_status));
+        break;
+    case GAIT_END_BUDGET:
+        snprintf(buf, cap, "STOPPED at %.2f s by a budget (%s), not a fall", c->res.t_end,
                  gait_status_string(c->res.end_status));
         break;
     default: snprintf(buf, cap, "ended at %.2f s", c->res.t_end); break;

@@ -35,6 +35,7 @@
 #include <time.h>
 
 #include "gait.h"
+#include "env_error.h"
 #include "bovi2011_medium.h"
 #include "emg_onoff.h"
 
@@ -632,6 +633,7 @@ static const char *end_reason_text(const gait_result *res)
     case GAIT_END_FALL: return "FELL: COM height below 0.7 m";
     case GAIT_END_RANGE: return "FELL: a joint left its range (range stop)";
     case GAIT_END_INTEGRATOR: return "FELL: the integrator gave up";
+    case GAIT_END_BUDGET: return "STOPPED by a budget, not a fall (scored as one)";
     default: return "unknown";
     }
 }
@@ -645,7 +647,7 @@ static void print_run(const options *o, const gait_env *env, const gait_result *
            env->incline * RAD2DEG, env->load, env->duration, env->target_speed);
     printf("\nrun\n");
     printf("  end               %s at t = %.4f s", end_reason_text(res), res->t_end);
-    if (res->end_reason == GAIT_END_INTEGRATOR)
+    if (res->end_reason == GAIT_END_INTEGRATOR || res->end_reason == GAIT_END_BUDGET)
         printf(" (%s)", gait_status_string(res->end_status));
     printf("\n  t_fall            %.4f s%s\n", res->t_fall,
            res->t_fall >= env->duration ? " (no fall)" : "");
@@ -1124,7 +1126,9 @@ static int write_svg(const char *path, const recorder *r, const validation *val,
     else
         fprintf(f, "no stride left after skipping the first %d (the run %s at %.2f s): "
                 "experimental data only", SKIP_STRIDES,
-                res->end_reason == GAIT_END_TIME ? "ended" : "fell", res->t_end);
+                res->end_reason == GAIT_END_TIME ? "ended"
+                : res->end_reason == GAIT_END_BUDGET ? "was stopped by a budget" : "fell",
+                res->t_end);
     fprintf(f, "</text>\n");
     svg_legend(f, 40.0, 104.0);
     for (row = 0; row < 2; row++)
@@ -1293,11 +1297,7 @@ static int make_env(const options *o, gait_env *env)
     if (o->have_duration) env->duration = o->duration;
     env->incline = o->incline_deg / RAD2DEG;
     env->load = o->load;
-    if (gait_env_check(env) != GAIT_OK) {
-        fprintf(stderr, "walk: invalid environment (duration in (0, 3600] s, incline in "
-                "(-45, 45) deg, load in [0, 1000] kg)\n");
-        return -1;
-    }
+    if (env_error(stderr, "walk", env)) return -1;
     return 0;
 }
 

@@ -1,6 +1,8 @@
 #!/bin/sh
 # test_cli.sh BUILD - the command-line tool BUILD/gait: --help of every verb,
-# exit codes (0 walked, 1 fell, 2 usage, 3 file, 127 helper not found),
+# exit codes (0 walked, 1 fell, 2 usage, 3 file, 4 budget, 127 helper not
+# found), the invalid env field named with its range (also by walk and
+# optimize),
 # eval's objective bits against `presets --eval`, the files of `simulate`, and
 # `optimize` / `report` running the built helpers. Run by `make test`.
 set -u
@@ -46,7 +48,27 @@ check "unknown option" 2 "$gait" eval --frobnicate
 check "missing value" 2 "$gait" eval --load
 check "not a number" 2 "$gait" eval --load heavy
 check "incline out of range (degrees)" 2 "$gait" eval --incline 50
-expect "the range is given in degrees" "grep -q 'incline 50 deg' '$tmp/err'"
+expect "the range is given in degrees" "grep -q 'incline = 50 deg .* outside (-45, 45) deg' '$tmp/err'"
+# the first invalid field, its value and its range (gait_env_invalid)
+check "h_max out of range" 2 "$gait" eval --h-max 0.01
+expect "h_max named with its range" "grep -q 'h_max = 0.01 is outside (0, 0.005\] s' '$tmp/err'"
+check "atol out of range" 2 "$gait" eval --env atol=0
+expect "atol named with its range" "grep -q 'atol = 0 is outside \[1e-15, 1\]' '$tmp/err'"
+check "load out of range" 2 "$gait" eval --load -20
+expect "load named with its range" "grep -q 'load = -20 is outside \[0, 1000\] kg' '$tmp/err'"
+check "max_evals out of range" 2 "$gait" eval --max-evals 3
+expect "max_evals named with its range" "grep -q 'max_evals = 3 is outside >= 7, or 0' '$tmp/err'"
+check "an unknown env field" 2 "$gait" eval --env nope=1
+expect "the unknown field is named" "grep -q \"no gait_env field 'nope'\" '$tmp/err'"
+check "walk: incline out of range" 2 "$build/walk" --incline 50
+expect "walk names the incline" "grep -q 'walk: invalid environment: incline = 50 deg' '$tmp/err'"
+check "optimize: h_max out of range" 2 "$build/optimize" --env h_max=0.01 --gens 1 --pop 4
+expect "optimize names h_max" "grep -q 'optimize: invalid environment: h_max = 0.01 is outside (0, 0.005\] s' '$tmp/err'"
+# a budget stop is exit 4 and says it is not a fall
+check "eval stopped by a budget" 4 "$gait" eval --duration 1 --max-evals 20000
+expect "the budget stop is reported" "grep -q 'STOPPED, not a fall: out of derivative calls' '$tmp/out'"
+check "eval --json of a budget stop" 4 "$gait" eval --duration 1 --max-evals 20000 --json
+expect "JSON end is budget" "grep -q '\"end\": \"budget\"' '$tmp/out'"
 check "unknown preset" 2 "$gait" eval --preset no-such-gait
 check "missing parameter file" 3 "$gait" eval --params "$tmp/none.txt"
 printf 'G_NO_SUCH 1\n' >"$tmp/bad.txt"

@@ -76,6 +76,24 @@ f = frames[-1]
 check(len(f["q"]) == 9 and len(f["muscle_force"]) == 16 and len(f["grf"]) == 2, "frame fields")
 check(abs(f["t"] - 1.0) < 1e-12, "ends at the duration")
 
+# advancing in the host's time: 1 ms steps, frames at exact times, the same bits
+sim = gait.Sim(p, e)
+times = [k / 1000.0 for k in range(1, 1001)]
+ok = True
+for t in times:
+    sim.advance(t)
+    ok = ok and sim.frame_at(t)["t"] == t
+check(ok and sim.done and sim.result()["objective"] == r["objective"], "advance = gait_eval")
+try:
+    sim.advance(0.5)
+    check(False, "advancing backwards raises")
+except gait.GaitError as err:
+    check(err.status == -8, "advancing backwards is GAIT_ETIME")
+# a budget stop is a result, not an exception, and not a fall
+rb = gait.evaluate(p, gait.env(duration=1.0, max_evals=3000))
+check(rb["end"] == "budget" and rb["end_status"] == -3 and rb["t_fall"] == rb["t_end"] < 1.0,
+      "a budget stop: %s %d" % (rb["end"], rb["end_status"]))
+
 # bad input
 try:
     gait.evaluate([float("nan")] * 74)

@@ -22,7 +22,8 @@ import math
 import os
 
 NQ, NMUSCLE, NPARAM = 9, 16, 74
-END_NAMES = {0: "running", 1: "time", 2: "fall", 3: "range", 4: "integrator"}
+END_NAMES = {0: "running", 1: "time", 2: "fall", 3: "range", 4: "integrator", 5: "budget"}
+BUDGET_STATUSES = (-2, -3, -4)  # GAIT_EMAXSTEPS, GAIT_EMAXEVALS, GAIT_EHMIN
 COORDS = ["x", "y", "lean", "hip_r", "knee_r", "ankle_r", "hip_l", "knee_l", "ankle_l"]
 MUSCLES = [m + "_" + s for s in ("r", "l")
            for m in ("ILPSO", "GMAX", "HAMS", "RF", "VAS", "GAS", "SOL", "TA")]
@@ -106,6 +107,8 @@ def _load(path=None):
         "gait_sim_time": (D, [ctypes.c_void_p]),
         "gait_sim_done": (I, [ctypes.c_void_p]),
         "gait_sim_frame": (None, [ctypes.c_void_p, P(Frame)]),
+        "gait_sim_advance": (I, [ctypes.c_void_p, D]),
+        "gait_sim_frame_at": (I, [ctypes.c_void_p, D, P(Frame)]),
         "gait_sim_result": (None, [ctypes.c_void_p, P(Result)]),
     }
     for name, (res, args) in sigs.items():
@@ -212,10 +215,13 @@ def _params(params):
 
 
 def evaluate(params=None, env=None):
-    """gait_eval: the objective and its terms as a dict (see gait_result)."""
+    """gait_eval: the objective and its terms as a dict (see gait_result).
+    A run that a budget stopped is returned too, with "end" == "budget" and
+    its status in "end_status" (scored as a fall at t_end); other errors
+    raise GaitError."""
     r = Result()
     st = lib.gait_eval(_params(params), ctypes.byref(env) if env is not None else None, ctypes.byref(r))
-    if st != 0:
+    if st != 0 and st not in BUDGET_STATUSES:
         raise GaitError(st)
     return _result(r)
 
@@ -245,6 +251,23 @@ class Sim:
         """The derived quantities now, as a dict of numbers and lists."""
         f = Frame()
         lib.gait_sim_frame(self._buf, ctypes.byref(f))
+        return _dict(f)
+
+    def advance(self, t):
+        """gait_sim_advance: step until the run covers time t (s); False once
+        it has ended. Raises GaitError for t backwards or not finite."""
+        st = lib.gait_sim_advance(self._buf, float(t))
+        if st not in (0, -6):
+            raise GaitError(st)
+        return st == 0
+
+    def frame_at(self, t):
+        """gait_sim_frame_at: the frame at exactly time t inside the last step
+        (after the end: the final frame). Raises GaitError otherwise."""
+        f = Frame()
+        st = lib.gait_sim_frame_at(self._buf, float(t), ctypes.byref(f))
+        if st not in (0, -6):
+            raise GaitError(st)
         return _dict(f)
 
     def result(self):

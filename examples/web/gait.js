@@ -18,7 +18,7 @@
               ANKLE_L: 7, HEEL_L: 8, BALL_L: 9, LOAD: 10 };
   const C = { STRIDES: 0, ALL_STRIDES: 1, DISCARDED: 2, TOE_OFF: 3, STRIDE_T: 4,
               STRIDE_L: 5, EXP_TOE_OFF: 6, PCT: 8, DATA: 16, NPT: 101, NVAR: 6 };
-  const END = { NONE: 0, TIME: 1, FALL: 2, RANGE: 3, INTEGRATOR: 4 };
+  const END = { NONE: 0, TIME: 1, FALL: 2, RANGE: 3, INTEGRATOR: 4, BUDGET: 5 };
   const ST = { OK: 0, EINVAL: -1, EMAXSTEPS: -2, EMAXEVALS: -3, EHMIN: -4, EPARSE: -7 };
   const BODY_MASS = 80, G = 9.81;
   const $ = (id) => document.getElementById(id);
@@ -192,12 +192,12 @@
       case END.TIME: return 'Finished: walked the full ' + f[F.DURATION] + ' s, no fall.';
       case END.FALL: return 'Fell at t = ' + t + ' s: the centre of mass dropped below 0.7 m.';
       case END.RANGE: return 'Fell at t = ' + t + ' s: a joint left its range (range stop).';
-      case END.INTEGRATOR: {
-        const st = f[F.END_STATUS];
-        const what = st === ST.EMAXSTEPS || st === ST.EMAXEVALS
-          ? 'the integrator\'s budget ran out' : 'the integrator gave up';
-        return 'Stopped at t = ' + t + ' s: ' + what + ' (' + statusString(st) + ').';
-      }
+      case END.INTEGRATOR:
+        return 'Stopped at t = ' + t + ' s: the integrator gave up (' +
+          statusString(f[F.END_STATUS]) + ').';
+      case END.BUDGET:
+        return 'Stopped at t = ' + t + ' s by a budget, not a fall (' +
+          statusString(f[F.END_STATUS]) + '); scored as a fall there.';
       default: return 'Ended at t = ' + t + ' s.';
     }
   }

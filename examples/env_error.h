@@ -1,0 +1,80 @@
+/*
+ * env_error.h - what the command-line tools print for an environment that
+ * gait_env_check refuses: the first invalid field (gait_env_invalid), its
+ * value and its allowed range, for example
+ *
+ *     gait eval: invalid environment: h_max = 0.01 is outside (0, 0.005] s
+ *     gait eval: invalid environment: incline = 50 deg (0.8727 rad) is outside (-45, 45) deg
+ *
+ * The incline is shown in degrees, as the tools' --incline takes it. Header
+ * only (static functions), for examples/gait.c, walk.c, optimize.c, results.c.
+ */
+#ifndef GAIT_ENV_ERROR_H
+#define GAIT_ENV_ERROR_H
+
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+#include "gait.h"
+
+/* Writes the value of a gait_env field, by name, into buf. */
+static void env_error_value(const gait_env *env, const char *field, char *buf, size_t cap)
+{
+    static const struct {
+        const char *name;
+        size_t offset;
+        int is_long;
+    } fields[] = {
+        {"load", offsetof(gait_env, load), 0},
+        {"duration", offsetof(gait_env, duration), 0},
+        {"target_speed", offsetof(gait_env, target_speed), 0},
+        {"rtol", offsetof(gait_env, rtol), 0},
+        {"atol", offsetof(gait_env, atol), 0},
+        {"h_init", offsetof(gait_env, h_init), 0},
+        {"h_min", offsetof(gait_env, h_min), 0},
+        {"h_max", offsetof(gait_env, h_max), 0},
+        {"max_steps", offsetof(gait_env, max_steps), 1},
+        {"max_evals", offsetof(gait_env, max_evals), 1},
+        {"integrator", offsetof(gait_env, integrator), 1},
+    };
+    size_t i;
+    snprintf(buf, cap, "?");
+    for (i = 0; i < sizeof fields / sizeof fields[0]; i++) {
+        const char *at = (const char *)env + fields[i].offset;
+        if (strcmp(field, fields[i].name) != 0) continue;
+        if (fields[i].is_long) {
+            long v;
+            memcpy(&v, at, sizeof v);
+            snprintf(buf, cap, "%ld", v);
+        } else {
+            double v;
+            memcpy(&v, at, sizeof v);
+            snprintf(buf, cap, "%.10g", v);
+        }
+    }
+}
+
+/* If env is invalid, prints "PREFIX: invalid environment: FIELD = VALUE is
+ * outside RANGE" to f and returns 1; returns 0 for a valid env. */
+static int env_error(FILE *f, const char *prefix, const gait_env *env)
+{
+    const char *range = NULL, *field = gait_env_invalid(env, &range);
+    char value[64];
+    if (!field) return 0;
+    if (!strcmp(field, "incline")) {
+        fprintf(f, "%s: invalid environment: incline = %.10g deg (%.4g rad) is outside "
+                "(-45, 45) deg\n",
+                prefix, env->incline * (180.0 / 3.14159265358979323846), env->incline);
+        return 1;
+    }
+    if (!strcmp(field, "env")) {
+        fprintf(f, "%s: invalid environment: none given\n", prefix);
+        return 1;
+    }
+    env_error_value(env, field, value, sizeof value);
+    fprintf(f, "%s: invalid environment: %s = %s is outside %s\n", prefix, field, value,
+            range ? range : "its range");
+    return 1;
+}
+
+#endif
