@@ -56,17 +56,19 @@ static const double D1 = -12715105075.0 / 11282082432.0,
 
 /* 1 if v[0..n-1] are all finite, from the bits (as gait_isfinite): no
  * floating-point operation, so no FE_INVALID for an infinite or NaN stage
- * (a host may trap it). */
+ * (a host may trap it). The exponent field plus one carries into the sign
+ * bit only when it is all ones; an OR over the components, which the
+ * compiler can vectorise, keeps that bit. */
 static int all_finite(const double *v, int n)
 {
-    const uint64_t exponent = UINT64_C(0x7ff0000000000000);
-    uint64_t bits;
-    int i, bad = 0;
+    const uint64_t exponent = UINT64_C(0x7ff0000000000000), one = UINT64_C(0x0010000000000000);
+    uint64_t bits, acc = 0;
+    int i;
     for (i = 0; i < n; i++) {
         memcpy(&bits, &v[i], sizeof bits);
-        bad |= (bits & exponent) == exponent;
+        acc |= (bits & exponent) + one;
     }
-    return !bad;
+    return !(acc >> 63);
 }
 
 /* Range checks test finiteness first, so a NaN is never compared (an

@@ -114,13 +114,15 @@ static double capped(double x)
     return gait_isfinite(x) && x < term_cap ? x : term_cap;
 }
 
-/* 1 if x is not finite (gait_isfinite's test, inlined for the loops below). */
-static int bad_bits(double x)
+/* x's exponent field plus one (gait_isfinite's test from the bits, inlined
+ * for the loops below): it carries into bit 63 only for Inf and NaN, so an
+ * OR of these over many values has bit 63 set iff one is not finite. */
+static uint64_t exp_carry(double x)
 {
-    const uint64_t exponent = UINT64_C(0x7ff0000000000000);
+    const uint64_t exponent = UINT64_C(0x7ff0000000000000), one = UINT64_C(0x0010000000000000);
     uint64_t bits;
     memcpy(&bits, &x, sizeof bits);
-    return (bits & exponent) == exponent;
+    return (bits & exponent) + one;
 }
 
 /* 1 if what frames show of a state is finite: the bodies' angles, positions
@@ -132,15 +134,16 @@ static int derived_finite(const gait_model *m, const gaitK_kin *k, const double 
                           const double comv[2], const double *sig)
 {
     double head[2], headv[2];
-    int b, i, bad = 0;
+    uint64_t acc = 0;
+    int b, i;
     gaitK_point(k, m->point_body[GAIT_PT_HEAD], m->point_local[GAIT_PT_HEAD], head, headv);
     for (b = 0; b < GAIT_NBODY; b++)
-        bad |= bad_bits(k->th[b]) | bad_bits(k->w[b]) | bad_bits(k->org[b][0]) |
-               bad_bits(k->org[b][1]) | bad_bits(k->org_v[b][0]) | bad_bits(k->org_v[b][1]);
+        acc |= exp_carry(k->th[b]) | exp_carry(k->w[b]) | exp_carry(k->org[b][0]) |
+               exp_carry(k->org[b][1]) | exp_carry(k->org_v[b][0]) | exp_carry(k->org_v[b][1]);
     for (i = 0; i < 2; i++)
-        bad |= bad_bits(com[i]) | bad_bits(comv[i]) | bad_bits(head[i]) | bad_bits(headv[i]);
-    for (i = 0; i < GAIT_NSIGNAL; i++) bad |= bad_bits(sig[i]);
-    return !bad;
+        acc |= exp_carry(com[i]) | exp_carry(comv[i]) | exp_carry(head[i]) | exp_carry(headv[i]);
+    for (i = 0; i < GAIT_NSIGNAL; i++) acc |= exp_carry(sig[i]);
+    return !(acc >> 63);
 }
 
 /* A budget status of the integrator (the run was stopped, it did not fail). */
@@ -532,17 +535,18 @@ int gait_sim_done(const gait_sim *s) { return !sim_ok(s) || s->end_reason != GAI
 /* 1 if every double of the frame is finite. */
 static int frame_finite(const gait_frame *f)
 {
-    int i, bad = 0;
-    bad |= bad_bits(f->t) | bad_bits(f->metabolic);
-    for (i = 0; i < GAIT_NQ; i++) bad |= bad_bits(f->q[i]) | bad_bits(f->qd[i]);
-    for (i = 0; i < 6; i++) bad |= bad_bits(f->moment[i]) | bad_bits(f->limit_torque[i]);
+    uint64_t acc = exp_carry(f->t) | exp_carry(f->metabolic);
+    int i;
+    for (i = 0; i < GAIT_NQ; i++) acc |= exp_carry(f->q[i]) | exp_carry(f->qd[i]);
+    for (i = 0; i < 6; i++) acc |= exp_carry(f->moment[i]) | exp_carry(f->limit_torque[i]);
     for (i = 0; i < GAIT_NMUSCLE; i++)
-        bad |= bad_bits(f->muscle_force[i]) | bad_bits(f->muscle_act[i]) |
-               bad_bits(f->muscle_exc[i]) | bad_bits(f->muscle_len[i]) | bad_bits(f->muscle_vel[i]);
+        acc |= exp_carry(f->muscle_force[i]) | exp_carry(f->muscle_act[i]) |
+               exp_carry(f->muscle_exc[i]) | exp_carry(f->muscle_len[i]) |
+               exp_carry(f->muscle_vel[i]);
     for (i = 0; i < 2; i++)
-        bad |= bad_bits(f->grf[i][0]) | bad_bits(f->grf[i][1]) | bad_bits(f->com[i]) |
-               bad_bits(f->com_vel[i]) | bad_bits(f->head_vel[i]);
-    return !bad;
+        acc |= exp_carry(f->grf[i][0]) | exp_carry(f->grf[i][1]) | exp_carry(f->com[i]) |
+               exp_carry(f->com_vel[i]) | exp_carry(f->head_vel[i]);
+    return !(acc >> 63);
 }
 
 /* The frame of state y at time t, with the gait state of the last step

@@ -18,7 +18,7 @@ static void test_status_strings(void)
 {
     static const int codes[] = {
         GAIT_OK, GAIT_EINVAL, GAIT_EMAXSTEPS, GAIT_EMAXEVALS,
-        GAIT_EHMIN, GAIT_ENONFINITE, GAIT_EDONE, GAIT_EPARSE
+        GAIT_EHMIN, GAIT_ENONFINITE, GAIT_EDONE, GAIT_EPARSE, GAIT_ETIME
     };
     const int n = (int)(sizeof codes / sizeof codes[0]);
     const char *unknown = gait_status_string(12345);
@@ -39,7 +39,7 @@ static void test_status_strings(void)
         }
     }
     /* the code just past the last one is unknown too */
-    CHECK(unknown && strcmp(gait_status_string(GAIT_EPARSE - 1), unknown) == 0);
+    CHECK(unknown && strcmp(gait_status_string(GAIT_ETIME - 1), unknown) == 0);
 }
 
 void test_api(void)
