@@ -39,6 +39,9 @@ static const double incline5_params[GAIT_NPARAM] = {
 static const double incline10_params[GAIT_NPARAM] = {
 #include "preset_incline10.def"
 };
+static const double incline15_params[GAIT_NPARAM] = {
+#include "preset_incline15.def"
+};
 
 /* Chain order (docs/experiments.md): level -> load8 -> load16 -> load24 ->
  * load32, and level -> incline5 -> incline10 -> incline15 -> incline20, with
@@ -52,6 +55,7 @@ static const preset presets[] = {
     {"load32", "level ground, 32 kg backpack (40 % of body mass)", 0.0, 32.0, load32_params},
     {"incline5", "5 deg uphill, unloaded", 5.0, 0.0, incline5_params},
     {"incline10", "10 deg uphill, unloaded", 10.0, 0.0, incline10_params},
+    {"incline15", "15 deg uphill, unloaded", 15.0, 0.0, incline15_params},
 };
 
 #define NPRESET ((int)(sizeof presets / sizeof presets[0]))
