@@ -227,6 +227,21 @@ enum {
  * raises no exception even for a signalling NaN (hosts may trap FE_INVALID). */
 int gait_isfinite(double x);
 
+/* At the start of an input-checking function's body: keeps its floating-
+ * point operations in program order, so that a comparison of a value that
+ * may be NaN is not evaluated ahead of the test that rejects it (an ordered
+ * comparison with NaN raises FE_INVALID, which a host may trap). clang
+ * otherwise assumes no traps and may speculate it; scoped to the checks, it
+ * leaves the rest of the code as fast as before. On x86 only: clang 14
+ * ignores the pragma on ARM and fails on wasm32, where traps are rare.
+ * gcc keeps possibly trapping operations in order by default
+ * (-ftrapping-math) and would warn about the pragma. */
+#if defined(__clang__) && __clang_major__ >= 12 && (defined(__x86_64__) || defined(__i386__))
+#define GAIT_STRICT_FP _Pragma("STDC FENV_ACCESS ON")
+#else
+#define GAIT_STRICT_FP
+#endif
+
 /* gait_sim.magic of a sim that gait_sim_init has set up ("gait"). */
 #define GAIT_SIM_MAGIC 0x67616974u
 

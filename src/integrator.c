@@ -75,12 +75,55 @@ static int all_finite(const double *v, int n)
  * ordered comparison with NaN raises FE_INVALID). */
 static int finite_pos(double x)
 {
+    GAIT_STRICT_FP
     return gait_isfinite(x) && x > 0.0;
 }
 
 static int finite_in(double x, double lo, double hi)
 {
+    GAIT_STRICT_FP
     return gait_isfinite(x) && x > lo && x < hi;
+}
+
+/* 1 if gait_ode_init's arguments are valid (docs/integrator.md). */
+static int init_args_ok(const gait_ode *ode, const gait_ode_options *opt, int n, double t0,
+                        const double *y0, gait_ode_fn f)
+{
+    GAIT_STRICT_FP
+    int i;
+    if (!ode || !opt || !y0 || !f || n < 1 || n > GAIT_ODE_MAXDIM || !gait_isfinite(t0))
+        return 0;
+    if (!finite_pos(opt->rtol) || !finite_pos(opt->atol) ||
+        !finite_pos(opt->h_init) || !finite_pos(opt->h_min) ||
+        !finite_pos(opt->h_max) || !(opt->h_min <= opt->h_max) ||
+        !finite_in(opt->safety, 0.0, 1.0) || !finite_in(opt->fac_min, 0.0, 1.0) ||
+        !finite_pos(opt->fac_max) || !(opt->fac_max > 1.0) ||
+        !gait_isfinite(opt->beta) || !(opt->beta >= 0.0 && opt->beta <= 0.2) ||
+        opt->max_steps < 1 || opt->max_evals < 1 ||
+        (opt->method != GAIT_ODE_DOPRI5 && opt->method != GAIT_ODE_RKC) ||
+        opt->rkc_max_stages < 0 || opt->rkc_max_stages == 1 ||
+        opt->rkc_max_stages > 1000)
+        return 0;
+    for (i = 0; i < n; i++)
+        if (!gait_isfinite(opt->atol_scale[i]) || !(opt->atol_scale[i] >= 0.0) ||
+            !gait_isfinite(y0[i]))
+            return 0;
+    return 1;
+}
+
+/* gait_ode_step's argument check: GAIT_OK to step, else its status. A
+ * non-finite t_end, or a span that overflows, would make a stage time or
+ * the step infinite: refused before f is called. */
+static int step_args(const gait_ode *ode, gait_ode_fn f, double t_end)
+{
+    GAIT_STRICT_FP
+    if (!ode || !f || !gait_isfinite(t_end) || ode->n < 1 || ode->n > GAIT_ODE_MAXDIM)
+        return GAIT_EINVAL;
+    if (!(t_end > ode->t))
+        return GAIT_EDONE;
+    if (!gait_isfinite(t_end - ode->t))
+        return GAIT_EINVAL;
+    return GAIT_OK;
 }
 
 /* One derivative call, counted; 0 on success, 1 on failure or non-finite. */
@@ -118,24 +161,8 @@ int gait_ode_init(gait_ode *ode, const gait_ode_options *opt, int n, double t0,
     double y[GAIT_ODE_MAXDIM];
     int i;
 
-    if (!ode || !opt || !y0 || !f || n < 1 || n > GAIT_ODE_MAXDIM ||
-        !gait_isfinite(t0))
+    if (!init_args_ok(ode, opt, n, t0, y0, f))
         return GAIT_EINVAL;
-    if (!finite_pos(opt->rtol) || !finite_pos(opt->atol) ||
-        !finite_pos(opt->h_init) || !finite_pos(opt->h_min) ||
-        !finite_pos(opt->h_max) || !(opt->h_min <= opt->h_max) ||
-        !finite_in(opt->safety, 0.0, 1.0) || !finite_in(opt->fac_min, 0.0, 1.0) ||
-        !finite_pos(opt->fac_max) || !(opt->fac_max > 1.0) ||
-        !gait_isfinite(opt->beta) || !(opt->beta >= 0.0 && opt->beta <= 0.2) ||
-        opt->max_steps < 1 || opt->max_evals < 1 ||
-        (opt->method != GAIT_ODE_DOPRI5 && opt->method != GAIT_ODE_RKC) ||
-        opt->rkc_max_stages < 0 || opt->rkc_max_stages == 1 ||
-        opt->rkc_max_stages > 1000)
-        return GAIT_EINVAL;
-    for (i = 0; i < n; i++)
-        if (!gait_isfinite(opt->atol_scale[i]) || !(opt->atol_scale[i] >= 0.0) ||
-            !gait_isfinite(y0[i]))
-            return GAIT_EINVAL;
 
     /* Copy first: opt or y0 may point into *ode (re-initialisation). */
     o = *opt;
@@ -220,14 +247,8 @@ int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
     double h_prop;
     int n, i;
 
-    /* A non-finite t_end, or a span that overflows, would make a stage time
-     * or the step infinite: refused before f is called. */
-    if (!ode || !f || !gait_isfinite(t_end) || ode->n < 1 || ode->n > GAIT_ODE_MAXDIM)
-        return GAIT_EINVAL;
-    if (!(t_end > ode->t))
-        return GAIT_EDONE;
-    if (!gait_isfinite(t_end - ode->t))
-        return GAIT_EINVAL;
+    if ((i = step_args(ode, f, t_end)) != GAIT_OK)
+        return i;
     if (ode->opt.method == GAIT_ODE_RKC)
         return rkc_step(ode, f, user, t_end);
     n = ode->n;

@@ -76,12 +76,18 @@ static void merge_load(gait_model *m, double load)
  * incline_max is the double nearest pi/4, which lies below pi/4. */
 static const double incline_max = 0.78539816339744828, load_max = 1000.0;
 
+/* 1 if incline and load are in range (finite first: no NaN is compared). */
+static int model_args_ok(double incline, double load)
+{
+    GAIT_STRICT_FP
+    if (!gait_isfinite(incline) || !gait_isfinite(load)) return 0;
+    return fabs(incline) <= incline_max && load >= 0.0 && load <= load_max;
+}
+
 int gait_model_init(gait_model *m, double incline, double load)
 {
     int b, p;
-    if (!m || !gait_isfinite(incline) || !gait_isfinite(load)) return GAIT_EINVAL;
-    if (!(fabs(incline) <= incline_max) || !(load >= 0.0 && load <= load_max))
-        return GAIT_EINVAL;
+    if (!m || !model_args_ok(incline, load)) return GAIT_EINVAL;
 
     /* padding too, so that equal inputs give equal bytes (memcmp, hashing) */
     memset(m, 0, sizeof *m);

@@ -346,6 +346,7 @@ static const struct env_field {
  * bound. */
 static int env_field_ok(const gait_env *e, const struct env_field *f)
 {
+    GAIT_STRICT_FP
     const char *base = (const char *)e + f->offset;
     double v, hi;
     if (f->type == ENV_LONG) {

@@ -519,10 +519,17 @@ int gait_sim_run(gait_sim *s)
     return end_return(s);
 }
 
+/* 1 if the finite time t is not before lo (kept after the finiteness test). */
+static int not_before(double t, double lo)
+{
+    GAIT_STRICT_FP
+    return t >= lo;
+}
+
 int gait_sim_advance(gait_sim *s, double t)
 {
     if (!sim_ok(s) || !gait_isfinite(t)) return GAIT_EINVAL;
-    if (t < s->t_advance) return GAIT_ETIME;
+    if (!not_before(t, s->t_advance)) return GAIT_ETIME;
     s->t_advance = t;
     while (s->end_reason == GAIT_END_NONE && s->ode.t < t) gait_sim_step(s);
     return s->end_reason == GAIT_END_NONE ? GAIT_OK : GAIT_EDONE;
@@ -589,16 +596,29 @@ static void frame_of(const gait_sim *s, double t, const double *y, int inside, g
     effort_terms(&o, y, &f->metabolic, &hpe);
 }
 
+/* Where t lies for gait_sim_frame_at: GAIT_OK inside the last step,
+ * GAIT_EDONE after the end of a finished run (*t is moved to the end),
+ * GAIT_ETIME elsewhere, GAIT_EINVAL if not finite (tested first). */
+static int frame_time(const gait_sim *s, double *t)
+{
+    GAIT_STRICT_FP
+    int st = GAIT_OK;
+    if (!gait_isfinite(*t)) return GAIT_EINVAL;
+    if (*t > s->ode.t && s->end_reason != GAIT_END_NONE) {
+        *t = s->ode.t; /* after the end: the final frame */
+        st = GAIT_EDONE;
+    }
+    if (*t < s->ode.t_prev || *t > s->ode.t) return GAIT_ETIME;
+    return st;
+}
+
 int gait_sim_frame_at(const gait_sim *s, double t, gait_frame *f)
 {
     double y[GAIT_NSTATE];
-    int st = GAIT_OK;
-    if (!sim_ok(s) || !f || !gait_isfinite(t)) return GAIT_EINVAL;
-    if (t > s->ode.t && s->end_reason != GAIT_END_NONE) {
-        t = s->ode.t; /* after the end: the final frame */
-        st = GAIT_EDONE;
-    }
-    if (t < s->ode.t_prev || t > s->ode.t) return GAIT_ETIME;
+    int st;
+    if (!sim_ok(s) || !f) return GAIT_EINVAL;
+    st = frame_time(s, &t);
+    if (st != GAIT_OK && st != GAIT_EDONE) return st;
     /* dense output, which gives the step's end states bit for bit */
     state_at(s, t, y);
     frame_of(s, t, y, t < s->ode.t, f);
