@@ -315,9 +315,11 @@ int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end);
 
 /* Dense output: the state at t in [ode->t_prev, ode->t] (DOPRI5: 4th-order
  * accurate; RKC: cubic Hermite from the step's end values and slopes, 3rd
- * order; both continuous). Outside that interval it extrapolates. A NULL ode
- * or y, or an ode whose n is out of range, does nothing. */
-void gait_ode_dense(const gait_ode *ode, double t, double *y);
+ * order; both continuous), written to y[0..n-1]; returns GAIT_OK. Nothing
+ * is written, and the return is GAIT_ETIME for a t outside that interval
+ * (the interpolant is not extrapolated) or GAIT_EINVAL for a NULL ode or y,
+ * an ode whose n is out of range, or a t that is NaN or infinite. */
+int gait_ode_dense(const gait_ode *ode, double t, double *y);
 
 /* ------------------------------------------------------- the engine alone */
 

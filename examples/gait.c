@@ -316,16 +316,26 @@ typedef struct strides {
 static int run_gait(const double *p, const gait_env *env, gait_result *r, strides *sd, double *wall)
 {
     gait_sim *sim = malloc(sizeof *sim);
-    double t_hs[64], x_hs[64], t0 = now_s();
-    int n_hs = 0, seen = 0, st, k;
+    double t_prev = 0.0, x_prev = 0.0, t0 = now_s();
+    int n_hs = 0, seen = 0, st;
     if (!sim) return -1;
+    memset(sd, 0, sizeof *sd);
     st = gait_sim_init(sim, p, env);
     while (st == GAIT_OK && gait_sim_step(sim) == GAIT_OK) {
-        if (sim->heel_strikes[0] != seen && n_hs < 64) {
-            double c[2];
+        if (sim->heel_strikes[0] != seen) {
+            /* right heel strike n_hs: the stride from the previous one is
+             * counted once SKIP_STRIDES strides are past (running sums: no
+             * limit on the number of strides of a long run) */
+            double c[2], x;
             gait_com(&sim->model, sim->ode.y, NULL, c, NULL);
-            t_hs[n_hs] = sim->ode.t;
-            x_hs[n_hs] = c[0] * sim->model.ground_t[0] + c[1] * sim->model.ground_t[1];
+            x = c[0] * sim->model.ground_t[0] + c[1] * sim->model.ground_t[1];
+            if (n_hs > SKIP_STRIDES) {
+                sd->length += x - x_prev;
+                sd->time += sim->ode.t - t_prev;
+                sd->n++;
+            }
+            t_prev = sim->ode.t;
+            x_prev = x;
             n_hs++;
         }
         seen = sim->heel_strikes[0];
@@ -333,12 +343,6 @@ static int run_gait(const double *p, const gait_env *env, gait_result *r, stride
     gait_sim_result(sim, r);
     free(sim);
     *wall = now_s() - t0;
-    memset(sd, 0, sizeof *sd);
-    for (k = SKIP_STRIDES; k + 1 < n_hs; k++) {
-        sd->length += x_hs[k + 1] - x_hs[k];
-        sd->time += t_hs[k + 1] - t_hs[k];
-        sd->n++;
-    }
     if (sd->n) {
         sd->length /= sd->n;
         sd->time /= sd->n;

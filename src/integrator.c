@@ -360,22 +360,24 @@ int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
     }
 }
 
-void gait_ode_dense(const gait_ode *ode, double t, double *y)
+int gait_ode_dense(const gait_ode *ode, double t, double *y)
 {
     double span, theta, theta1;
     int n, i;
 
-    if (!ode || !y || ode->n < 1 || ode->n > GAIT_ODE_MAXDIM)
-        return;
+    if (!ode || !y || ode->n < 1 || ode->n > GAIT_ODE_MAXDIM || !gait_isfinite(t))
+        return GAIT_EINVAL;
+    if (t < ode->t_prev || t > ode->t)
+        return GAIT_ETIME;
     n = ode->n;
     span = ode->t - ode->t_prev;
     if (t == ode->t || span == 0.0) {
         memcpy(y, ode->y, (size_t)n * sizeof y[0]);
-        return;
+        return GAIT_OK;
     }
     if (t == ode->t_prev) {
         memcpy(y, ode->dense[0], (size_t)n * sizeof y[0]);
-        return;
+        return GAIT_OK;
     }
     theta = (t - ode->t_prev) / span;
     theta1 = 1.0 - theta;
@@ -385,6 +387,7 @@ void gait_ode_dense(const gait_ode *ode, double t, double *y)
                         theta1 * (ode->dense[2][i] +
                                   theta * (ode->dense[3][i] +
                                            theta1 * ode->dense[4][i])));
+    return GAIT_OK;
 }
 
 /* ------------------------------------------------------------------ RKC */

@@ -165,11 +165,13 @@ static long auto_budget(long budget, double rate, double per_step, const gait_en
     return b < (double)LONG_MAX ? (long)b : LONG_MAX;
 }
 
-/* State at time t within the last accepted step. */
+/* State at time t within the last accepted step (its callers ask for times
+ * in it; one before it, which cannot happen, gets the step's start). */
 static void state_at(const gait_sim *s, double t, double *y)
 {
     if (t >= s->ode.t) memcpy(y, s->ode.y, sizeof(double) * GAIT_NSTATE);
-    else gait_ode_dense(&s->ode, t, y);
+    else if (gait_ode_dense(&s->ode, t, y) != GAIT_OK)
+        memcpy(y, s->ode.dense[0], sizeof(double) * GAIT_NSTATE);
 }
 
 static double com_forward(const gait_model *m, const double *y)

@@ -91,6 +91,14 @@ expect "eval prints the objective" "grep -q '^objective  *$obj ' '$tmp/out'"
 check "eval of a fall" 1 "$gait" eval --incline 12 --duration 3
 expect "the fall is reported" "grep -q 'FELL' '$tmp/out'"
 
+# strides are counted over the whole run, however long (they used to stop
+# at the 64th right heel strike): strides = right heel strikes - 3, the
+# first two strides being left out; 72 s of the previous default (walks 200 s)
+check "eval of a long run" 0 "$gait" eval --params docs/runs/level/root.txt --duration 72 --json
+hs=$(sed -n 's/.*"heel_strikes_right": \([0-9]*\),.*/\1/p' "$tmp/out")
+ns=$(sed -n 's/.*"strides": \([0-9]*\),.*/\1/p' "$tmp/out")
+expect "a long run: $ns strides of $hs right heel strikes" "[ -n '$hs' ] && [ '$hs' -gt 66 ] && [ '$ns' -eq \$(($hs - 3)) ]"
+
 # presets: listed, shown as a parameter file that reads back
 check "presets" 0 "$gait" presets
 expect "presets lists level" "grep -q '^level ' '$tmp/out'"

@@ -245,9 +245,9 @@ static void test_null_pointers(void)
      * careless caller may pass it (docs/hardening.md suggests documenting
      * these); a change that crashes here should be deliberate */
     gait_ode_options_default(NULL);
-    gait_ode_dense(NULL, 0.0, pos);
+    CHECK(gait_ode_dense(NULL, 0.0, pos) == GAIT_EINVAL);
     memset(&ode, 0, sizeof ode);
-    gait_ode_dense(&ode, 0.0, NULL);
+    CHECK(gait_ode_dense(&ode, 0.0, NULL) == GAIT_EINVAL);
     CHECK(gait_param_index(NULL) == -1);
     gait_params_guess(NULL);
     gait_params_default(NULL);
@@ -479,8 +479,17 @@ static void test_integrator_hostile(void)
         CHECK(st == GAIT_ENONFINITE);
         CHECK(box.ode.t < 0.5 && box.ode.t > 0.49);
         CHECK(is_finite(box.ode.y[0]) && is_finite(box.ode.f[0]));
-        gait_ode_dense(&box.ode, NAN, y);
-        gait_ode_dense(&box.ode, 1e300, y);
+        /* dense output refuses what it cannot interpolate, y untouched */
+        y[0] = 12345.0;
+        CHECK(gait_ode_dense(&box.ode, NAN, y) == GAIT_EINVAL && y[0] == 12345.0);
+        CHECK(gait_ode_dense(&box.ode, INFINITY, y) == GAIT_EINVAL && y[0] == 12345.0);
+        CHECK(gait_ode_dense(&box.ode, 1e300, y) == GAIT_ETIME && y[0] == 12345.0);
+        CHECK(gait_ode_dense(&box.ode, nextafter(box.ode.t_prev, -1.0), y) == GAIT_ETIME &&
+              y[0] == 12345.0);
+        CHECK(gait_ode_dense(&box.ode, nextafter(box.ode.t, 10.0), y) == GAIT_ETIME && y[0] == 12345.0);
+        CHECK(gait_ode_dense(&box.ode, box.ode.t, y) == GAIT_OK && y[0] == box.ode.y[0]);
+        CHECK(gait_ode_dense(&box.ode, 0.5 * (box.ode.t_prev + box.ode.t), y) == GAIT_OK &&
+              is_finite(y[0]));
     }
     u.t_fail = 0.0;
     u.mode = 1;
@@ -504,7 +513,7 @@ static void test_integrator_hostile(void)
     CHECK(gait_ode_step(&box.ode, ode_fn, &u, 1.0) == GAIT_EINVAL);
     box.ode.n = GAIT_ODE_MAXDIM + 1;
     CHECK(gait_ode_step(&box.ode, ode_fn, &u, 1.0) == GAIT_EINVAL);
-    gait_ode_dense(&box.ode, 0.1, y);
+    CHECK(gait_ode_dense(&box.ode, 0.1, y) == GAIT_EINVAL);
 
     /* GAIT_EHMIN: a stiff pull that no step of h_min = h_max survives, and a
      * time so large that t + h == t */
