@@ -20,35 +20,46 @@ typedef struct lever {
     double cpm, spm, off;
 } lever;
 
+/* GAIT_EXPERIMENT_FMAX_SCALE: an experiment switch, never defined in a
+ * normal build (model.md's strengths): every muscle's F_max (and with it its
+ * mass in the metabolic model) times this factor, to test whether muscle
+ * strength is what limits a result (docs/results_notes.md, the steep
+ * inclines). The library's results are only those of the default. */
+#ifdef GAIT_EXPERIMENT_FMAX_SCALE
+#define FMAX(f) ((f) * (GAIT_EXPERIMENT_FMAX_SCALE))
+#else
+#define FMAX(f) (f)
+#endif
+
 static const struct mtu_def {
     double fmax, lopt, vmax, lslack, slow;
     int nlev;
     lever lev[2];
 } mtu[8] = {
-    /* ILPSO */ {2000, 0.11, 12, 0.10, 0.50, 1,
+    /* ILPSO */ {FMAX(2000), 0.11, 12, 0.10, 0.50, 1,
                  {{GAIT_J_HIP, 0, 0.10, 0, 180, 0.5, +1, -1, 0, 0, 0}}},
-    /* GMAX */ {1500, 0.11, 12, 0.13, 0.50, 1,
+    /* GMAX */ {FMAX(1500), 0.11, 12, 0.13, 0.50, 1,
                 {{GAIT_J_HIP, 0, 0.10, 0, 150, 0.5, -1, +1, 0, 0, 0}}},
-    /* HAMS */ {3000, 0.10, 12, 0.31, 0.44, 2,
+    /* HAMS */ {FMAX(3000), 0.10, 12, 0.31, 0.44, 2,
                 {{GAIT_J_HIP, 0, 0.08, 0, 155, 0.7, -1, +1, 0, 0, 0},
                  {GAIT_J_KNEE, 1, 0.05, 180, 180, 0.7, +1, -1, -1.0,
                   1.2246467991473532e-16, 0.0}}},
-    /* RF */ {1200, 0.08, 12, 0.35, 0.45, 2,
+    /* RF */ {FMAX(1200), 0.08, 12, 0.35, 0.45, 2,
               {{GAIT_J_HIP, 0, 0.08, 0, 170, 0.3, +1, -1, 0, 0, 0},
                {GAIT_J_KNEE, 1, 0.06, 165, 125, 0.5, -1, +1, -0.9659258262890682,
                 0.25881904510252102, -0.64278760968653903}}},
-    /* VAS */ {6000, 0.08, 12, 0.23, 0.50, 1,
+    /* VAS */ {FMAX(6000), 0.08, 12, 0.23, 0.50, 1,
                {{GAIT_J_KNEE, 1, 0.06, 165, 125, 0.7, -1, +1, -0.9659258262890682,
                  0.25881904510252102, -0.64278760968653903}}},
-    /* GAS */ {1500, 0.05, 12, 0.40, 0.54, 2,
+    /* GAS */ {FMAX(1500), 0.05, 12, 0.40, 0.54, 2,
                {{GAIT_J_ANKLE, 1, 0.05, 110, 80, 0.7, -1, +1, -0.34202014332566871,
                  0.93969262078590843, -0.5},
                 {GAIT_J_KNEE, 1, 0.05, 140, 165, 0.7, +1, -1, -0.7660444431189779,
                  0.64278760968653947, 0.42261826174069939}}},
-    /* SOL */ {4000, 0.04, 6, 0.26, 0.81, 1,
+    /* SOL */ {FMAX(4000), 0.04, 6, 0.26, 0.81, 1,
                {{GAIT_J_ANKLE, 1, 0.05, 110, 80, 0.5, -1, +1, -0.34202014332566871,
                  0.93969262078590843, -0.5}}},
-    /* TA */ {800, 0.06, 12, 0.24, 0.70, 1,
+    /* TA */ {FMAX(800), 0.06, 12, 0.24, 0.70, 1,
               {{GAIT_J_ANKLE, 1, 0.04, 80, 110, 0.7, +1, -1, 0.17364817766693041,
                 0.98480775301220802, 0.5}}},
 };
