@@ -13,7 +13,10 @@
 # Environment (all optional):
 #   OPTIMIZE   the optimiser binary             (build/optimize)
 #   OUT        where runs and results go        (build/reproduce)
-#   START      parameter file of the level gait (none: the shipped default)
+#   START      parameter file of the level gait the chains start from
+#              (docs/runs/level/root.txt: the level gait the published
+#              chains started from, the default before the issue-14 search;
+#              START= empty: the shipped default, gait_params_default)
 #   LOAD_START, INCLINE_START  start files of the first condition of each
 #              chain, if not START (to continue from an earlier run's best)
 #   POP        population size                  (16)
@@ -54,7 +57,7 @@ set -eu
 
 OPTIMIZE=${OPTIMIZE:-build/optimize}
 OUT=${OUT:-build/reproduce}
-START=${START:-}
+START=${START-docs/runs/level/root.txt}
 POP=${POP:-16}
 SIGMA=${SIGMA:-0.03}
 PATIENCE=${PATIENCE:-60}
@@ -162,15 +165,16 @@ verify_polish() {
     return 0
 }
 
-# chain KIND OPTION STAGES...: each stage from the previous one's best; the
-# seed of stage X is 100 X + 1 (as the published chains: 801, 501, ...)
+# chain KIND OPTION SIGN SEEDOFF STAGES...: each stage from the previous
+# one's best; stage X is named KIND X, runs with OPTION SIGN X, and has the
+# seed 100 X + SEEDOFF (as the published chains: 801, 501, ...; downhill 502)
 chain() {
-    kind=$1 opt=$2
-    shift 2
+    kind=$1 opt=$2 sign=$3 seedoff=$4
+    shift 4
     prevname=""
     for x in "$@"; do
-        seed=$(awk -v x="$x" 'BEGIN { printf "%d", 100 * x + 1 }')
-        run_condition "$kind$x" "$prevname" "$seed" "$opt" "$x" || return 1
+        seed=$(awk -v x="$x" -v o="$seedoff" 'BEGIN { printf "%d", 100 * x + o }')
+        run_condition "$kind$x" "$prevname" "$seed" "$opt" "$sign$x" || return 1
         prevname=$kind$x
     done
 }
@@ -178,23 +182,20 @@ chain() {
 chain_load() {
     first=${LOAD_START:-}
     # shellcheck disable=SC2086
-    chain load --load ${LOADS:-8 16 24 32}
+    chain load --load "" 1 ${LOADS:-8 16 24 32}
 }
 
 chain_incline() {
     first=${INCLINE_START:-}
     # shellcheck disable=SC2086
-    chain incline --incline ${INCLINES:-5 7.5 8.75 10 12.5 13.75 15 16.25 17.5 18.75 20}
+    chain incline --incline "" 1 ${INCLINES:-5 7.5 8.75 10 12.5 13.75 15 16.25 17.5 18.75 20}
 }
 
+# Downhill, from the level gait: decline X runs at --incline -X.
 chain_decline() {
     first=""
-    prevname=""
-    for x in ${DECLINES:-5 10}; do
-        seed=$(awk -v x="$x" 'BEGIN { printf "%d", 100 * x + 2 }')
-        run_condition "decline$x" "$prevname" "$seed" --incline "-$x" || return 1
-        prevname=decline$x
-    done
+    # shellcheck disable=SC2086
+    chain decline --incline - 2 ${DECLINES:-5 10}
 }
 
 # Each speed from the level gait, in its own band (v - 0.05, v + 0.05).
