@@ -268,7 +268,7 @@ results-check: $(BUILD)/results
 	for f in $(BUILD)/results-check/*; do cmp "$$f" "docs/$${f##*/}" || exit 1; done
 	@echo "results-check: docs/ is up to date"
 
-$(BUILD)/walk: examples/gaitcycle.h examples/svgplot.h examples/bovi2011_medium.h examples/emg_onoff.h
+$(BUILD)/walk: examples/gaitcycle.h examples/svgplot.h examples/bovi2011_medium.h examples/bovi2011_speeds.h examples/emg_onoff.h
 $(BUILD)/results: examples/gaitcycle.h examples/svgplot.h examples/results_experiments.h \
     examples/dorn2015_reported.h examples/bovi2011_medium.h examples/emg_onoff.h
 

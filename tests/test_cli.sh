@@ -137,5 +137,17 @@ mkdir "$tmp/alone"
 cp "$gait" "$tmp/alone/gait"
 check "a helper that is not there" 127 env PATH=/nonexistent GAIT_WALK= "$tmp/alone/gait" report
 
+# walk --band: another speed of Bovi 2011 (fast: stride length 1.6665 m);
+# medium is the default, byte for byte (the wall-time line aside)
+check "walk --band fast" 0 "$build/walk" --band fast --duration 3 --csv "$tmp/w.csv" --svg "$tmp/w.svg"
+expect "walk names the fast band" "grep -q '^gait cycle vs Bovi et al. 2011 (adults, fast speed, ~1.96 m/s' '$tmp/out'"
+expect "walk prints the fast stride length" "grep -q '^  stride length (m) .* 1\.667 +/- 0\.140$' '$tmp/out'"
+check "walk, no --band" 0 "$build/walk" --duration 3 --csv "$tmp/w.csv" --svg "$tmp/w.svg"
+grep -v '^  wall time ' "$tmp/out" >"$tmp/walk_default.txt"
+check "walk --band medium" 0 "$build/walk" --band medium --duration 3 --csv "$tmp/w.csv" --svg "$tmp/w.svg"
+expect "--band medium is the default" "grep -v '^  wall time ' '$tmp/out' | cmp -s - '$tmp/walk_default.txt'"
+check "walk --band nonsense" 2 "$build/walk" --band nonsense --duration 3 --csv "$tmp/w.csv" --svg "$tmp/w.svg"
+expect "the valid bands are listed" "grep -q 'valid: very_slow, slow, natural, medium, fast' '$tmp/err'"
+
 echo "test_cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
