@@ -3,6 +3,7 @@
 #   make                  libgait.a, libgait.so and every example, in build/
 #   make test             unit tests, archive check, example smoke runs
 #   make check            -Werror rebuild, ASan+UBSan, header as C++, valgrind,
+#                         results-check (docs/ and the README table current),
 #                         same bits across compilers and platforms, installs
 #   make run              the main job: the shipped walking gait's summary
 #   make bench            speed, accuracy and memory figures
@@ -177,6 +178,7 @@ check:
 	$(MAKE) check-valgrind
 	$(MAKE) check-bits
 	$(MAKE) check-web
+	$(MAKE) results-check
 
 check-werror:
 	$(MAKE) BUILD=$(BUILD)/werror XCFLAGS=-Werror all test
@@ -258,6 +260,7 @@ results: $(BUILD)/results
 	    $(if $(wildcard docs/results_notes.md),--notes docs/results_notes.md) \
 	    $(RESULTS_ARGS)
 	sh tests/check_results.sh docs $(BUILD)/results $(RESULTS_ARGS)
+	sh tests/check_readme_table.sh docs/results_readme.md README.md
 
 # Fails if docs/ is not what `make results` would write now (a stale page).
 results-check: $(BUILD)/results
@@ -266,7 +269,8 @@ results-check: $(BUILD)/results
 	    $(if $(wildcard docs/results_notes.md),--notes docs/results_notes.md) \
 	    $(RESULTS_ARGS)
 	for f in $(BUILD)/results-check/*; do cmp "$$f" "docs/$${f##*/}" || exit 1; done
-	@echo "results-check: docs/ is up to date"
+	sh tests/check_readme_table.sh docs/results_readme.md README.md
+	@echo "results-check: docs/ and the README's preset table are up to date"
 
 $(BUILD)/walk: examples/gaitcycle.h examples/svgplot.h examples/bovi2011_medium.h examples/bovi2011_speeds.h examples/emg_onoff.h
 $(BUILD)/results: examples/gaitcycle.h examples/svgplot.h examples/results_experiments.h \

@@ -1521,16 +1521,38 @@ static int parse_args(int argc, char **argv, options *o, condition *c, int *n)
     return 0;
 }
 
+/* The README's preset table (results_readme.md): one row per library
+ * preset, the same numbers as results.md. `make results-check` fails if the
+ * README does not contain it line for line, so the README cannot drift. */
+static int write_readme_table(const char *path, const condition *c, int n)
+{
+    FILE *f = fopen(path, "w");
+    int i;
+    char b[4][32];
+    if (!f) return -1;
+    fprintf(f, "| preset | condition | objective | speed (m/s) | metabolic, with basal (W/kg body) | "
+               "peak late-stance vertical GRF (BW) |\n|---|---|---|---|---|---|\n");
+    for (i = 0; i < n; i++) {
+        const condition *k = &c[i];
+        if (strcmp(k->source, "preset")) continue;
+        fprintf(f, "| %s | %s | %s | %s | %s | %s |\n", k->name, k->desc,
+                num(k, k->res.objective, 3, b[0], 32), num(k, k->res.speed, 3, b[1], 32),
+                num(k, k->s.met_basal_kg, 2, b[2], 32), num(k, k->s.grf_late, 3, b[3], 32));
+    }
+    return fclose(f) ? -1 : 0;
+}
+
 static int write_all(const options *o, const condition *c, int n)
 {
     static const struct {
         const char *file;
-        int kind; /* 0 md, 1 csv, 2 load cycle, 3 incline cycle, 4/5 muscles, 6 met, 7 exp */
+        int kind; /* 0 md, 1 csv, 2 load cycle, 3 incline cycle, 4/5 muscles, 6 met, 7 exp,
+                   8 the README's preset table */
     } outputs[] = {
         {"results.md", 0}, {"results.csv", 1}, {"results_load_cycle.svg", 2},
         {"results_incline_cycle.svg", 3}, {"results_load_muscles.svg", 4},
         {"results_incline_muscles.svg", 5}, {"results_metabolic.svg", 6},
-        {"experiments.md", 7},
+        {"experiments.md", 7}, {"results_readme.md", 8},
     };
     series *ls = malloc(sizeof *ls), *is = malloc(sizeof *is);
     char path[PATH_CAP];
@@ -1559,7 +1581,8 @@ static int write_all(const options *o, const condition *c, int n)
             case 4: st = write_muscle_svg(path, ls, "Fig 3"); break;
             case 5: st = write_muscle_svg(path, is, "Fig 6"); break;
             case 6: st = write_metabolic_svg(path, ls, is); break;
-            default: st = write_experiments(path, o->runs, c, n); break;
+            case 7: st = write_experiments(path, o->runs, c, n); break;
+            default: st = write_readme_table(path, c, n); break;
             }
         }
         if (st) {
