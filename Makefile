@@ -252,8 +252,8 @@ reproduce-beyond: $(BUILD)/optimize
 # minute). Uses docs/experiments.txt (the record of the optimisation chains)
 # and docs/results_notes.md (hand-written interpretation) if they exist.
 # RESULTS_ARGS adds conditions, e.g. RESULTS_ARGS='try:5:0:best.txt'.
-# incline10_partial: the 10 deg search as far as it got (not a preset; docs/results_notes.md)
-RESULTS_ARGS ?= decline5:-5:0:docs/runs/decline5.txt
+# incline20: the 20 deg stage, which walks but below the speed band (not a preset); decline5: downhill
+RESULTS_ARGS ?= incline20:20:0:docs/runs/incline20.txt decline5:-5:0:docs/runs/decline5.txt
 results: $(BUILD)/results
 	$(BUILD)/results --out docs \
 	    $(if $(wildcard docs/experiments.txt),--runs docs/experiments.txt) \

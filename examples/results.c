@@ -989,9 +989,9 @@ static const char *trend(const double *y, int n, char *buf, size_t cap)
     }
     rel = 100.0 * (y[n - 1] / y[0] - 1.0);
     if (up == n - 1) snprintf(buf, cap, "rises at every step (%+.1f %% overall)", rel);
-    else if (down == n - 1) snprintf(buf, cap, "falls at every step (%+.1f %% overall)", rel);
+    else if (down == n - 1) snprintf(buf, cap, "decreases at every step (%+.1f %% overall)", rel);
     else if (rel > 0.0) snprintf(buf, cap, "rises overall (%+.1f %%) but not at every step", rel);
-    else snprintf(buf, cap, "falls overall (%+.1f %%) but not at every step", rel);
+    else snprintf(buf, cap, "decreases overall (%+.1f %%) but not at every step", rel);
     return buf;
 }
 
