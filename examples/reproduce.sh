@@ -210,30 +210,25 @@ chain_speed() {
     band=$saved_band
 }
 
+# both A B: runs the functions A and B at once (one core each); fails if
+# either does
+both() {
+    "$1" &
+    p1=$!
+    "$2" &
+    p2=$!
+    s=0
+    wait "$p1" || s=1
+    wait "$p2" || s=1
+    return "$s"
+}
+
 case "${1:-all}" in
 load) chain_load ;;
 incline) chain_incline ;;
 decline) chain_decline ;;
 speed) chain_speed ;;
-beyond)
-    chain_decline &
-    p1=$!
-    chain_speed &
-    p2=$!
-    s=0
-    wait "$p1" || s=1
-    wait "$p2" || s=1
-    exit "$s"
-    ;;
-all)
-    chain_load &
-    p1=$!
-    chain_incline &
-    p2=$!
-    s=0
-    wait "$p1" || s=1
-    wait "$p2" || s=1
-    exit "$s"
-    ;;
+beyond) both chain_decline chain_speed ;;
+all) both chain_load chain_incline ;;
 *) echo "usage: $0 [load|incline|all|decline|speed|beyond]" >&2; exit 2 ;;
 esac

@@ -42,19 +42,8 @@
 #include <unistd.h>
 
 #include "gait.h"
-
-/* Sanitizers (make check-asan) grow every frame: the figures are reported,
- * but not held against gait.h's. */
-#if defined(__SANITIZE_ADDRESS__)
-#define SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SANITIZED 1
-#endif
-#endif
-#ifndef SANITIZED
-#define SANITIZED 0
-#endif
+#include "sanitized.h" /* sanitizer builds: figures reported, not held against gait.h's */
+#include "standpd.h"
 
 #define PAINT_BYTES (1u << 20)
 #define PAINT 0xA5
@@ -103,32 +92,14 @@ static int run_walker(const job *j)
 /* The skeleton standing under the PD law of examples/stand.c. */
 static int run_skeleton(const job *j)
 {
-    static const double kp[3] = {1500, 1500, 2500}, kd[3] = {60, 60, 8};
     gait_model m;
-    double ref[GAIT_NQ] = {0}, tau[GAIT_NQ], c[2], lowest = 1e300;
+    double ref[GAIT_NQ], tau[GAIT_NQ];
     long k, ticks = (long)(j->duration * 1000.0 + 0.5);
-    int L, s, i;
     gait_model_init(&m, 0.0, 0.0);
-    ref[GAIT_Q_LEAN] = 0.05;
-    for (L = 0; L < 2; L++) {
-        ref[GAIT_Q_HIP_R + 3 * L] = 0.15;
-        ref[GAIT_Q_KNEE_R + 3 * L] = 0.20;
-        ref[GAIT_Q_ANKLE_R + 3 * L] = 0.10;
-    }
-    for (s = 0; s < GAIT_NSPHERE; s++) {
-        gait_point(&m, ref, NULL, m.sphere_point[s], c, NULL);
-        if (c[1] < lowest) lowest = c[1];
-    }
-    ref[GAIT_Q_Y] = m.sphere_radius - lowest;
+    standing_pose(&m, ref);
     if (gait_skeleton_init(&skel, &m, ref, NULL, GAIT_SKEL_ALL, NULL) != GAIT_OK) return 0;
     for (k = 0; k < ticks; k++) {
-        const double *q = skel.ode.y, *qd = skel.ode.y + GAIT_NQ;
-        for (i = 0; i < GAIT_NQ; i++) tau[i] = 0.0;
-        for (i = GAIT_Q_HIP_R; i < GAIT_NQ; i++) {
-            int a = (i - GAIT_Q_HIP_R) % 3;
-            tau[i] = kp[a] * (ref[i] - q[i]) - kd[a] * qd[i];
-            if (a == 2) tau[i] -= 300.0 * qd[GAIT_Q_LEAN];
-        }
+        pd_control(ref, skel.ode.y, skel.ode.y + GAIT_NQ, tau);
         if (gait_skeleton_advance(&skel, tau, (double)(k + 1) / 1000.0) != GAIT_OK) return 0;
     }
     return 1;

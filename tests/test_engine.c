@@ -12,6 +12,7 @@
 #include <string.h>
 #include "../gait.h"
 #include "harness.h"
+#include "../examples/standpd.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
 /* model.md sec. 4: 2 N m/deg and 0.2 N m s/deg, converted exactly */
@@ -398,39 +399,22 @@ static void test_hold(void)
     for (i = 0; i < GAIT_NQ; i++) CHECK(sk.tau[i] == tau1[i]);
 }
 
-/* Standing under PD at 1 kHz (the law of examples/stand.c): crouched pose
- * with flat feet, joint PD, and sway damping at the ankles. */
+/* Standing under PD at 1 kHz (the law of examples/stand.c, examples/standpd.h):
+ * crouched pose with flat feet, joint PD, and sway damping at the ankles. */
 static void test_stand(void)
 {
     static gait_skeleton sk;
-    static const double kp[3] = {1500, 1500, 2500}, kd[3] = {60, 60, 8};
     gait_model m;
-    double ref[GAIT_NQ] = {0}, tau[GAIT_NQ], c[2], h0, force[GAIT_NSPHERE][2], fn = 0.0;
-    double lowest = 1e300, maxrate = 0.0;
-    int L, s, i, k, st = GAIT_OK;
+    double ref[GAIT_NQ], tau[GAIT_NQ], c[2], h0, force[GAIT_NSPHERE][2], fn = 0.0;
+    double maxrate = 0.0;
+    int s, i, k, st = GAIT_OK;
     gait_model_init(&m, 0.0, 0.0);
-    ref[GAIT_Q_LEAN] = 0.05;
-    for (L = 0; L < 2; L++) {
-        ref[GAIT_Q_HIP_R + 3 * L] = 0.15;
-        ref[GAIT_Q_KNEE_R + 3 * L] = 0.20;
-        ref[GAIT_Q_ANKLE_R + 3 * L] = 0.10;
-    }
-    for (s = 0; s < GAIT_NSPHERE; s++) {
-        gait_point(&m, ref, NULL, m.sphere_point[s], c, NULL);
-        lowest = fmin(lowest, c[1]);
-    }
-    ref[GAIT_Q_Y] = m.sphere_radius - lowest;
+    standing_pose(&m, ref);
     CHECK(gait_skeleton_init(&sk, &m, ref, NULL, GAIT_SKEL_ALL, NULL) == GAIT_OK);
     gait_com(&m, ref, NULL, c, NULL);
     h0 = c[1];
     for (k = 0; k < 2500 && st == GAIT_OK; k++) {
-        const double *q = sk.ode.y, *qd = sk.ode.y + GAIT_NQ;
-        for (i = 0; i < GAIT_NQ; i++) tau[i] = 0.0;
-        for (i = GAIT_Q_HIP_R; i < GAIT_NQ; i++) {
-            int a = (i - GAIT_Q_HIP_R) % 3;
-            tau[i] = kp[a] * (ref[i] - q[i]) - kd[a] * qd[i];
-            if (a == 2) tau[i] -= 300.0 * qd[GAIT_Q_LEAN];
-        }
+        pd_control(ref, sk.ode.y, sk.ode.y + GAIT_NQ, tau);
         st = gait_skeleton_advance(&sk, tau, (k + 1) / 1000.0);
     }
     CHECK(st == GAIT_OK);

@@ -21,17 +21,7 @@
 #include <unistd.h>
 #include "../gait.h"
 #include "harness.h"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SANITIZED 1
-#endif
-#endif
-#ifndef SANITIZED
-#define SANITIZED 0
-#endif
+#include "../examples/sanitized.h"
 
 #define GUARD_BYTES (256u << 10)
 
