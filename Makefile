@@ -335,16 +335,23 @@ clean:
 
 FORCE:
 
-# optimize: an IPOP search (one restart) interrupted twice, before and after
-# its restart, and resumed from its checkpoint ends with the same best vector
-# as the uninterrupted search (docs/optimize.md, "Checkpoint and resume").
-OPT_SMOKE = $(BUILD)/optimize --gens 2 --pop 4 --threads 1 --duration 0.3 --restarts 1
-EXAMPLE_SMOKE += $(OPT_SMOKE) --out $(BUILD)/smoke_ipop.txt >/dev/null && \
-    $(OPT_SMOKE) --max-evals 7 --out $(BUILD)/smoke_ipop_r.txt \
+# optimize: an IPOP search (one restart, on RKC) interrupted twice, before
+# and after its restart, and resumed from its checkpoint ends with the same
+# best vector and the same --verify vector (the best under DOPRI5) as the
+# uninterrupted search (docs/optimize.md, "Checkpoint and resume"); the same
+# search without --verify finds the same best (verifying never steers it).
+OPT_SMOKE = $(BUILD)/optimize --gens 2 --pop 4 --threads 1 --duration 0.3 --restarts 1 \
+    --env integrator=rkc
+EXAMPLE_SMOKE += $(OPT_SMOKE) --out $(BUILD)/smoke_ipop.txt --verify $(BUILD)/smoke_ipop_v.txt >/dev/null && \
+    $(OPT_SMOKE) --out $(BUILD)/smoke_ipop_nv.txt >/dev/null && \
+    $(OPT_SMOKE) --max-evals 7 --out $(BUILD)/smoke_ipop_r.txt --verify $(BUILD)/smoke_ipop_rv.txt \
         --checkpoint $(BUILD)/smoke_ipop_r.ckpt >/dev/null && \
     $(BUILD)/optimize --resume $(BUILD)/smoke_ipop_r.ckpt --max-evals 17 --threads 2 >/dev/null && \
     $(BUILD)/optimize --resume $(BUILD)/smoke_ipop_r.ckpt --max-evals 0 >/dev/null && \
-    cmp $(BUILD)/smoke_ipop.txt $(BUILD)/smoke_ipop_r.txt;
+    cmp $(BUILD)/smoke_ipop.txt $(BUILD)/smoke_ipop_r.txt && \
+    cmp $(BUILD)/smoke_ipop.txt $(BUILD)/smoke_ipop_nv.txt && \
+    cmp $(BUILD)/smoke_ipop_v.txt $(BUILD)/smoke_ipop_rv.txt && \
+    grep -q '^\# gait optimize: verified objective' $(BUILD)/smoke_ipop_v.txt;
 # ------------------------------------------------- the gait tool (issue 9)
 # build/gait (examples/gait.c) and its header-only writers (examples/*.h);
 # `make install` also installs it, with the optimiser and the gait-cycle

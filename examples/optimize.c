@@ -70,7 +70,8 @@
 #define QD0_FIRST 65
 #define QD0_LAST 73
 #define CKPT_MAGIC "gait-optimize-checkpoint"
-#define CKPT_VERSION 4 /* 3: the integrator; 4: restarts (IPOP), the speed band; 1-3 are still read */
+#define CKPT_VERSION 5 /* 3: the integrator; 4: restarts (IPOP), the speed band; 5: --verify;
+                          1-4 are still read */
 #define COND_MAX 1e14  /* stop a run when the condition number of C exceeds this */
 
 /* ===================================================================== PRNG */
@@ -161,7 +162,8 @@ typedef struct options {
     int restart_from_best;       /* restart at the best so far (1) or at the start (0) */
     int threads;
     const char *out, *checkpoint, *resume, *log;
-    char *saved_out, *saved_log; /* paths taken from a checkpoint (owned) */
+    const char *verify;          /* --verify FILE: the best that walks under gait_env_default's integrator */
+    char *saved_out, *saved_log, *saved_verify; /* paths taken from a checkpoint (owned) */
     /* which search options were given (to warn about them on --resume) */
     int search_given;
     int gens_given, target_given, tolx_given;
@@ -212,6 +214,10 @@ static void usage(FILE *f)
 "  --threads T           " THREADS_HELP "\n"
 "  --out FILE            best vector (gait_params_format), rewritten\n"
 "                        atomically whenever the best improves\n"
+"  --verify FILE         re-evaluate every new best under gait_env_default's\n"
+"                        integrator and tolerances (same condition) and keep\n"
+"                        the best of those in FILE: the vector to ship when\n"
+"                        the search runs with a faster integrator (e.g. RKC)\n"
 "  --checkpoint FILE     state written atomically every generation\n"
 "  --resume FILE         continue a run from its checkpoint\n"
 "  --log FILE            CSV line per generation (appended on --resume)\n"
@@ -415,6 +421,8 @@ static void parse_args(int argc, char **argv, options *o)
             o->out = val;
         } else if (!strcmp(name, "--checkpoint")) {
             o->checkpoint = val;
+        } else if (!strcmp(name, "--verify")) {
+            o->verify = val;
         } else if (!strcmp(name, "--resume")) {
             o->resume = val;
         } else if (!strcmp(name, "--log")) {
@@ -466,6 +474,13 @@ typedef struct state {
     double cond;                 /* condition number of C at the last eigendecomposition */
     gait_result best_res;
     double best_x[GAIT_NPARAM];
+    /* --verify (checkpoint version 5): the best of the verified bests */
+    int ver_have;                /* 1 once a best has been verified */
+    double ver_key;              /* its band key under the verifying env */
+    long ver_gen, ver_eval;      /* where the search found it */
+    long ver_count;              /* verifications made */
+    gait_result ver_res;         /* its result under the verifying env */
+    double ver_x[GAIT_NPARAM];
 } state;
 
 static void state_alloc(state *s)
@@ -659,31 +674,41 @@ static int finish_atomic(FILE *f, char *tmp, const char *path)
     return bad ? -1 : 0;
 }
 
-static void write_best(const state *s, const options *o)
+/* A parameter file with a header of comments: what the search scored it
+ * (--out), or what gait_env_default's integrator scored it (--verify). */
+static void write_params(const char *path, const char *what, const double *x, const gait_result *r,
+                         long gen, long eval, const gait_env *env)
 {
     char stackbuf[16384], *buf = stackbuf, *tmp;
     size_t need;
     FILE *f;
-    if (!o->out) return;
-    need = gait_params_format(s->best_x, stackbuf, sizeof stackbuf);
+    need = gait_params_format(x, stackbuf, sizeof stackbuf);
     if (need >= sizeof stackbuf) {
         buf = xcalloc(need + 1, 1);
-        gait_params_format(s->best_x, buf, need + 1);
+        gait_params_format(x, buf, need + 1);
     }
-    f = open_atomic(o->out, &tmp);
+    f = open_atomic(path, &tmp);
     if (f) {
-        fprintf(f, "# gait optimize: best objective %.17g (generation %ld, evaluation %ld)\n",
-                s->best_f, s->best_gen, s->best_eval);
-        fprintf(f, "# j_fail %.17g j_vel %.17g j_head %.17g j_effort %.17g\n", s->best_res.j_fail,
-                s->best_res.j_vel, s->best_res.j_head, s->best_res.j_effort);
-        fprintf(f, "# speed %.17g m/s, t_fall %.17g s, distance %.17g m, heel strikes %d\n",
-                s->best_res.speed, s->best_res.t_fall, s->best_res.distance, s->best_res.heel_strikes);
+        fprintf(f, "# gait optimize: %s %.17g (generation %ld, evaluation %ld)\n", what, r->objective, gen,
+                eval);
+        fprintf(f, "# j_fail %.17g j_vel %.17g j_head %.17g j_effort %.17g\n", r->j_fail, r->j_vel, r->j_head,
+                r->j_effort);
+        fprintf(f, "# speed %.17g m/s, t_fall %.17g s, distance %.17g m, heel strikes %d\n", r->speed,
+                r->t_fall, r->distance, r->heel_strikes);
         fprintf(f, "# env: incline %.17g rad, load %.17g kg, duration %.17g s, target_speed %.17g m/s\n",
-                o->env.incline, o->env.load, o->env.duration, o->env.target_speed);
+                env->incline, env->load, env->duration, env->target_speed);
         fputs(buf, f);
-        finish_atomic(f, tmp, o->out);
+        finish_atomic(f, tmp, path);
     }
     if (buf != stackbuf) free(buf);
+}
+
+static void write_best(const state *s, const options *o)
+{
+    gait_result r = s->best_res;
+    if (!o->out) return;
+    r.objective = s->best_f;
+    write_params(o->out, "best objective", s->best_x, &r, s->best_gen, s->best_eval, &o->env);
 }
 
 /* ============================================================== checkpoint */
@@ -696,9 +721,9 @@ static void put_vec(FILE *f, const char *key, const double *v, int n)
     fputc('\n', f);
 }
 
-static void put_result(FILE *f, const gait_result *r)
+static void put_result(FILE *f, const char *key, const gait_result *r)
 {
-    fprintf(f, "best_result %a %a %a %a %a %a %a %d %d %a %a %d %d %d %a %a %ld %ld %ld\n",
+    fprintf(f, "%s %a %a %a %a %a %a %a %d %d %a %a %d %d %d %a %a %ld %ld %ld\n", key,
             r->objective, r->j_fail, r->j_vel, r->j_head, r->j_effort, r->t_fall, r->t_end,
             r->end_reason, r->end_status, r->distance, r->speed, r->heel_strikes,
             r->heel_strikes_leg[0], r->heel_strikes_leg[1], r->metabolic, r->hpe, r->steps,
@@ -765,8 +790,13 @@ static void write_checkpoint(const state *s, const options *o)
     fprintf(f, "stall %a %ld\n", s->ref_f, s->ref_gen);
     fprintf(f, "restart %d %d %ld %ld %a %d %a\n", s->restart, s->lambda0, s->run_gen0, s->run_eval0,
             s->run_best_f, s->flat_count, s->cond);
-    put_result(f, &s->best_res);
+    put_result(f, "best_result", &s->best_res);
     put_vec(f, "best_x", s->best_x, GAIT_NPARAM);
+    fprintf(f, "verify_file %s\n", o->verify ? o->verify : "-");
+    fprintf(f, "verified %d %a %ld %ld %ld\n", s->ver_have, s->ver_key, s->ver_gen, s->ver_eval,
+            s->ver_count);
+    put_result(f, "verified_result", &s->ver_res);
+    put_vec(f, "verified_x", s->ver_x, GAIT_NPARAM);
     fprintf(f, "end\n");
     finish_atomic(f, tmp, o->checkpoint);
 }
@@ -859,6 +889,30 @@ static void rd_vec(reader *r, const char *key, double *v, int n)
     int i;
     rd_key(r, key);
     for (i = 0; i < n; i++) v[i] = rd_d(r);
+}
+
+static void rd_result(reader *r, const char *key, gait_result *b)
+{
+    rd_key(r, key);
+    b->objective = rd_d(r);
+    b->j_fail = rd_d(r);
+    b->j_vel = rd_d(r);
+    b->j_head = rd_d(r);
+    b->j_effort = rd_d(r);
+    b->t_fall = rd_d(r);
+    b->t_end = rd_d(r);
+    b->end_reason = (int)rd_l(r);
+    b->end_status = (int)rd_l(r);
+    b->distance = rd_d(r);
+    b->speed = rd_d(r);
+    b->heel_strikes = (int)rd_l(r);
+    b->heel_strikes_leg[0] = (int)rd_l(r);
+    b->heel_strikes_leg[1] = (int)rd_l(r);
+    b->metabolic = rd_d(r);
+    b->hpe = rd_d(r);
+    b->steps = rd_l(r);
+    b->rejected = rd_l(r);
+    b->evals = rd_l(r);
 }
 
 /* Loads a checkpoint into o (search options) and s (everything else). */
@@ -1058,27 +1112,23 @@ static int load_checkpoint(const char *path, options *o, state *s)
         s->flat_count = 0;
         s->cond = 1.0;
     }
-    rd_key(&r, "best_result");
-    b->objective = rd_d(&r);
-    b->j_fail = rd_d(&r);
-    b->j_vel = rd_d(&r);
-    b->j_head = rd_d(&r);
-    b->j_effort = rd_d(&r);
-    b->t_fall = rd_d(&r);
-    b->t_end = rd_d(&r);
-    b->end_reason = (int)rd_l(&r);
-    b->end_status = (int)rd_l(&r);
-    b->distance = rd_d(&r);
-    b->speed = rd_d(&r);
-    b->heel_strikes = (int)rd_l(&r);
-    b->heel_strikes_leg[0] = (int)rd_l(&r);
-    b->heel_strikes_leg[1] = (int)rd_l(&r);
-    b->metabolic = rd_d(&r);
-    b->hpe = rd_d(&r);
-    b->steps = rd_l(&r);
-    b->rejected = rd_l(&r);
-    b->evals = rd_l(&r);
+    rd_result(&r, "best_result", b);
     rd_vec(&r, "best_x", s->best_x, GAIT_NPARAM);
+    if (version >= 5) {
+        rd_key(&r, "verify_file");
+        str = rd_rest(&r);
+        if (!o->verify && strcmp(str, "-") != 0) o->verify = o->saved_verify = str;
+        else free(str);
+        rd_key(&r, "verified");
+        s->ver_have = (int)rd_l(&r);
+        s->ver_key = rd_d(&r);
+        s->ver_gen = rd_l(&r);
+        s->ver_eval = rd_l(&r);
+        s->ver_count = rd_l(&r);
+        rd_result(&r, "verified_result", &s->ver_res);
+        rd_vec(&r, "verified_x", s->ver_x, GAIT_NPARAM);
+    } else
+        s->ver_have = 0; /* no verification before version 5 */
     rd_key(&r, "end");
     free(buf);
     return r.bad ? -1 : 0;
@@ -1747,6 +1797,43 @@ static void buffers_free(buffers *b)
     free(b->status); free(b->rk);
 }
 
+/* --verify: gait_env_default (its integrator, tolerances and budgets) with
+ * the search's condition (incline, load, duration, target speed). */
+static void verify_env(const options *o, gait_env *v)
+{
+    gait_env_default(v);
+    v->incline = o->env.incline;
+    v->load = o->env.load;
+    v->duration = o->env.duration;
+    v->target_speed = o->env.target_speed;
+}
+
+/* Re-evaluates the new best under the verifying env; it becomes the verified
+ * best if its band key there is lower. Runs on the main thread, after the
+ * CMA-ES update has used the generation, so it never changes the search. */
+static void verify_best(const options *o, state *s)
+{
+    gait_env v;
+    gait_result r;
+    int st;
+    double key;
+    verify_env(o, &v);
+    st = gait_eval(s->best_x, &v, &r);
+    s->ver_count++;
+    if ((st != GAIT_OK && !budget_stop(st)) || !isfinite(r.objective)) return;
+    key = band_key(o, &r, r.objective);
+    if (s->ver_have && !(key < s->ver_key)) return;
+    s->ver_have = 1;
+    s->ver_key = key;
+    s->ver_gen = s->best_gen;
+    s->ver_eval = s->best_eval;
+    s->ver_res = r;
+    memcpy(s->ver_x, s->best_x, sizeof s->ver_x);
+    write_params(o->verify, "verified objective", s->ver_x, &s->ver_res, s->ver_gen, s->ver_eval, &v);
+    printf("verified: the best of generation %ld under DOPRI5 (gait_env_default): objective %.10g, "
+           "speed %.4g m/s, t_fall %.4g s\n", s->ver_gen, r.objective, r.speed, r.t_fall);
+}
+
 /* h:mm:ss */
 static const char *fmt_hms(char *buf, size_t cap, double sec)
 {
@@ -1842,6 +1929,7 @@ int main(int argc, char **argv)
     if (resumed) {
         printf("resumed from %s at generation %ld (run %d, lambda %d): best %.10g, sigma %.4g, "
                "%ld evaluations\n", o.resume, s.gen, s.restart, s.lambda, s.best_f, s.sigma, s.nevals);
+        if (o.verify && !s.ver_have) verify_best(&o, &s); /* a checkpoint from before --verify */
     } else {
         /* generation 0: the start vector itself (does not enter CMA-ES) */
         int st;
@@ -1869,6 +1957,7 @@ int main(int argc, char **argv)
         printf("\n");
         fflush(stdout);
         write_best(&s, &o);
+        if (o.verify) verify_best(&o, &s);
         write_checkpoint(&s, &o);
     }
     elapsed0 = s.elapsed;
@@ -2115,6 +2204,7 @@ int main(int argc, char **argv)
             }
         }
         if (improved) write_best(&s, &o);
+        if (improved && o.verify) verify_best(&o, &s);
         write_checkpoint(&s, &o);
     }
 
@@ -2128,6 +2218,14 @@ int main(int argc, char **argv)
     print_terms(&s.best_res);
     printf("\n");
     if (o.out) printf("best vector: %s\n", o.out);
+    if (o.verify) {
+        if (s.ver_have)
+            printf("verified best (%ld verifications): generation %ld, objective %.17g under DOPRI5, "
+                   "speed %.6g m/s, t_fall %.6g s: %s\n", s.ver_count, s.ver_gen, s.ver_res.objective,
+                   s.ver_res.speed, s.ver_res.t_fall, o.verify);
+        else
+            printf("verified best: none (%ld verifications)\n", s.ver_count);
+    }
     if (o.checkpoint) printf("checkpoint: %s (continue with --resume %s --gens N)\n", o.checkpoint, o.checkpoint);
     printf("reproduce (add --out/--log/--checkpoint as wanted): ");
     print_command(stdout, argv[0], &o, &s);
@@ -2137,5 +2235,6 @@ int main(int argc, char **argv)
     buffers_free(&b);
     free(s.w); free(s.zlo); free(s.zhi); free(s.m); free(s.pc); free(s.ps); free(s.C); free(s.B);
     free(s.D); free(s.bmult); free(o.start_file); free(o.saved_out); free(o.saved_log);
+    free(o.saved_verify);
     return 0;
 }

@@ -237,7 +237,15 @@ double gaitM_activation_rate(double u, double a)
 
 /* Soft joint limits (model.md sec. 4): interior-angle bounds in degrees
  * (-1 = none), stiffness 2 N m/deg and damping 0.2 N m s/deg. */
+/* GAIT_EXPERIMENT_ANKLE_LO_DEG: an experiment switch, never defined in a
+ * normal build: the interior angle of the ankle's dorsiflexion limit in
+ * place of model.md's 70 deg (dorsiflexion +20 deg), to test whether that
+ * limit is what holds the steep inclines back (docs/results_notes.md). */
+#ifdef GAIT_EXPERIMENT_ANKLE_LO_DEG
+static const double limit_lo_deg[GAIT_NJ] = {-1, -1, GAIT_EXPERIMENT_ANKLE_LO_DEG};
+#else
 static const double limit_lo_deg[GAIT_NJ] = {-1, -1, 70};
+#endif
 static const double limit_hi_deg[GAIT_NJ] = {230, 175, 130};
 static const double limit_k = 360.0 / GAIT_PI, limit_c = 36.0 / GAIT_PI;
 
