@@ -376,21 +376,6 @@ static const condition *find(const condition *conds, int n, double incline, doub
 
 #define COLOR_EXP "#8c8c8c"
 
-typedef struct panel {
-    double x0, y0, w, h; /* plot area */
-    axis xa, ya;
-} panel;
-
-static double px(const panel *p, double x)
-{
-    return p->x0 + p->w * (x - p->xa.lo) / (p->xa.hi - p->xa.lo);
-}
-
-static double py(const panel *p, double y)
-{
-    return p->y0 + p->h * (p->ya.hi - y) / (p->ya.hi - p->ya.lo);
-}
-
 static void svg_begin(FILE *f, int w, int h, const char *title, const char *subtitle)
 {
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -445,26 +430,6 @@ static void svg_axes(FILE *f, const panel *p, const char *title, const char *uni
             "text-anchor=\"middle\" font-size=\"12\">", p->x0 - 42.0, p->y0 + p->h / 2.0);
     xml_text(f, unit);
     fprintf(f, "</text>\n");
-}
-
-static void svg_band(FILE *f, const panel *p, const double *mean, const double *sd)
-{
-    int i;
-    fprintf(f, "<polygon fill=\"%s\" fill-opacity=\"0.35\" stroke=\"none\" points=\"",
-            COLOR_EXP);
-    for (i = 0; i < GC_NPT; i++) fprintf(f, "%.1f,%.1f ", px(p, i), py(p, mean[i] + sd[i]));
-    for (i = GC_NPT - 1; i >= 0; i--) fprintf(f, "%.1f,%.1f ", px(p, i), py(p, mean[i] - sd[i]));
-    fprintf(f, "\"/>\n");
-}
-
-static void svg_curve(FILE *f, const panel *p, const double *y, const char *color, double width,
-                      const char *dash)
-{
-    int i;
-    fprintf(f, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"%.1f\"%s%s%s points=\"",
-            color, width, dash ? " stroke-dasharray=\"" : "", dash ? dash : "", dash ? "\"" : "");
-    for (i = 0; i < GC_NPT; i++) fprintf(f, "%.1f,%.1f ", px(p, i), py(p, y[i]));
-    fprintf(f, "\"/>\n");
 }
 
 /* Colour of member k of n in a series: level black, others from light to
@@ -610,11 +575,11 @@ static int write_cycle_svg(const char *path, const series *s, const char *fig)
         set_cycle_xaxis(&p);
         axis_fit(&p.ya, lo, hi);
         svg_axes(f, &p, cycle_panel[q].title, cycle_panel[q].unit, NULL);
-        svg_band(f, &p, em, es);
+        svg_band(f, &p, GC_NPT, em, es, COLOR_EXP, 0.35);
         for (k = 0; k < s->n; k++) {
             char col[16];
             series_color(s, k, col, sizeof col);
-            svg_curve(f, &p, s->c[k]->s.mean[v], col, is_level(s, k) ? 1.8 : 1.6,
+            svg_curve(f, &p, GC_NPT, s->c[k]->s.mean[v], col, is_level(s, k) ? 1.8 : 1.6,
                       is_level(s, k) ? "4,3" : NULL);
         }
     }
@@ -659,7 +624,7 @@ static int write_muscle_svg(const char *path, const series *s, const char *fig)
         for (k = 0; k < s->n; k++) {
             char col[16];
             series_color(s, k, col, sizeof col);
-            svg_curve(f, &p, s->c[k]->s.mean[GC_FORCE + m], col, is_level(s, k) ? 1.8 : 1.6,
+            svg_curve(f, &p, GC_NPT, s->c[k]->s.mean[GC_FORCE + m], col, is_level(s, k) ? 1.8 : 1.6,
                       is_level(s, k) ? "4,3" : NULL);
         }
         /* EMG bars under the axis: one row per source */

@@ -794,40 +794,6 @@ static int write_csv(const char *path, const gc_recorder *r, const bovi_band *b,
 static const int panel_var[2][4] = {{GC_HIP, GC_KNEE, GC_ANKLE, GC_GRFV},
                                     {GC_MHIP, GC_MKNEE, GC_MANKLE, GC_GRFAP}};
 
-typedef struct panel {
-    double x0, y0; /* top-left of the plot area */
-    axis ya;
-} panel;
-
-static double px(const panel *p, double pct) { return p->x0 + PLOT_W * pct / 100.0; }
-
-static double py(const panel *p, double y)
-{
-    return p->y0 + PLOT_H * (p->ya.hi - y) / (p->ya.hi - p->ya.lo);
-}
-
-/* A band between lo(i) and hi(i) = mean -/+ sd over the 101 points. */
-static void svg_band(FILE *f, const panel *p, const double *mean, const double *sd,
-                     const char *color, double opacity)
-{
-    int i;
-    fprintf(f, "<polygon fill=\"%s\" fill-opacity=\"%.2f\" stroke=\"none\" points=\"", color,
-            opacity);
-    for (i = 0; i < GC_NPT; i++) fprintf(f, "%.1f,%.1f ", px(p, i), py(p, mean[i] + sd[i]));
-    for (i = GC_NPT - 1; i >= 0; i--) fprintf(f, "%.1f,%.1f ", px(p, i), py(p, mean[i] - sd[i]));
-    fprintf(f, "\"/>\n");
-}
-
-static void svg_line(FILE *f, const panel *p, const double *y, const char *color, double width,
-                     const char *dash)
-{
-    int i;
-    fprintf(f, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"%.1f\"%s%s%s points=\"",
-            color, width, dash ? " stroke-dasharray=\"" : "", dash ? dash : "", dash ? "\"" : "");
-    for (i = 0; i < GC_NPT; i++) fprintf(f, "%.1f,%.1f ", px(p, i), py(p, y[i]));
-    fprintf(f, "\"/>\n");
-}
-
 static void svg_axes(FILE *f, const panel *p, const char *unit, int bottom_label)
 {
     double y;
@@ -886,6 +852,12 @@ static void svg_panel(FILE *f, const gc_recorder *r, const bovi_band *b, const v
     }
     p.x0 = PLOT_X0 + PLOT_DX * col;
     p.y0 = PLOT_Y0 + PLOT_DY * row;
+    p.w = PLOT_W;
+    p.h = PLOT_H;
+    p.xa.lo = 0.0; /* % gait cycle */
+    p.xa.hi = 100.0;
+    p.xa.step = 20.0;
+    p.xa.decimals = 0;
     axis_fit(&p.ya, lo, hi);
 
     fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"14\" font-weight=\"bold\">%s%s</text>\n",
@@ -894,12 +866,12 @@ static void svg_panel(FILE *f, const gc_recorder *r, const bovi_band *b, const v
         fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"12\" fill=\"%s\">%.0f %% of the "
                 "cycle within 1 SD</text>\n", p.x0, p.y0 - 8.0, COLOR_SIM, val->pct[v]);
     svg_axes(f, &p, compared[v].unit, 1);
-    svg_band(f, &p, em, es, COLOR_EXP, 0.35);
-    svg_line(f, &p, em, "#555555", 1.3, "5,3");
+    svg_band(f, &p, GC_NPT, em, es, COLOR_EXP, 0.35);
+    svg_curve(f, &p, GC_NPT, em, "#555555", 1.3, "5,3");
     svg_vline(f, &p, b->foot_off_pct[0], "#555555");
     if (!have) return;
-    svg_band(f, &p, sm, ss, COLOR_SIM, 0.18);
-    svg_line(f, &p, sm, COLOR_SIM, 2.2, NULL);
+    svg_band(f, &p, GC_NPT, sm, ss, COLOR_SIM, 0.18);
+    svg_curve(f, &p, GC_NPT, sm, COLOR_SIM, 2.2, NULL);
     if (r->toe_off.n > 0) svg_vline(f, &p, r->toe_off.mean, COLOR_SIM);
 }
 
