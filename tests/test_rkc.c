@@ -11,6 +11,7 @@
  * the same way as under DOPRI5, its objective within 1 % of a tight DOPRI5
  * reference. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #include "../gait.h"
 #include "harness.h"
@@ -307,7 +308,26 @@ static void test_walker(void)
     CHECK(gait_env_check(&env) == GAIT_OK);
     CHECK(gait_eval(p, &env, &rk) == GAIT_OK);
     CHECK(rk.end_reason == GAIT_END_TIME && rk.j_fail == 0.0);
-    CHECK(rk.heel_strikes_leg[0] == dp.heel_strikes_leg[0] && rk.heel_strikes_leg[1] == dp.heel_strikes_leg[1]);
+    /* the same steps: equal heel strikes per leg, or, where a strike falls
+     * within the integrators' event timing of the 10 s end (one before it,
+     * one after), equal counts once both runs go on 0.1 s */
+    if (rk.heel_strikes_leg[0] != dp.heel_strikes_leg[0] || rk.heel_strikes_leg[1] != dp.heel_strikes_leg[1]) {
+        gait_env e2 = env, d2;
+        gait_result rk_l, dp_l;
+        int L;
+        for (L = 0; L < 2; L++) CHECK(abs(rk.heel_strikes_leg[L] - dp.heel_strikes_leg[L]) <= 1);
+        e2.duration = env.duration + 0.1;
+        gait_env_default(&d2);
+        d2.duration = e2.duration;
+        CHECK(gait_eval(p, &e2, &rk_l) == GAIT_OK);
+        CHECK(gait_eval(p, &d2, &dp_l) == GAIT_OK);
+        CHECK(rk_l.heel_strikes_leg[0] == dp_l.heel_strikes_leg[0] &&
+              rk_l.heel_strikes_leg[1] == dp_l.heel_strikes_leg[1]);
+        printf("info: rkc: default gait: a heel strike falls at the 10 s end (RKC %d + %d, DOPRI5 %d + %d; "
+               "at %.1f s both %d + %d)\n", rk.heel_strikes_leg[0], rk.heel_strikes_leg[1],
+               dp.heel_strikes_leg[0], dp.heel_strikes_leg[1], e2.duration, rk_l.heel_strikes_leg[0],
+               rk_l.heel_strikes_leg[1]);
+    }
     CHECK_REL(rk.objective, ref.objective, 0.01, 0.0);
     CHECK(rk.evals * 3 < dp.evals);
     printf("info: rkc: default gait: RKC rtol 1e-4 objective %.10g (%ld calls), DOPRI5 rtol 1e-5 %.10g "
