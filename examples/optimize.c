@@ -476,7 +476,6 @@ typedef struct state {
     double best_x[GAIT_NPARAM];
     /* --verify (checkpoint version 5): the best of the verified bests */
     int ver_have;                /* 1 once a best has been verified */
-    double ver_key;              /* its band key under the verifying env */
     long ver_gen, ver_eval;      /* where the search found it */
     long ver_count;              /* verifications made */
     gait_result ver_res;         /* its result under the verifying env */
@@ -705,10 +704,8 @@ static void write_params(const char *path, const char *what, const double *x, co
 
 static void write_best(const state *s, const options *o)
 {
-    gait_result r = s->best_res;
     if (!o->out) return;
-    r.objective = s->best_f;
-    write_params(o->out, "best objective", s->best_x, &r, s->best_gen, s->best_eval, &o->env);
+    write_params(o->out, "best objective", s->best_x, &s->best_res, s->best_gen, s->best_eval, &o->env);
 }
 
 /* ============================================================== checkpoint */
@@ -793,8 +790,7 @@ static void write_checkpoint(const state *s, const options *o)
     put_result(f, "best_result", &s->best_res);
     put_vec(f, "best_x", s->best_x, GAIT_NPARAM);
     fprintf(f, "verify_file %s\n", o->verify ? o->verify : "-");
-    fprintf(f, "verified %d %a %ld %ld %ld\n", s->ver_have, s->ver_key, s->ver_gen, s->ver_eval,
-            s->ver_count);
+    fprintf(f, "verified %d %ld %ld %ld\n", s->ver_have, s->ver_gen, s->ver_eval, s->ver_count);
     put_result(f, "verified_result", &s->ver_res);
     put_vec(f, "verified_x", s->ver_x, GAIT_NPARAM);
     fprintf(f, "end\n");
@@ -1121,7 +1117,6 @@ static int load_checkpoint(const char *path, options *o, state *s)
         else free(str);
         rd_key(&r, "verified");
         s->ver_have = (int)rd_l(&r);
-        s->ver_key = rd_d(&r);
         s->ver_gen = rd_l(&r);
         s->ver_eval = rd_l(&r);
         s->ver_count = rd_l(&r);
@@ -1809,8 +1804,10 @@ static void verify_env(const options *o, gait_env *v)
 }
 
 /* Re-evaluates the new best under the verifying env; it becomes the verified
- * best if its band key there is lower. Runs on the main thread, after the
- * CMA-ES update has used the generation, so it never changes the search. */
+ * best if its band key there is lower (the key of each is derived from its
+ * result, as the best's is, so a --speed-band changed on resume applies to
+ * both). Runs on the main thread, after the CMA-ES update has used the
+ * generation, so it never changes the search. */
 static void verify_best(const options *o, state *s)
 {
     gait_env v;
@@ -1822,9 +1819,8 @@ static void verify_best(const options *o, state *s)
     s->ver_count++;
     if ((st != GAIT_OK && !budget_stop(st)) || !isfinite(r.objective)) return;
     key = band_key(o, &r, r.objective);
-    if (s->ver_have && !(key < s->ver_key)) return;
+    if (s->ver_have && !(key < band_key(o, &s->ver_res, s->ver_res.objective))) return;
     s->ver_have = 1;
-    s->ver_key = key;
     s->ver_gen = s->best_gen;
     s->ver_eval = s->best_eval;
     s->ver_res = r;
