@@ -530,14 +530,6 @@ static double band_moments(const summary *s)
     return (band_pct(s, GC_MHIP) + band_pct(s, GC_MKNEE) + band_pct(s, GC_MANKLE)) / 3.0;
 }
 
-static void set_cycle_xaxis(panel *p)
-{
-    p->xa.lo = 0.0;
-    p->xa.hi = 100.0;
-    p->xa.step = 20.0;
-    p->xa.decimals = 0;
-}
-
 static int write_cycle_svg(const char *path, const series *s, const char *fig)
 {
     FILE *f = fopen(path, "w");

@@ -61,6 +61,15 @@ static double py(const panel *p, double y)
     return p->y0 + p->h * (p->ya.hi - y) / (p->ya.hi - p->ya.lo);
 }
 
+/* The x axis of a gait-cycle panel: 0-100 % in steps of 20. */
+static void set_cycle_xaxis(panel *p)
+{
+    p->xa.lo = 0.0;
+    p->xa.hi = 100.0;
+    p->xa.step = 20.0;
+    p->xa.decimals = 0;
+}
+
 /* A filled band between mean - sd and mean + sd, at x = 0, 1, ..., n - 1
  * (the percent of a gait cycle for n = 101). */
 static void svg_band(FILE *f, const panel *p, int n, const double *mean, const double *sd,

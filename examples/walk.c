@@ -854,10 +854,7 @@ static void svg_panel(FILE *f, const gc_recorder *r, const bovi_band *b, const v
     p.y0 = PLOT_Y0 + PLOT_DY * row;
     p.w = PLOT_W;
     p.h = PLOT_H;
-    p.xa.lo = 0.0; /* % gait cycle */
-    p.xa.hi = 100.0;
-    p.xa.step = 20.0;
-    p.xa.decimals = 0;
+    set_cycle_xaxis(&p);
     axis_fit(&p.ya, lo, hi);
 
     fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"14\" font-weight=\"bold\">%s%s</text>\n",

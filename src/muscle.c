@@ -236,8 +236,8 @@ double gaitM_activation_rate(double u, double a)
 }
 
 /* Soft joint limits (model.md sec. 4): interior-angle bounds in degrees
- * (-1 = none), stiffness 2 N m/deg and damping 0.2 N m s/deg. */
-/* GAIT_EXPERIMENT_ANKLE_LO_DEG: an experiment switch, never defined in a
+ * (-1 = none), stiffness 2 N m/deg and damping 0.2 N m s/deg.
+ * GAIT_EXPERIMENT_ANKLE_LO_DEG is an experiment switch, never defined in a
  * normal build: the interior angle of the ankle's dorsiflexion limit in
  * place of model.md's 70 deg (dorsiflexion +20 deg), to test whether that
  * limit is what holds the steep inclines back (docs/results_notes.md). */
