@@ -9,7 +9,9 @@
  * with what the page draws and prints. While it advances it records the
  * right leg's joint angles and moments after every accepted step and, stride
  * by stride, builds the mean gait cycle as examples/walk.c does: right heel
- * strike to the next right heel strike, the first two strides skipped, each
+ * strike to the next right heel strike with a left one between (a heel that
+ * lands again within its stance is a rebound, not a stride; gaitcycle.h),
+ * the first two strides skipped, each
  * stride resampled to 101 points by linear interpolation in time, mean and SD
  * across strides.
  *
@@ -101,9 +103,9 @@ typedef struct sample {
 typedef struct recorder {
     sample buf[MAX_SAMPLES];   /* frames of the open stride */
     long n;
-    int open, strides, discarded;
+    int open, strides, discarded, rebounds;
     int prev_mode[2], prev_touch;
-    double t_lift, t_toe_off;
+    double t_lift, t_toe_off, t_left_hs;
     stat cyc[NVAR][NPT];
     stat toe_off, stride_time, stride_len;
 } recorder;
@@ -190,15 +192,19 @@ static void push_sample(recorder *r, const sample *s)
 
 /* Feeds one frame (after an accepted step) to the recorder; the events are
  * those of walk.c (mode changes for heel strike and toe-off, the last
- * lift-off of the right foot as the toe-off time). */
+ * lift-off of the right foot as the toe-off time), with gaitcycle.h's rule
+ * for a rebound: a right heel strike with no left one since the stride began
+ * ends no stride. */
 static void recorder_add(recorder *r, const gait_frame *f, double incline)
 {
     sample s;
     int hs_r = r->prev_mode[0] != GAIT_MODE_STANCE && f->mode[0] == GAIT_MODE_STANCE;
+    int hs_l = r->prev_mode[1] != GAIT_MODE_STANCE && f->mode[1] == GAIT_MODE_STANCE;
     int to_r = r->prev_mode[0] == GAIT_MODE_STANCE && f->mode[0] != GAIT_MODE_STANCE;
     r->prev_mode[0] = f->mode[0];
     r->prev_mode[1] = f->mode[1];
     sample_from_frame(f, incline, &s);
+    if (hs_l && r->open && r->t_left_hs < 0.0) r->t_left_hs = s.t;
     if (r->open && r->prev_touch && !f->touch[0]) r->t_lift = s.t;
     r->prev_touch = f->touch[0];
     if (to_r && r->open && r->t_toe_off < 0.0) r->t_toe_off = r->t_lift;
@@ -209,13 +215,20 @@ static void recorder_add(recorder *r, const gait_frame *f, double incline)
         r->open = 0;
     }
     if (!hs_r) return;
+    if (r->open && r->t_left_hs < 0.0) {
+        /* a rebound (gaitcycle.h): the heel landed again within the same
+         * stance; the open stride goes on and its stance restarts here */
+        r->rebounds++;
+        r->t_lift = r->t_toe_off = -1.0;
+        return;
+    }
     if (r->open) {
         r->strides++;
         if (r->strides > SKIP_STRIDES) analyse_stride(r);
     }
     r->n = 0;
     r->open = 1;
-    r->t_lift = r->t_toe_off = -1.0;
+    r->t_lift = r->t_toe_off = r->t_left_hs = -1.0;
     push_sample(r, &s);
 }
 

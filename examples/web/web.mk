@@ -45,7 +45,7 @@ $(WEB_DIR)/native: tests/web/native.c examples/web/web.c $(LIB_A) $(WEB_DEPS) $(
 	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/web/native.c \
 	    examples/web/web.c $(LIB_A) $(LDLIBS) -lm
 
-$(WEB_DIR)/native.txt: $(WEB_DIR)/native
+$(WEB_DIR)/native.txt: $(WEB_DIR)/native docs/runs/decline5.txt
 	$(WEB_DIR)/native > $@
 
 # The page: page.html with the module (base64), gait.js and the native bits

@@ -15,6 +15,12 @@
  *                   dorsiflexion); gait_eval_spec of that spec must give the
  *                   same bits (exit 1 if not) and they must differ from the
  *                   default's
+ *   rebound_strides, rebound_stride_t  a gait whose right heel lands twice in
+ *                   some stances (docs/runs/decline5.txt at -5 deg, read from
+ *                   the working directory, the project root under make): the
+ *                   page's strides and mean stride time must be those of
+ *                   examples/gaitcycle.h, which walk and results use (exit 1
+ *                   if not); a rebound must not split a stride
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -23,9 +29,12 @@
 #include <time.h>
 
 #include "../../gait.h"
+#include "../../examples/gaitcycle.h"
 
 /* The shim's exports (examples/web/web.c; offsets as there). */
 double *web_frame(void);
+char *web_text(void);
+int web_text_cap(void);
 int web_setup(int preset, int text_len, double incline, double load, double target_speed,
               double duration, int integrator);
 int web_advance(double dt);
@@ -37,7 +46,7 @@ double web_model_default(int k);
 
 enum { F_END_REASON = 2, F_OBJ = 4, F_HS_R = 11, F_HS_L = 12, F_INCLINE = 19, F_LOAD,
        F_TARGET, F_DURATION, F_INTEGRATOR = 30 };
-enum { C_STRIDES = 0, C_PCT = 8 };
+enum { C_STRIDES = 0, C_STRIDE_T = 4, C_PCT = 8 };
 
 static unsigned long long bits(double x)
 {
@@ -51,6 +60,54 @@ static double now_ms(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
+}
+
+/* The page's stride analysis against gaitcycle.h's on a gait with rebounds. */
+static int rebound_check(void)
+{
+    static const char path[] = "docs/runs/decline5.txt";
+    const double incline = -5.0 * 3.14159265358979323846 / 180.0;
+    const double *c;
+    double p[GAIT_NPARAM];
+    gait_env env;
+    gait_result res;
+    gc_recorder *rec;
+    FILE *fp = fopen(path, "rb");
+    char *text = web_text();
+    size_t n;
+    int st, ok;
+    if (!fp) {
+        fprintf(stderr, "native: cannot open %s (run from the project root)\n", path);
+        return 1;
+    }
+    n = fread(text, 1, (size_t)web_text_cap(), fp);
+    fclose(fp);
+    web_preset_env(0);
+    if (web_setup(0, (int)n, incline, 0.0, 1.5, 10.0, GAIT_ODE_DOPRI5) != GAIT_OK) {
+        fprintf(stderr, "native: web_setup of %s\n", path);
+        return 1;
+    }
+    while (!web_advance(0.5)) {}
+    c = web_cycle();
+    rec = calloc(1, sizeof *rec);
+    if (!rec) return 1;
+    gait_preset(0, p, &env);
+    if (gait_params_parse(text, n, p, NULL) != GAIT_OK) return 1;
+    env.incline = incline;
+    env.target_speed = 1.5;
+    env.duration = 10.0;
+    env.integrator = GAIT_ODE_DOPRI5;
+    gc_init(rec, incline);
+    if (gc_simulate(p, &env, NULL, rec, &res, &st) != 0) return 1;
+    printf("rebound_strides %d %d\nrebound_stride_t %.6f %.6f (SD %.6f)\nrebounds %d\n", (int)c[C_STRIDES],
+           (int)rec->stride_time.n, c[C_STRIDE_T], rec->stride_time.mean, gc_stat_sd(&rec->stride_time),
+           rec->rebounds);
+    ok = rec->rebounds > 0 && (long)c[C_STRIDES] == rec->stride_time.n &&
+         fabs(c[C_STRIDE_T] - rec->stride_time.mean) < 1e-9;
+    free(rec->buf);
+    free(rec);
+    if (!ok) fprintf(stderr, "native: the page's strides differ from gaitcycle.h's\n");
+    return ok ? 0 : 1;
 }
 
 int main(void)
@@ -126,5 +183,5 @@ int main(void)
             return 1;
         }
     }
-    return 0;
+    return rebound_check();
 }
