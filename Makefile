@@ -11,6 +11,7 @@
 #   make results          regenerate docs/results.md, its figures, experiments.md
 #   make stability        docs/stability.tsv (make check-stability: presets walk 120 s)
 #   make model-study      docs/model_study.md and its figures from the study's runs
+#                         (make model-study-check: the committed ones are current)
 #   make web              the page build/web/gait.html (docs/web.md); make check-web
 #   make fuzz             libFuzzer targets (docs/hardening.md)
 #   make install          PREFIX=/usr/local, DESTDIR honoured (with the man page gait.1)
@@ -115,7 +116,7 @@ ARCHIVE_CHECK ?= 1
 .SUFFIXES:
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx check-stability stability \
-        check-valgrind check-bits run bench reproduce reproduce-beyond results results-check model-study install \
+        check-valgrind check-bits run bench reproduce reproduce-beyond results results-check model-study model-study-check install \
         uninstall check-install stack-sizes clean FORCE help check-docs
 
 all: lib examples
@@ -193,6 +194,7 @@ check:
 	$(MAKE) check-bits
 	$(MAKE) check-web
 	$(MAKE) results-check
+	$(MAKE) model-study-check
 	$(MAKE) check-stability
 
 # Every command line of the ```sh blocks of README.md and docs/cli.md, run in
@@ -316,6 +318,13 @@ results: $(BUILD)/results $(BUILD)/exo
 # stability measured (a few minutes; examples/model_study.sh)
 model-study: $(BUILD)/walk $(BUILD)/swing $(BUILD)/gait $(BUILD)/results
 	sh examples/model_study.sh $(BUILD) docs/model_study.md
+
+# docs/model_study.md and its figures regenerated (without the stability
+# measures, which take minutes) under $(BUILD) and compared with the committed
+# ones: every table but the stability table, every figure.
+model-study-check: $(BUILD)/walk $(BUILD)/swing $(BUILD)/gait $(BUILD)/results
+	sh examples/model_study.sh $(BUILD) $(BUILD)/model-study-check/model_study.md --quick
+	sh tests/check_model_study.sh docs/model_study.md $(BUILD)/model-study-check/model_study.md
 
 # Fails if docs/ is not what `make results` would write now (a stale page).
 results-check: $(BUILD)/results $(BUILD)/exo

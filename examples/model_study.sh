@@ -5,7 +5,7 @@
 # build/walk (objective, gait, fit to Bovi 2011, the defect figures of
 # docs/validation.md), build/gait stability (walk times, multipliers, pushes),
 # build/swing (late-swing use) and build/results --study (one figure per
-# condition: the variants over the Bovi band), and the tables are written
+# condition of gaits.tsv: the variants over the Bovi band), and the tables are written
 # with the hand-written docs/model_study_notes.md after them.
 #
 #   sh examples/model_study.sh BUILD_DIR OUT_MD [--quick]
@@ -49,15 +49,23 @@ while read -r name variant cond inc model params run; do
 done < "$tmp/list"
 wait
 
-# the figures: the gaits of each incline in the list's order (M0 first, black)
-fargs=
-while read -r name variant cond inc model params run; do
-    m=$model
-    [ "$m" = - ] && m=
-    fargs="$fargs $name:$inc:0:$params:$m"
-done < "$tmp/list"
-"$build/results" --quiet --no-presets --study --out "$tmp/fig" $fargs
-for f in "$tmp"/fig/study_*.svg; do cp "$f" "$figdir/${f##*/}"; done
+# the figures: one pair per condition (column 3), its gaits in the list's
+# order (the first black), named study_cycle_CONDITION.svg
+for cond in $(awk '!seen[$3]++ { print $3 }' "$tmp/list"); do
+    fargs=
+    while read -r name variant c inc model params run; do
+        [ "$c" = "$cond" ] || continue
+        m=$model
+        [ "$m" = - ] && m=
+        fargs="$fargs $name:$inc:0:$params:$m"
+        finc=$inc
+    done < "$tmp/list"
+    rm -rf "$tmp/fig"
+    "$build/results" --quiet --no-presets --study --out "$tmp/fig" $fargs
+    for kind in cycle muscles; do
+        cp "$tmp/fig/study_${kind}_$(printf '%g' "$finc").svg" "$figdir/study_${kind}_$cond.svg"
+    done
+done
 
 # field F of walk's output line starting with LABEL (awk, after the label)
 wf() { awk -v l="$2" -v k="$3" 'index($0, l) == 1 { s = substr($0, length(l) + 1); n = split(s, w, " "); print w[k]; exit }' "$tmp/$1.walk"; }
@@ -169,8 +177,10 @@ echo "Wall times with two or three searches sharing the machine's two cores."
 echo
 echo "## Figures"
 echo
-for inc in $(awk '{ printf "%g\n", $4 }' "$tmp/list" | sort -n -u); do
-    echo "![The variants at $inc deg: angles, moments and GRF over the Bovi band](model_study/study_cycle_$inc.svg)"
+for cond in $(awk '!seen[$3]++ { print $3 }' "$tmp/list"); do
+    echo "![The variants, $cond: angles, moments and GRF over the Bovi band](model_study/study_cycle_$cond.svg)"
+    echo
+    echo "![The variants, $cond: muscle forces](model_study/study_muscles_$cond.svg)"
     echo
 done
 if [ -f docs/model_study_notes.md ]; then
