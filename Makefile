@@ -427,6 +427,18 @@ EXAMPLE_SMOKE += $(OPT_SMOKE) --out $(BUILD)/smoke_ipop.txt --verify $(BUILD)/sm
     cmp $(BUILD)/smoke_ipop_v.txt $(BUILD)/smoke_ipop_rv.txt && \
     grep -q '^\# gait optimize: verified objective' $(BUILD)/smoke_ipop_v.txt || \
     { echo 'make test: the optimize resume checks failed' >&2; exit 1; };
+# the same with --horizon and --verify-horizon (fresh runs of the verifying
+# horizon under three integrator settings): the best is the same with and
+# without --verify, and a vector is verified
+OPT_HSMOKE = $(BUILD)/optimize --gens 2 --pop 4 --threads 1 --duration 0.3 --horizon 0.6 \
+    --verify-horizon 0.9 --env integrator=rkc --seed 3
+EXAMPLE_SMOKE += $(OPT_HSMOKE) --out $(BUILD)/smoke_hz.txt --verify $(BUILD)/smoke_hz_v.txt \
+        > $(BUILD)/smoke_hz.out && \
+    $(OPT_HSMOKE) --out $(BUILD)/smoke_hz_nv.txt >/dev/null && \
+    cmp $(BUILD)/smoke_hz.txt $(BUILD)/smoke_hz_nv.txt && \
+    grep -q 'walked 0.9 of 0.9 s' $(BUILD)/smoke_hz.out && \
+    grep -q '^\# gait optimize: verified objective' $(BUILD)/smoke_hz_v.txt || \
+    { echo 'make test: the optimize --verify-horizon checks failed' >&2; exit 1; };
 # ------------------------------------------------- the gait tool (issue 9)
 # build/gait (examples/gait.c) and its header-only writers (examples/*.h);
 # `make install` also installs it, with the optimiser and the gait-cycle

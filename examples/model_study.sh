@@ -4,8 +4,9 @@
 # docs/runs/model_study/gaits.tsv is evaluated with its own model by
 # build/walk (objective, gait, fit to Bovi 2011, the defect figures of
 # docs/validation.md), build/gait stability (walk times, multipliers, pushes),
-# build/swing (late-swing use) and build/results --study (one figure per
-# condition of gaits.tsv: the variants over the Bovi band), and the tables are written
+# build/swing (late-swing use) and build/results --study (one figure pair
+# per condition of gaits.tsv, whose gaits share one incline: the variants over
+# the Bovi band, and their muscle forces), and the tables are written
 # with the hand-written docs/model_study_notes.md after them.
 #
 #   sh examples/model_study.sh BUILD_DIR OUT_MD [--quick]
@@ -52,12 +53,15 @@ wait
 # the figures: one pair per condition (column 3), its gaits in the list's
 # order (the first black), named study_cycle_CONDITION.svg
 for cond in $(awk '!seen[$3]++ { print $3 }' "$tmp/list"); do
-    fargs=
+    fargs= finc=
     while read -r name variant c inc model params run; do
         [ "$c" = "$cond" ] || continue
         m=$model
         [ "$m" = - ] && m=
         fargs="$fargs $name:$inc:0:$params:$m"
+        if [ -n "${finc:-}" ] && [ "$finc" != "$inc" ]; then
+            echo "model_study: condition $cond has gaits at $finc and $inc deg" >&2; exit 1
+        fi
         finc=$inc
     done < "$tmp/list"
     rm -rf "$tmp/fig"
@@ -192,7 +196,8 @@ echo
 echo "## Regenerating"
 echo
 echo '```sh'
-echo 'make model-study     # docs/model_study.md and docs/model_study/*.svg from docs/runs/model_study/gaits.tsv'
+echo 'make model-study        # docs/model_study.md and docs/model_study/*.svg from docs/runs/model_study/gaits.tsv'
+echo 'make model-study-check  # the same without the stability measures, under build/, compared with these'
 echo '```'
 } > "$out.tmp"
 mv "$out.tmp" "$out"

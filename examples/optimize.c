@@ -75,8 +75,8 @@
 #define QD0_FIRST 65
 #define QD0_LAST 73
 #define CKPT_MAGIC "gait-optimize-checkpoint"
-#define CKPT_VERSION 7 /* 7: --model; 6: --horizon; 3: the integrator; 4: restarts (IPOP), the speed band; 5: --verify;
-                          1-4 are still read */
+#define CKPT_VERSION 8 /* 8: --verify-horizon by fresh runs; 7: --model; 6: --horizon; 3: the integrator;
+                          4: restarts (IPOP), the speed band; 5: --verify; 1-7 are still read */
 #define COND_MAX 1e14  /* stop a run when the condition number of C exceeds this */
 
 /* ================================================================== options */
@@ -117,7 +117,7 @@ typedef struct options {
     /* which search options were given (to warn about them on --resume) */
     int search_given;
     int gens_given, target_given, tolx_given;
-    int horizon_given;
+    int horizon_given, verify_horizon_given, verify_mult_given;
     int patience_given, patience_tol_given, tol_flat_given, restarts_given, max_evals_given;
     int speed_band_given;
 } options;
@@ -172,7 +172,8 @@ static void usage(FILE *f)
 "                        before S behind those that walk it, the sooner the\n"
 "                        further (a search constraint, as --speed-band; the\n"
 "                        objective is the duration's; --verify checks it too)\n"
-"  --verify-horizon S    --verify requires S s of walking instead, under DOPRI5\n"
+"  --verify-horizon S    --verify requires S s of walking instead: the run\n"
+"                        continued to S s, then fresh runs of S s under DOPRI5\n"
 "                        at rtol 1e-5 and 1e-7 and RKC at 1e-4 (the shortest)\n"
 "  --verify-each         verify every generation's best that ranks ahead of the\n"
 "                        verified best, not only new overall bests (takes no\n"
@@ -371,11 +372,11 @@ static void parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(name, "--verify-multiplier")) {
             if (parse_double(val, &d) || !(d >= 0 && d <= 10)) die("bad --verify-multiplier '%s' (need 0 <= X <= 10)", val);
             o->verify_mult = d;
-            o->horizon_given = 1;
+            o->verify_mult_given = 1;
         } else if (!strcmp(name, "--verify-horizon")) {
             if (parse_double(val, &d) || !(d >= 0 && d <= 3600)) die("bad --verify-horizon '%s' (need 0 <= S <= 3600)", val);
             o->verify_horizon = d;
-            o->horizon_given = 1;
+            o->verify_horizon_given = 1;
         } else if (!strcmp(name, "--horizon")) {
             if (parse_double(val, &d) || !(d >= 0 && d <= 3600)) die("bad --horizon '%s' (need 0 <= S <= 3600)", val);
             o->horizon = d;
@@ -467,6 +468,8 @@ typedef struct state {
     long ver_count;              /* verifications made */
     gait_result ver_res;         /* its result under the verifying env */
     double ver_walked;           /* s it walked there with --horizon */
+    int ver_recheck;             /* read from a checkpoint before version 8: verified by the old
+                                    --verify-horizon rule (runs continued, not fresh); not saved */
     double ver_x[GAIT_NPARAM];
 } state;
 
@@ -904,11 +907,10 @@ static int load_checkpoint(const char *path, options *o, state *s)
             horizon = rd_d(&r);
             verify_horizon = rd_d(&r);
             verify_mult = version >= 7 ? rd_d(&r) : 0.0;
-            if (!o->horizon_given) {
-                o->horizon = horizon;
-                o->verify_horizon = verify_horizon;
-                o->verify_mult = verify_mult;
-            }
+            /* each kept from the checkpoint unless given again */
+            if (!o->horizon_given) o->horizon = horizon;
+            if (!o->verify_horizon_given) o->verify_horizon = verify_horizon;
+            if (!o->verify_mult_given) o->verify_mult = verify_mult;
         }
         if (version >= 7) {
             rd_key(&r, "model_file");
@@ -1020,6 +1022,7 @@ static int load_checkpoint(const char *path, options *o, state *s)
             s->ver_walked = rd_d(&r);
         } else
             s->ver_walked = s->ver_res.t_fall;
+        s->ver_recheck = version < 8 && s->ver_have;
     } else
         s->ver_have = 0; /* no verification before version 5 */
     rd_key(&r, "end");
@@ -1069,6 +1072,21 @@ static int eval_horizon(const double *x, const gait_env *env, const gait_spec *s
         *walked = h.end_reason == GAIT_END_TIME ? horizon : h.t_end;
     }
     return st;
+}
+
+/* How long x walks in a fresh run of env with its duration set to horizon
+ * (s, at most horizon; 0 if the run cannot be set up). */
+static double walk_fresh(const double *x, const gait_env *env, const gait_spec *spec,
+                         double horizon)
+{
+    gait_sim sim;
+    gait_result r;
+    gait_env e = *env;
+    e.duration = horizon;
+    if (gait_sim_init_spec(&sim, x, &e, spec) != GAIT_OK) return 0.0;
+    gait_sim_run(&sim);
+    gait_sim_result(&sim, &r);
+    return r.end_reason == GAIT_END_TIME ? horizon : r.t_end;
 }
 
 static void eval_one(pool *p, int i)
@@ -1745,21 +1763,24 @@ static void verify_vec(const options *o, state *s, const double *x, long gen, lo
     st = eval_horizon(x, &v, &o->spec, vh, &r, &walked);
     s->ver_count++;
     if ((st != GAIT_OK && !budget_stop(st)) || !isfinite(r.objective)) return;
-    /* with --verify-horizon: it must walk it under DOPRI5 at rtol 1e-7 and
-     * RKC at 1e-4 too (the shipping criteria of docs/stability.md); walked
-     * is the shortest of the three */
+    /* with --verify-horizon: once the run continued to vh walks it, fresh
+     * runs of vh s must walk it under DOPRI5 at rtol 1e-5 and 1e-7 and RKC
+     * at 1e-4 (the shipping criteria of docs/stability.md, measured as gait
+     * stability and make check-stability measure them); walked is the
+     * shortest. A fresh run is not the continued one: its steps do not stop
+     * at the duration, and a gait near the edge can walk one and not the
+     * other. */
     if (o->verify_horizon > v.duration && walked >= vh) {
         int k;
-        for (k = 0; k < 2; k++) {
+        for (k = 0; k < 3; k++) {
             gait_env w = v;
-            gait_result rr;
             double wk;
-            if (k == 0) w.rtol = 1e-7;
-            else {
+            if (k == 1) w.rtol = 1e-7;
+            if (k == 2) {
                 w.integrator = GAIT_ODE_RKC;
                 w.rtol = 1e-4;
             }
-            eval_horizon(x, &w, &o->spec, vh, &rr, &wk);
+            wk = walk_fresh(x, &w, &o->spec, vh);
             if (wk < walked) walked = wk;
         }
     }
@@ -1918,6 +1939,17 @@ int main(int argc, char **argv)
     if (resumed) {
         printf("resumed from %s at generation %ld (run %d, lambda %d): best %.10g, sigma %.4g, "
                "%ld evaluations\n", o.resume, s.gen, s.restart, s.es.lambda, s.best_f, s.es.sigma, s.nevals);
+        if (o.verify && s.ver_recheck && o.verify_horizon > o.env.duration) {
+            /* verified by continued runs only (before version 8): verified
+               again by this version's rule, then the current best too */
+            double x[GAIT_NPARAM];
+            memcpy(x, s.ver_x, sizeof x);
+            s.ver_have = 0;
+            printf("verify: the checkpoint's verified best (generation %ld) is verified again with "
+                   "fresh runs of %g s\n", s.ver_gen, o.verify_horizon);
+            verify_vec(&o, &s, x, s.ver_gen, s.ver_eval);
+            verify_best(&o, &s);
+        }
         if (o.verify && !s.ver_have) verify_best(&o, &s); /* a checkpoint from before --verify */
     } else {
         /* generation 0: the start vector itself (does not enter CMA-ES) */

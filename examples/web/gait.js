@@ -17,7 +17,7 @@
   const P = { HEAD: 0, HIP: 1, KNEE_R: 2, ANKLE_R: 3, HEEL_R: 4, BALL_R: 5, KNEE_L: 6,
               ANKLE_L: 7, HEEL_L: 8, BALL_L: 9, LOAD: 10 };
   const C = { STRIDES: 0, ALL_STRIDES: 1, DISCARDED: 2, TOE_OFF: 3, STRIDE_T: 4,
-              STRIDE_L: 5, EXP_TOE_OFF: 6, PCT: 8, DATA: 16, NPT: 101, NVAR: 6 };
+              STRIDE_L: 5, EXP_TOE_OFF: 6, REBOUNDS: 7, PCT: 8, DATA: 16, NPT: 101, NVAR: 6 };
   const END = { NONE: 0, TIME: 1, FALL: 2, RANGE: 3, INTEGRATOR: 4, BUDGET: 5 };
   const ST = { OK: 0, EINVAL: -1, EMAXSTEPS: -2, EMAXEVALS: -3, EHMIN: -4, EPARSE: -7 };
   const BODY_MASS = 80, G = 9.81;
@@ -471,7 +471,9 @@
     g.fillRect(0, 0, cv.width, cv.height);
     $('cycle-note').textContent = n > 0
       ? '(' + n + ' strides after the first 2; stride ' + c[C.STRIDE_L].toFixed(2) + ' m in ' +
-        c[C.STRIDE_T].toFixed(3) + ' s; toe-off at ' + c[C.TOE_OFF].toFixed(1) + ' %)'
+        c[C.STRIDE_T].toFixed(3) + ' s; toe-off at ' + c[C.TOE_OFF].toFixed(1) + ' %' +
+        (c[C.REBOUNDS] > 0 ? '; ' + c[C.REBOUNDS] + ' right heel rebound' +
+          (c[C.REBOUNDS] === 1 ? '' : 's') + ', no stride' : '') + ')'
       : '(no stride left after skipping the first 2: experimental data only)';
     legend(g, 20, 16);
     PANELS.forEach((p, k) => panel(g, c, p, 20 + 315 * (k % 3), 52 + 250 * Math.floor(k / 3),

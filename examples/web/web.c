@@ -9,9 +9,9 @@
  * with what the page draws and prints. While it advances it records the
  * right leg's joint angles and moments after every accepted step and, stride
  * by stride, builds the mean gait cycle as examples/walk.c does: right heel
- * strike to the next right heel strike with a left one between (a heel that
- * lands again within its stance is a rebound, not a stride; gaitcycle.h),
- * the first two strides skipped, each
+ * strike to the next right heel strike with a left heel strike between (a
+ * right heel strike with none since the stride began is a rebound and ends
+ * no stride, as in gaitcycle.h), the first two strides skipped, each
  * stride resampled to 101 points by linear interpolation in time, mean and SD
  * across strides.
  *
@@ -85,6 +85,7 @@ enum {
 enum {
     C_STRIDES = 0, C_ALL_STRIDES, C_DISCARDED, C_TOE_OFF, C_STRIDE_T, C_STRIDE_L,
     C_EXP_TOE_OFF,              /* % of the cycle, Bovi 2011 */
+    C_REBOUNDS,                 /* right heel strikes that ended no stride */
     C_PCT = 8,                  /* NVAR: % of points within experiment +/- 1 SD */
     C_DATA = 16,
     C_SIZE = C_DATA + NVAR * 4 * NPT
@@ -471,6 +472,7 @@ WEB_EXPORT(web_cycle) const double *web_cycle(void)
     cycle_out[C_STRIDE_T] = rec.stride_time.mean;
     cycle_out[C_STRIDE_L] = rec.stride_len.mean;
     cycle_out[C_EXP_TOE_OFF] = BOVI_FOOT_OFF_PCT_MEAN;
+    cycle_out[C_REBOUNDS] = rec.rebounds;
     for (v = 0; v < NVAR; v++) {
         double *d = cycle_out + C_DATA + v * 4 * NPT;
         int in = 0;

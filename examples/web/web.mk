@@ -40,7 +40,8 @@ $(WEB_DIR)/gait.wasm: $(WEB_SRC) $(WEB_DEPS)
 	@mkdir -p $(@D)
 	$(WEB_CC) $(WEB_CFLAGS) $(WEB_FLAGS) -o $@ $(WEB_SRC)
 
-$(WEB_DIR)/native: tests/web/native.c examples/web/web.c $(LIB_A) $(WEB_DEPS) $(FLAGS_STAMP)
+$(WEB_DIR)/native: tests/web/native.c examples/web/web.c examples/gaitcycle.h $(LIB_A) $(WEB_DEPS) \
+                  $(FLAGS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/web/native.c \
 	    examples/web/web.c $(LIB_A) $(LDLIBS) -lm
@@ -59,7 +60,9 @@ $(WEB_DIR)/gait.html: examples/web/page.html examples/web/gait.js $(WEB_DIR)/gai
 	    -e "s/@GAIT_NATIVE_HEX@/$$hex/" examples/web/page.html > $@
 	@echo "web: $@ ($$(wc -c < $@) bytes; module $$(wc -c < $(WEB_DIR)/gait.wasm) bytes)"
 
-check-web:
+# native.txt first: tests/web/native.c's checks (bits, the model sliders, the
+# stride analysis) need neither chromium nor node
+check-web: $(WEB_DIR)/native.txt
 	@if ! command -v $(CHROMIUM) >/dev/null 2>&1; then \
 	    echo "check-web: $(CHROMIUM) not installed, skipped (check-web-node instead)"; \
 	    $(MAKE) check-web-node; \

@@ -15,16 +15,19 @@
  *                   dorsiflexion); gait_eval_spec of that spec must give the
  *                   same bits (exit 1 if not) and they must differ from the
  *                   default's
- *   rebound_strides, rebound_stride_t  a gait whose right heel lands twice in
- *                   some stances (docs/runs/decline5.txt at -5 deg, read from
- *                   the working directory, the project root under make): the
- *                   page's strides and mean stride time must be those of
- *                   examples/gaitcycle.h, which walk and results use (exit 1
- *                   if not); a rebound must not split a stride
+ *   rebound_*       a gait whose right heel lands again before the left one
+ *                   lands (docs/runs/decline5.txt at -5 deg, read from the
+ *                   working directory, the project root under make): the
+ *                   page's strides, rebounds, stride time and length, toe-off
+ *                   and mean cycles must be examples/gaitcycle.h's, which
+ *                   walk and results use (exit 1 if not); a rebound must not
+ *                   split a stride
  */
 #define _POSIX_C_SOURCE 200809L
 
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -46,7 +49,8 @@ double web_model_default(int k);
 
 enum { F_END_REASON = 2, F_OBJ = 4, F_HS_R = 11, F_HS_L = 12, F_INCLINE = 19, F_LOAD,
        F_TARGET, F_DURATION, F_INTEGRATOR = 30 };
-enum { C_STRIDES = 0, C_STRIDE_T = 4, C_PCT = 8 };
+enum { C_STRIDES = 0, C_ALL_STRIDES, C_DISCARDED, C_TOE_OFF, C_STRIDE_T, C_STRIDE_L,
+       C_REBOUNDS = 7, C_PCT = 8, C_DATA = 16 };
 
 static unsigned long long bits(double x)
 {
@@ -62,51 +66,84 @@ static double now_ms(void)
     return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
 }
 
-/* The page's stride analysis against gaitcycle.h's on a gait with rebounds. */
+/* The page's stride analysis against gaitcycle.h's on a gait with rebounds:
+ * the same strides, rebounds, toe-off, stride time and length, and mean
+ * cycles (the same frames, so equal but for rounding). */
 static int rebound_check(void)
 {
     static const char path[] = "docs/runs/decline5.txt";
     const double incline = -5.0 * 3.14159265358979323846 / 180.0;
     const double *c;
-    double p[GAIT_NPARAM];
+    double p[GAIT_NPARAM], worst = 0.0;
     gait_env env;
     gait_result res;
     gc_recorder *rec;
     FILE *fp = fopen(path, "rb");
     char *text = web_text();
     size_t n;
-    int st, ok;
+    int st, ok, v, i, cap = web_text_cap();
     if (!fp) {
         fprintf(stderr, "native: cannot open %s (run from the project root)\n", path);
         return 1;
     }
-    n = fread(text, 1, (size_t)web_text_cap(), fp);
+    n = fread(text, 1, (size_t)cap, fp);
+    st = ferror(fp) || n == (size_t)cap;
     fclose(fp);
-    web_preset_env(0);
+    if (st) {
+        fprintf(stderr, "native: cannot read %s whole into web_text()\n", path);
+        return 1;
+    }
     if (web_setup(0, (int)n, incline, 0.0, 1.5, 10.0, GAIT_ODE_DOPRI5) != GAIT_OK) {
         fprintf(stderr, "native: web_setup of %s\n", path);
         return 1;
     }
     while (!web_advance(0.5)) {}
     c = web_cycle();
-    rec = calloc(1, sizeof *rec);
-    if (!rec) return 1;
+    /* the same run as web_setup's: preset 0's environment and vector with
+       these replaced, model.md's model */
     gait_preset(0, p, &env);
-    if (gait_params_parse(text, n, p, NULL) != GAIT_OK) return 1;
+    if (gait_params_parse(text, n, p, NULL) != GAIT_OK) {
+        fprintf(stderr, "native: %s does not parse\n", path);
+        return 1;
+    }
     env.incline = incline;
+    env.load = 0.0;
     env.target_speed = 1.5;
     env.duration = 10.0;
     env.integrator = GAIT_ODE_DOPRI5;
+    rec = calloc(1, sizeof *rec);
+    if (!rec) {
+        fprintf(stderr, "native: out of memory\n");
+        return 1;
+    }
     gc_init(rec, incline);
-    if (gc_simulate(p, &env, NULL, rec, &res, &st) != 0) return 1;
-    printf("rebound_strides %d %d\nrebound_stride_t %.6f %.6f (SD %.6f)\nrebounds %d\n", (int)c[C_STRIDES],
-           (int)rec->stride_time.n, c[C_STRIDE_T], rec->stride_time.mean, gc_stat_sd(&rec->stride_time),
-           rec->rebounds);
-    ok = rec->rebounds > 0 && (long)c[C_STRIDES] == rec->stride_time.n &&
-         fabs(c[C_STRIDE_T] - rec->stride_time.mean) < 1e-9;
+    if (gc_simulate(p, &env, NULL, rec, &res, &st) != 0 || rec->out_of_memory) {
+        fprintf(stderr, "native: gaitcycle.h's run of %s failed\n", path);
+        free(rec->buf);
+        free(rec);
+        return 1;
+    }
+    for (v = 0; v < 6; v++) /* web.c's variables are gaitcycle.h's first six */
+        for (i = 0; i < GC_NPT; i++) {
+            double d = fabs(c[C_DATA + v * 4 * GC_NPT + i] - rec->cyc[v][i].mean);
+            if (!(d <= worst)) worst = d;
+        }
+    printf("rebound_strides %d %d\nrebound_all_strides %d %d\nrebounds %d %d\n"
+           "rebound_stride_t %.6f %.6f (SD %.6f)\nrebound_stride_l %.6f %.6f\n"
+           "rebound_toe_off %.6f %.6f\nrebound_cycle_max_diff %.3g\n",
+           (int)c[C_STRIDES], (int)rec->stride_time.n, (int)c[C_ALL_STRIDES], rec->strides,
+           (int)c[C_REBOUNDS], rec->rebounds, c[C_STRIDE_T], rec->stride_time.mean,
+           gc_stat_sd(&rec->stride_time), c[C_STRIDE_L], rec->stride_len.mean, c[C_TOE_OFF],
+           rec->toe_off.n > 0 ? rec->toe_off.mean : -1.0, worst);
+    ok = rec->rebounds > 0 && (int)c[C_REBOUNDS] == rec->rebounds &&
+         (long)c[C_STRIDES] == rec->stride_time.n && (int)c[C_ALL_STRIDES] == rec->strides &&
+         (int)c[C_DISCARDED] == rec->discarded && rec->toe_off.n > 0 &&
+         fabs(c[C_STRIDE_T] - rec->stride_time.mean) < 1e-9 &&
+         fabs(c[C_STRIDE_L] - rec->stride_len.mean) < 1e-9 &&
+         fabs(c[C_TOE_OFF] - rec->toe_off.mean) < 1e-9 && worst < 1e-9;
     free(rec->buf);
     free(rec);
-    if (!ok) fprintf(stderr, "native: the page's strides differ from gaitcycle.h's\n");
+    if (!ok) fprintf(stderr, "native: the page's stride analysis differs from gaitcycle.h's\n");
     return ok ? 0 : 1;
 }
 
