@@ -210,7 +210,8 @@ static void recorder_add(recorder *r, const gait_frame *f, double incline)
     r->prev_touch = f->touch[0];
     if (to_r && r->open && r->t_toe_off < 0.0) r->t_toe_off = r->t_lift;
     if (r->open) push_sample(r, &s);
-    if (r->open && !hs_r && s.t - r->buf[0].t > MAX_STRIDE_S) {
+    if (r->open && !hs_r && (s.t - r->buf[0].t > MAX_STRIDE_S || r->n >= MAX_SAMPLES)) {
+        /* standing, shuffling or a full buffer: not a stride (as gaitcycle.h) */
         r->strides++;
         r->discarded++;
         r->open = 0;
