@@ -931,6 +931,18 @@ int gait_sim_set_device(gait_sim *sim, gait_device_fn fn, void *user);
  * GAIT_EINVAL result (objective GAIT_OBJECTIVE_INVALID). */
 void gait_sim_result(const gait_sim *sim, gait_result *result);
 
+/* A proven lower bound on the objective that gait_sim_result will report
+ * once the run ends at its current duration, however it ends (the duration
+ * reached, a fall, a range stop, a budget): the head and effort terms
+ * accumulated so far, divided by the number of 100 Hz samples of the whole
+ * duration (a run that ends sooner has fewer samples and adds J_fail; J_vel
+ * and J_fail are never negative). Non-decreasing as the run goes on; the
+ * final objective itself once the run has ended (gait_sim_done). Lets an
+ * optimiser stop a candidate as soon as it cannot beat a threshold (examples/
+ * optimize.c, docs/optimize.md "Early rejection"). GAIT_OBJECTIVE_INVALID for
+ * a NULL or uninitialised sim. Thread-safe for a const sim. */
+double gait_sim_bound(const gait_sim *sim);
+
 /* ------------------------------------------------------------- evaluation */
 
 /* Simulates params (GAIT_NPARAM design variables, in the order of the

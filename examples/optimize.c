@@ -75,8 +75,8 @@
 #define QD0_FIRST 65
 #define QD0_LAST 73
 #define CKPT_MAGIC "gait-optimize-checkpoint"
-#define CKPT_VERSION 8 /* 8: --verify-horizon by fresh runs; 7: --model; 6: --horizon; 3: the integrator;
-                          4: restarts (IPOP), the speed band; 5: --verify; 1-7 are still read */
+#define CKPT_VERSION 9 /* 9: early rejection; 8: --verify-horizon by fresh runs; 7: --model; 6: --horizon; 3: the integrator;
+                          4: restarts (IPOP), the speed band; 5: --verify; 1-8 are still read */
 #define COND_MAX 1e14  /* stop a run when the condition number of C exceeds this */
 
 /* ================================================================== options */
@@ -104,6 +104,7 @@ typedef struct options {
     double verify_horizon;       /* --verify-horizon (s): the same for --verify (0: --horizon) */
     double verify_mult;          /* --verify-multiplier: the estimates must be below it (0: off) */
     int verify_each;             /* --verify-each: verify generation bests too (not stored) */
+    int no_reject;               /* --no-reject: no early rejection (stored in the checkpoint) */
     double patience_tol;         /* relative improvement that counts */
     int tol_flat;                /* end a run after this many flat generations in a row (0: off) */
     int restarts;                /* IPOP restarts after the first run */
@@ -180,6 +181,10 @@ static void usage(FILE *f)
 "                        value; give it again on --resume)\n"
 "  --verify-multiplier X and then multiplier estimates below X (10 and 20 N\n"
 "                        at rtol 1e-5, 10 N at 1e-7, within 0.1 of each other)\n"
+"  --no-reject           evaluate every candidate to its end (default: stop a\n"
+"                        candidate once a proven lower bound of its rank key\n"
+"                        exceeds the mu-th best key of the previous\n"
+"                        generation; docs/optimize.md, \"Early rejection\")\n"
 "  --threads T           " THREADS_HELP "\n"
 "  --out FILE            best vector (gait_params_format), rewritten\n"
 "                        atomically whenever the best improves\n"
@@ -272,6 +277,11 @@ static void parse_args(int argc, char **argv, options *o)
         }
         if (!strcmp(name, "--verify-each")) { /* a flag: no value */
             o->verify_each = 1;
+            continue;
+        }
+        if (!strcmp(name, "--no-reject")) { /* a flag: a search option (checkpointed) */
+            o->no_reject = 1;
+            o->search_given = 1;
             continue;
         }
         if (strncmp(name, "--", 2) != 0) die("unexpected argument '%s' (see --help)", name);
@@ -471,6 +481,15 @@ typedef struct state {
     int ver_recheck;             /* read from a checkpoint before version 8: verified by the old
                                     --verify-horizon rule (runs continued, not fresh); not saved */
     double ver_x[GAIT_NPARAM];
+    /* early rejection (checkpoint version 9; docs/optimize.md) */
+    double rej_thr;              /* threshold of the next generation (HUGE_VAL: none) */
+    long rej_stopped;            /* candidates stopped early, all generations */
+    long rej_gens;               /* generations with at least one stopped candidate */
+    long rej_inexact;            /* generations whose selection may differ from a full one */
+    long rej_completed;          /* stopped candidates run on to their ends for the selection */
+    double sim_spent;            /* simulated seconds of all candidate runs */
+    double sim_saved;            /* simulated seconds not run (an upper bound: a stopped run might have fallen) */
+    double calls_spent;          /* derivative calls of all candidate runs */
 } state;
 
 /* Sets up the engine for s->n variables and lambda candidates (the box and
@@ -664,6 +683,8 @@ static void write_checkpoint(const state *s, const options *o)
     put_result(f, "verified_result", &s->ver_res);
     put_vec(f, "verified_x", s->ver_x, GAIT_NPARAM);
     fprintf(f, "verified_walked %a\n", s->ver_walked);
+    fprintf(f, "reject %d %a %ld %ld %ld %ld %a %a %a\n", o->no_reject, s->rej_thr, s->rej_stopped,
+            s->rej_gens, s->rej_inexact, s->rej_completed, s->sim_spent, s->sim_saved, s->calls_spent);
     fprintf(f, "end\n");
     finish_atomic(f, tmp, o->checkpoint);
 }
@@ -1025,6 +1046,21 @@ static int load_checkpoint(const char *path, options *o, state *s)
         s->ver_recheck = version < 8 && s->ver_have;
     } else
         s->ver_have = 0; /* no verification before version 5 */
+    if (version >= 9) {
+        rd_key(&r, "reject");
+        o->no_reject = (int)rd_l(&r);
+        s->rej_thr = rd_d(&r);
+        s->rej_stopped = rd_l(&r);
+        s->rej_gens = rd_l(&r);
+        s->rej_inexact = rd_l(&r);
+        s->rej_completed = rd_l(&r);
+        s->sim_spent = rd_d(&r);
+        s->sim_saved = rd_d(&r);
+        s->calls_spent = rd_d(&r);
+    } else { /* a search begun without early rejection goes on without it */
+        o->no_reject = 1;
+        s->rej_thr = HUGE_VAL;
+    }
     rd_key(&r, "end");
     free(buf);
     return r.bad ? -1 : 0;
@@ -1032,13 +1068,42 @@ static int load_checkpoint(const char *path, options *o, state *s)
 
 /* ============================================================ evaluation */
 
+/* Early rejection (docs/optimize.md): a candidate is stopped as soon as a
+ * proven lower bound of its rank key exceeds thr, a threshold fixed before
+ * its generation (HUGE_VAL: never). The band is the search's --speed-band
+ * (the key's lower bound at the duration's end is its band key). */
+typedef struct reject {
+    double thr;
+    double speed_lo, speed_hi;
+} reject;
+
+enum { REJ_NONE = 0, REJ_RUN = 1, REJ_HORIZON = 2 }; /* how a candidate was stopped */
+
+/* What one evaluation gives the search: the result, how long it walked,
+ * whether and how it was stopped early, and the lower bound of its key
+ * reached then (its key is above it). */
+typedef struct outcome {
+    double walked;          /* s walked (up to the horizon; for a stopped run, when stopped) */
+    double lb;              /* REJ_RUN: bound on R; REJ_HORIZON: the band key; else unused */
+    int stopped;            /* REJ_* */
+    double sim_t;           /* s simulated (the duration's run and its continuation) */
+    double calls;           /* derivative calls made */
+    int kept;               /* its sim is kept in this process (a stopped one can be run on) */
+} outcome;
+
+static double band_key_lh(double lo, double hi, const gait_result *r, double f);
+
 typedef struct pool {
     const double *X;        /* count x GAIT_NPARAM candidates */
     const gait_env *env;
     const gait_spec *spec;  /* the model */
     double horizon;         /* --horizon, s (0: off) */
+    const reject *rj;       /* NULL: no rejection */
+    gait_sim *sims;         /* per candidate, kept for completing a stopped one (NULL: none) */
+    const int *idx;         /* the candidates to run (NULL: 0 .. count-1) */
+    int complete;           /* 1: run stopped candidates on to their ends */
     gait_result *res;
-    double *walked;         /* s each walked (up to the horizon) */
+    outcome *out;
     int *status;
     int count;
     int next;               /* next candidate to take */
@@ -1052,26 +1117,73 @@ static int budget_stop(int st)
     return st == GAIT_EMAXEVALS || st == GAIT_EMAXSTEPS || st == GAIT_EHMIN;
 }
 
-/* gait_eval of x in env, and with a horizon longer than env's duration
- * (--horizon) a run that walks the duration is continued to the horizon
- * (gait_sim_extend): *walked is how long it walked, up to the horizon. The
- * result and the status are the duration's, bit for bit gait_eval's. */
-static int eval_horizon(const double *x, const gait_env *env, const gait_spec *spec,
-                        double horizon, gait_result *r, double *walked)
+/* Runs sim (just started, stopped by rejection in its duration, or stopped
+ * at the duration's end before its continuation) on to its end: with a
+ * horizon longer than env's duration (--horizon) a run that walks the
+ * duration is continued to the horizon (gait_sim_extend), and out->walked is
+ * how long it walked, up to the horizon. The result and the status are the
+ * duration's, bit for bit gait_eval's (stepping a sim in any pieces gives the
+ * same bits). With rj (early rejection) the run stops after the first step at
+ * which gait_sim_bound exceeds rj->thr (REJ_RUN; r is then the partial
+ * result), and a run that walks the duration is not continued when its band
+ * key, which the continuation can only raise, exceeds it (REJ_HORIZON).
+ * Which candidates stop, and when, depends on the candidate and rj->thr
+ * alone; a stopped sim can be passed here again (rj NULL) to complete it. */
+static int run_on(gait_sim *sim, const gait_env *env, double horizon, const reject *rj, gait_result *r,
+                  outcome *out)
 {
-    gait_sim sim;
-    int st = gait_sim_init_spec(&sim, x, env, spec);
-    if (st == GAIT_OK) st = gait_sim_run(&sim);
-    gait_sim_result(&sim, r);
-    *walked = r->t_fall;
-    if (st == GAIT_OK && r->end_reason == GAIT_END_TIME && horizon > env->duration &&
-        gait_sim_extend(&sim, horizon) == GAIT_OK) {
-        gait_result h;
-        gait_sim_run(&sim);
-        gait_sim_result(&sim, &h);
-        *walked = h.end_reason == GAIT_END_TIME ? horizon : h.t_end;
+    double thr = rj ? rj->thr : HUGE_VAL;
+    int st = GAIT_OK;
+    out->stopped = REJ_NONE;
+    out->lb = 0.0;
+    if (thr < HUGE_VAL)
+        while (gait_sim_step(sim) == GAIT_OK)
+            if (gait_sim_bound(sim) > thr) {
+                out->stopped = REJ_RUN;
+                break;
+            }
+    if (out->stopped == REJ_NONE) st = gait_sim_run(sim);
+    gait_sim_result(sim, r);
+    out->walked = r->t_fall;
+    out->sim_t = gait_sim_time(sim);
+    out->calls = (double)r->evals;
+    if (out->stopped == REJ_RUN) {
+        out->lb = gait_sim_bound(sim);
+        out->walked = gait_sim_time(sim);
+        return st;
+    }
+    if (st == GAIT_OK && r->end_reason == GAIT_END_TIME && horizon > env->duration) {
+        double bk = rj ? band_key_lh(rj->speed_lo, rj->speed_hi, r, r->objective) : 0.0;
+        if (thr < HUGE_VAL && bk > thr) {
+            out->stopped = REJ_HORIZON;
+            out->lb = bk;
+        } else if (gait_sim_extend(sim, horizon) == GAIT_OK) {
+            gait_result h;
+            gait_sim_run(sim);
+            gait_sim_result(sim, &h);
+            out->walked = h.end_reason == GAIT_END_TIME ? horizon : h.t_end;
+            out->sim_t = gait_sim_time(sim);
+            out->calls = (double)h.evals;
+        }
     }
     return st;
+}
+
+/* run_on for a fresh run of x, in sim (caller's storage, kept for a later
+ * completion) or, for a NULL sim, on the stack. */
+static int eval_horizon(const double *x, const gait_env *env, const gait_spec *spec,
+                        double horizon, const reject *rj, gait_sim *sim, gait_result *r, outcome *out)
+{
+    gait_sim local;
+    int st;
+    if (!sim) sim = &local;
+    st = gait_sim_init_spec(sim, x, env, spec);
+    if (st != GAIT_OK) {
+        gait_sim_result(sim, r);
+        memset(out, 0, sizeof *out);
+        return st;
+    }
+    return run_on(sim, env, horizon, rj, r, out);
 }
 
 /* How long x walks in a fresh run of env with its duration set to horizon
@@ -1089,10 +1201,19 @@ static double walk_fresh(const double *x, const gait_env *env, const gait_spec *
     return r.end_reason == GAIT_END_TIME ? horizon : r.t_end;
 }
 
-static void eval_one(pool *p, int i)
+/* Candidate j of the pool (index idx[j] with an index list): evaluated, or
+ * with p->complete, a stopped one run on to its end, from its kept sim if
+ * there is one, else from the start (the same bits). */
+static void eval_one(pool *p, int j)
 {
-    int st = eval_horizon(p->X + (size_t)i * GAIT_NPARAM, p->env, p->spec, p->horizon, &p->res[i],
-                          &p->walked[i]);
+    int i = p->idx ? p->idx[j] : j, st;
+    gait_sim *sim = p->sims ? &p->sims[i] : NULL;
+    if (p->complete && sim)
+        st = run_on(sim, p->env, p->horizon, NULL, &p->res[i], &p->out[i]);
+    else
+        st = eval_horizon(p->X + (size_t)i * GAIT_NPARAM, p->env, p->spec, p->horizon,
+                          p->complete ? NULL : p->rj, sim, &p->res[i], &p->out[i]);
+    p->out[i].kept = sim != NULL;
     if ((st != GAIT_OK && !budget_stop(st)) || !isfinite(p->res[i].objective))
         p->res[i].objective = GAIT_OBJECTIVE_INVALID;
     p->status[i] = st;
@@ -1115,20 +1236,11 @@ static void *worker(void *arg)
 /* Evaluates the count candidates on up to nthreads threads (the calling
  * thread is one of them). Result i belongs to candidate i whatever thread ran
  * it, so the outcome does not depend on nthreads or on scheduling. */
-static void eval_all(const double *X, int count, const gait_env *env, const gait_spec *spec,
-                     double horizon, gait_result *res, double *walked, int *status, int nthreads)
+static void run_pool(pool *pp, int nthreads)
 {
-    pool p;
+    pool p = *pp;
     pthread_t *tid;
-    int *ok, t, nt = nthreads < count ? nthreads : count;
-    p.X = X;
-    p.env = env;
-    p.spec = spec;
-    p.horizon = horizon;
-    p.res = res;
-    p.walked = walked;
-    p.status = status;
-    p.count = count;
+    int *ok, t, count = p.count, nt = nthreads < count ? nthreads : count;
     p.next = 0;
     if (nt <= 1) {
         int i;
@@ -1151,6 +1263,53 @@ static void eval_all(const double *X, int count, const gait_env *env, const gait
     pthread_mutex_destroy(&p.lock);
     free(tid);
     free(ok);
+}
+
+/* Evaluates the count candidates X (sims: storage to keep each one's sim
+ * in, or NULL) on up to nthreads threads; see run_pool. */
+static void eval_all(const double *X, int count, const gait_env *env, const gait_spec *spec,
+                     double horizon, const reject *rj, gait_sim *sims, gait_result *res, outcome *out,
+                     int *status, int nthreads)
+{
+    pool p;
+    memset(&p, 0, sizeof p);
+    p.X = X;
+    p.env = env;
+    p.spec = spec;
+    p.horizon = horizon;
+    p.rj = rj;
+    p.sims = sims;
+    p.res = res;
+    p.out = out;
+    p.status = status;
+    p.count = count;
+    run_pool(&p, nthreads);
+}
+
+/* Runs the stopped candidates idx[0..n-1] of a population on to their ends
+ * without rejection, from their kept sims (out[i].kept) or else from the
+ * start, on this process's nthreads threads: each result is then exactly
+ * that of an evaluation without rejection. */
+static void complete_stopped(const double *X, const int *idx, int n, const gait_env *env,
+                             const gait_spec *spec, double horizon, gait_sim *sims, gait_result *res,
+                             outcome *out, int *status, int nthreads)
+{
+    pool p;
+    int j, have = sims != NULL;
+    for (j = 0; j < n; j++) have &= out[idx[j]].kept;
+    memset(&p, 0, sizeof p);
+    p.X = X;
+    p.env = env;
+    p.spec = spec;
+    p.horizon = horizon;
+    p.sims = have ? sims : NULL;
+    p.idx = idx;
+    p.complete = 1;
+    p.res = res;
+    p.out = out;
+    p.status = status;
+    p.count = n;
+    run_pool(&p, nthreads);
 }
 
 /* ======================================================== the MPI back-end */
@@ -1181,12 +1340,14 @@ typedef struct mpi_job {
     gait_env env;
     gait_spec spec; /* --model */
     double horizon; /* --horizon */
+    int have_rj;    /* early rejection with rj */
+    reject rj;
 } mpi_job;
 
 typedef struct mpi_item {
     int index, status;
     gait_result res;
-    double walked;
+    outcome out;
 } mpi_item;
 
 static int mpi_rank, mpi_size;
@@ -1247,7 +1408,7 @@ static void mpi_send_work(mpi_dispatch *d, int w)
 
 /* Receives one batch of results (from any rank if src < 0) into res/status;
  * returns the sender. */
-static int mpi_take_results(mpi_item *items, int batch, int src, gait_result *res, double *walked,
+static int mpi_take_results(mpi_item *items, int batch, int src, gait_result *res, outcome *out,
                             int *status, int count, int *done)
 {
     MPI_Status st;
@@ -1265,7 +1426,7 @@ static int mpi_take_results(mpi_item *items, int batch, int src, gait_result *re
             MPI_Abort(MPI_COMM_WORLD, 2);
         }
         res[i] = items[k].res;
-        walked[i] = items[k].walked;
+        out[i] = items[k].out;
         status[i] = items[k].status;
     }
     *done += n;
@@ -1275,14 +1436,15 @@ static int mpi_take_results(mpi_item *items, int batch, int src, gait_result *re
 /* Rank 0: evaluates the count candidates X on all ranks, nthreads threads
  * each; the same contract as eval_all(). */
 static void mpi_eval_all(const double *X, int count, const gait_env *env, const gait_spec *spec,
-                         double horizon, gait_result *res, double *walked, int *status, int nthreads)
+                         double horizon, const reject *rj, gait_sim *sims, gait_result *res, outcome *out,
+                         int *status, int nthreads)
 {
     mpi_job job;
     mpi_dispatch d;
     mpi_item *items;
     int w, k, done = 0, flag, nbatch = (count + nthreads - 1) / nthreads;
     if (mpi_size <= 1) {
-        eval_all(X, count, env, spec, horizon, res, walked, status, nthreads);
+        eval_all(X, count, env, spec, horizon, rj, sims, res, out, status, nthreads);
         return;
     }
     memset(&job, 0, sizeof job);
@@ -1290,6 +1452,8 @@ static void mpi_eval_all(const double *X, int count, const gait_env *env, const 
     job.batch = nthreads;
     job.env = *env;
     job.horizon = horizon;
+    job.have_rj = rj != NULL;
+    if (rj) job.rj = *rj;
     job.spec = *spec;
     mpi_busy = 1;
     mpi_bcast(&job, (int)sizeof job, MPI_BYTE);
@@ -1307,16 +1471,16 @@ static void mpi_eval_all(const double *X, int count, const gait_env *env, const 
         if (d.next < d.count) { /* a batch of rank 0's own, then serve who has finished */
             int first = d.next, len = d.count - d.next < d.batch ? d.count - d.next : d.batch;
             d.next += len;
-            eval_all(X + (size_t)first * GAIT_NPARAM, len, env, spec, horizon, res + first, walked + first,
-                     status + first, nthreads);
+            eval_all(X + (size_t)first * GAIT_NPARAM, len, env, spec, horizon, rj, sims ? sims + first : NULL,
+                     res + first, out + first, status + first, nthreads);
             done += len;
             for (;;) {
                 MPI_Iprobe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
                 if (!flag) break;
-                mpi_send_work(&d, mpi_take_results(items, nthreads, -1, res, walked, status, count, &done));
+                mpi_send_work(&d, mpi_take_results(items, nthreads, -1, res, out, status, count, &done));
             }
         } else {
-            mpi_send_work(&d, mpi_take_results(items, nthreads, -1, res, walked, status, count, &done));
+            mpi_send_work(&d, mpi_take_results(items, nthreads, -1, res, out, status, count, &done));
         }
     }
     for (w = 1; w < mpi_size; w++) mpi_send_work(&d, w); /* the end, where not yet sent */
@@ -1334,7 +1498,7 @@ static void mpi_worker(void)
     mpi_job job;
     double *X = NULL;
     gait_result *res = NULL;
-    double *walked = NULL;
+    outcome *out = NULL;
     int *status = NULL, cap = 0, k;
     mpi_item *items = NULL;
     for (;;) {
@@ -1342,9 +1506,9 @@ static void mpi_worker(void)
         mpi_bcast(&job, (int)sizeof job, MPI_BYTE);
         if (job.count <= 0) break;
         if (job.count > cap) {
-            free(X); free(res); free(walked); free(status); free(items);
+            free(X); free(res); free(out); free(status); free(items);
             cap = job.count;
-            walked = xcalloc((size_t)cap, sizeof *walked);
+            out = xcalloc((size_t)cap, sizeof *out);
             X = xcalloc((size_t)cap * GAIT_NPARAM, sizeof *X);
             res = xcalloc((size_t)cap, sizeof *res);
             status = xcalloc((size_t)cap, sizeof *status);
@@ -1357,20 +1521,20 @@ static void mpi_worker(void)
             mpi_wait(&req, NULL);
             if (msg[1] <= 0) break;
             if (msg[0] < 0 || msg[1] > job.count - msg[0]) MPI_Abort(MPI_COMM_WORLD, 2);
-            eval_all(X + (size_t)msg[0] * GAIT_NPARAM, msg[1], &job.env, &job.spec, job.horizon, res + msg[0],
-                     walked + msg[0], status + msg[0], job.batch);
+            eval_all(X + (size_t)msg[0] * GAIT_NPARAM, msg[1], &job.env, &job.spec, job.horizon,
+                     job.have_rj ? &job.rj : NULL, NULL, res + msg[0], out + msg[0], status + msg[0], job.batch);
             for (k = 0; k < msg[1]; k++) {
                 memset(&items[k], 0, sizeof items[k]);
                 items[k].index = msg[0] + k;
                 items[k].status = status[msg[0] + k];
                 items[k].res = res[msg[0] + k];
-                items[k].walked = walked[msg[0] + k];
+                items[k].out = out[msg[0] + k];
             }
             MPI_Isend(items, (int)(msg[1] * sizeof *items), MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD, &req);
             mpi_wait(&req, NULL);
         }
     }
-    free(X); free(res); free(walked); free(status); free(items);
+    free(X); free(res); free(out); free(status); free(items);
 }
 
 /* Rank 0 at exit (a return from main, --help, or an error's exit(2)): tell the
@@ -1523,6 +1687,7 @@ static void print_command(FILE *f, const char *argv0, const options *o, const st
         fprintf(f, " --verify-multiplier %s", fmt_exact(b1, sizeof b1, o->verify_mult));
     if (o->have_target) fprintf(f, " --target-objective %s", fmt_exact(b1, sizeof b1, o->target));
     if (o->tolx != 1e-9) fprintf(f, " --tol-x %s", fmt_exact(b1, sizeof b1, o->tolx));
+    if (o->no_reject) fputs(" --no-reject", f);
     fprintf(f, " --threads %d", o->threads);
     fputc('\n', f);
 }
@@ -1534,13 +1699,18 @@ static void print_command(FILE *f, const char *argv0, const options *o, const st
  * ranks by and what "best" means; the objective that is reported is the
  * raw one. */
 #define SPEED_BAND_WEIGHT 1000.0 /* objective units per m/s outside the band */
-static double band_key(const options *o, const gait_result *r, double f)
+static double band_key_lh(double lo, double hi, const gait_result *r, double f)
 {
     double v;
-    if (!(o->speed_hi > 0) || !(f < GAIT_OBJECTIVE_INVALID)) return f;
-    if (r->j_fail > 0) return f + SPEED_BAND_WEIGHT * (0.01 + o->speed_lo + o->speed_hi);
-    v = r->speed < o->speed_lo ? o->speed_lo - r->speed : r->speed > o->speed_hi ? r->speed - o->speed_hi : 0.0;
+    if (!(hi > 0) || !(f < GAIT_OBJECTIVE_INVALID)) return f;
+    if (r->j_fail > 0) return f + SPEED_BAND_WEIGHT * (0.01 + lo + hi);
+    v = r->speed < lo ? lo - r->speed : r->speed > hi ? r->speed - hi : 0.0;
     return v > 0 ? f + SPEED_BAND_WEIGHT * (0.01 + v) : f;
+}
+
+static double band_key(const options *o, const gait_result *r, double f)
+{
+    return band_key_lh(o->speed_lo, o->speed_hi, r, f);
 }
 
 /* Horizon constraint (--horizon H): a candidate that did not walk H s (it
@@ -1646,6 +1816,7 @@ static void init_search(const options *o, state *s)
     s->lambda0 = s->es.lambda;
     s->run_gen0 = s->run_eval0 = 0;
     s->run_best_f = HUGE_VAL;
+    s->rej_thr = HUGE_VAL;
 }
 
 /* ================================================================ restarts */
@@ -1678,6 +1849,7 @@ static void start_new_run(const options *o, state *s)
         die("%s", "out of memory");
     free(m0);
     s->run_best_f = HUGE_VAL;
+    s->rej_thr = HUGE_VAL; /* a new population: no previous generation of this run */
     s->ref_f = HUGE_VAL;
     s->ref_gen = s->gen;
 }
@@ -1715,6 +1887,9 @@ static const char *run_stop_reason(const options *o, const state *s, char *buf, 
 typedef struct buffers {
     double *X, *fraw, *fsel, *sorted;
     gait_result *res;
+    outcome *out;
+    gait_sim *sims;             /* each candidate's sim, kept for completing a stopped one */
+    int *idx;
     double *walked;
     int *status;
 } buffers;
@@ -1727,13 +1902,16 @@ static void buffers_alloc(buffers *b, int lambda)
     b->sorted = xcalloc((size_t)lambda, sizeof(double));
     b->res = xcalloc((size_t)lambda, sizeof *b->res);
     b->walked = xcalloc((size_t)lambda, sizeof *b->walked);
+    b->out = xcalloc((size_t)lambda, sizeof *b->out);
+    b->sims = xcalloc((size_t)lambda, sizeof *b->sims);
+    b->idx = xcalloc((size_t)lambda, sizeof *b->idx);
     b->status = xcalloc((size_t)lambda, sizeof *b->status);
 }
 
 static void buffers_free(buffers *b)
 {
     free(b->X); free(b->fraw); free(b->fsel); free(b->sorted); free(b->res); free(b->walked);
-    free(b->status);
+    free(b->out); free(b->sims); free(b->idx); free(b->status);
 }
 
 /* --verify: gait_env_default (its integrator, tolerances and budgets) with
@@ -1760,7 +1938,11 @@ static void verify_vec(const options *o, state *s, const double *x, long gen, lo
     double key, walked, vh;
     verify_env(o, &v);
     vh = o->verify_horizon > 0 ? o->verify_horizon : o->horizon;
-    st = eval_horizon(x, &v, &o->spec, vh, &r, &walked);
+    {
+        outcome out;
+        st = eval_horizon(x, &v, &o->spec, vh, NULL, NULL, &r, &out);
+        walked = out.walked;
+    }
     s->ver_count++;
     if ((st != GAIT_OK && !budget_stop(st)) || !isfinite(r.objective)) return;
     /* with --verify-horizon: once the run continued to vh walks it, fresh
@@ -1851,6 +2033,7 @@ int main(int argc, char **argv)
     buffers b;
     int n, lambda, i, j, k, resumed = 0;
     double *X, *fraw, *fsel, *sorted, *walked;
+    outcome *out;
     gait_result *res;
     int *status;
     FILE *logf = NULL;
@@ -1902,7 +2085,7 @@ int main(int argc, char **argv)
     derive_box(&s);
     buffers_alloc(&b, lambda);
 #define BIND_BUFFERS() (X = b.X, fraw = b.fraw, fsel = b.fsel, sorted = b.sorted, res = b.res, \
-                        walked = b.walked, status = b.status)
+                        walked = b.walked, out = b.out, status = b.status)
     BIND_BUFFERS();
 
     printf("gait optimize: library %s, CMA-ES in %d of %d variables, lambda %d, mu %d, "
@@ -1932,7 +2115,7 @@ int main(int argc, char **argv)
         if (pos <= 0)
             fprintf(logf, "generation,evaluations,best,gen_best,gen_median,sigma,axis_ratio,"
                           "j_fail,j_vel,j_head,j_effort,speed,t_fall,invalid,elapsed_s,evals_per_s,"
-                          "run,lambda\n");
+                          "run,lambda,stopped,inexact,sim_s,calls\n");
         fflush(logf);
     }
 
@@ -1955,7 +2138,9 @@ int main(int argc, char **argv)
         /* generation 0: the start vector itself (does not enter CMA-ES) */
         int st;
         double t0 = now_s();
-        st = eval_horizon(s.start, &o.env, &o.spec, o.horizon, &s.best_res, &s.best_walked);
+        outcome out0;
+        st = eval_horizon(s.start, &o.env, &o.spec, o.horizon, NULL, NULL, &s.best_res, &out0);
+        s.best_walked = out0.walked;
         if (budget_stop(st))
             fprintf(stderr, "optimize: warning: the start vector was stopped by a budget: %s (scored "
                             "as a fall at %.3f s)\n", gait_status_string(st), s.best_res.t_end);
@@ -1986,8 +2171,8 @@ int main(int argc, char **argv)
     nevals_session0 = s.nevals;
 
     for (;;) {
-        double tg0, tg, rate, med, gbest_f, iqr;
-        int nvalid, ninv, nbudget, gbest, improved = 0, flags;
+        double tg0, tg, rate, med, gbest_f, iqr, rej_used, pen_before;
+        int nvalid, ninv, nbudget, nstop, inexact = 0, gbest, improved = 0, flags;
         const char *why;
 
         /* ---- the stop rules, from the (checkpointed) state: the whole
@@ -2036,22 +2221,79 @@ int main(int argc, char **argv)
         cmaes_ask(&s.es);
         for (k = 0; k < lambda; k++) to_params(&s, s.es.X + (size_t)k * n, X + (size_t)k * GAIT_NPARAM);
 
-        /* ---- evaluate in parallel */
-        eval_population(X, lambda, &o.env, &o.spec, o.horizon, res, walked, status, o.threads);
+        /* ---- evaluate in parallel, with early rejection against the
+         * threshold fixed by the previous generation (docs/optimize.md) */
+        rej_used = o.no_reject ? HUGE_VAL : s.rej_thr;
+        {
+            reject rj;
+            rj.thr = rej_used;
+            rj.speed_lo = o.speed_lo;
+            rj.speed_hi = o.speed_hi;
+            eval_population(X, lambda, &o.env, &o.spec, o.horizon, rj.thr < HUGE_VAL ? &rj : NULL, b.sims,
+                            res, out, status, o.threads);
+        }
+        for (k = 0, nstop = 0; k < lambda; k++) nstop += out[k].stopped != REJ_NONE;
+        s.rej_stopped += nstop;
+        s.rej_gens += nstop > 0;
+        /* ---- run on to their ends the stopped candidates that the
+         * selection needs: until at least mu finished ones rank below every
+         * stopped one's bound (with the penalty weight as it stands), the
+         * stopped ones with the lowest bounds, ties by index */
+        for (;;) {
+            int nbelow = 0, nneed, m = 0;
+            double lowest = HUGE_VAL;
+            for (k = 0; k < lambda; k++) {
+                fsel[k] = (out[k].stopped ? out[k].lb : rank_key(&o, &res[k], res[k].objective, out[k].walked)) +
+                          s.es.pen_base * s.es.dist[k];
+                if (out[k].stopped && fsel[k] < lowest) lowest = fsel[k];
+            }
+            if (!(lowest < HUGE_VAL)) break;
+            for (k = 0; k < lambda; k++)
+                if (!out[k].stopped && fsel[k] < lowest) nbelow++;
+            if (nbelow >= s.es.mu) break;
+            for (nneed = s.es.mu - nbelow; m < nneed; m++) {
+                int pick = -1;
+                for (k = 0; k < lambda; k++) {
+                    int taken = 0, q;
+                    for (q = 0; q < m; q++) taken |= b.idx[q] == k;
+                    if (out[k].stopped && !taken && (pick < 0 || fsel[k] < fsel[pick])) pick = k;
+                }
+                if (pick < 0) break;
+                b.idx[m] = pick;
+            }
+            complete_stopped(X, b.idx, m, &o.env, &o.spec, o.horizon, b.sims, res, out, status, o.threads);
+            s.rej_completed += m;
+        }
         s.nevals += lambda; /* s.es.counteval: by cmaes_tell */
 
-        /* ---- objective statistics */
+        /* ---- objective statistics; a stopped candidate counts with the
+         * lower bound it had reached (its R and key are above it) */
         ninv = 0;
         nvalid = 0;
         nbudget = 0;
-        gbest = 0;
+        nstop = 0;
+        gbest = -1;
         for (k = 0; k < lambda; k++) {
+            const outcome *ok_ = &out[k];
+            walked[k] = ok_->walked;
+            s.sim_spent += ok_->sim_t;
+            s.calls_spent += ok_->calls;
+            if (ok_->stopped) {
+                nstop++;
+                /* not run: the rest of the duration, and the continuation */
+                s.sim_saved += (o.env.duration - ok_->sim_t) +
+                               (o.horizon > o.env.duration ? o.horizon - o.env.duration : 0.0);
+                fraw[k] = ok_->stopped == REJ_RUN ? ok_->lb : res[k].objective;
+                sorted[nvalid++] = fraw[k];
+                continue;
+            }
             fraw[k] = res[k].objective;
             nbudget += budget_stop(status[k]);
             if ((status[k] != GAIT_OK && !budget_stop(status[k])) || fraw[k] >= GAIT_OBJECTIVE_INVALID)
                 ninv++;
             else sorted[nvalid++] = fraw[k];
-            if (rank_key(&o, &res[k], fraw[k], walked[k]) < rank_key(&o, &res[gbest], fraw[gbest], walked[gbest]))
+            if (gbest < 0 ||
+                rank_key(&o, &res[k], fraw[k], walked[k]) < rank_key(&o, &res[gbest], fraw[gbest], walked[gbest]))
                 gbest = k;
         }
         s.ninvalid += ninv;
@@ -2064,15 +2306,41 @@ int main(int argc, char **argv)
          * 1000x) - e.g. once the walker stops falling; per-variable factors
          * bmult grow where the mean drifts out of the box (cmaes_tell). */
         iqr = nvalid >= 2 ? quantile(sorted, nvalid, 0.75) - quantile(sorted, nvalid, 0.25) : 0.0;
-        for (k = 0; k < lambda; k++) fsel[k] = rank_key(&o, &res[k], fraw[k], walked[k]);
+        for (k = 0; k < lambda; k++)
+            fsel[k] = out[k].stopped ? out[k].lb : rank_key(&o, &res[k], fraw[k], walked[k]);
+        pen_before = s.es.pen_base;
         cmaes_penalize(&s.es, iqr, fsel);
         for (k = 0; k < lambda; k++) sorted[k] = fraw[k];
         qsort(sorted, (size_t)lambda, sizeof(double), cmp_double);
         med = lambda % 2 ? sorted[lambda / 2] : 0.5 * (sorted[lambda / 2 - 1] + sorted[lambda / 2]);
+        if (gbest < 0) { /* every candidate stopped: the generation's best is unknown */
+            gbest = 0;
+            for (k = 1; k < lambda; k++)
+                if (fsel[k] < fsel[gbest]) gbest = k;
+        }
         gbest_f = fraw[gbest];
-
-        /* ---- best so far (the evaluated, in-box vector) */
-        if (rank_key(&o, &res[gbest], gbest_f, walked[gbest]) <
+        /* ---- the rejection's bookkeeping: the selection is exactly that of
+         * a full evaluation when at least mu finished candidates rank below
+         * every stopped one's bound (so below its key; with the threshold
+         * chosen so, that is the usual case) and the
+         * penalty weight did not move with the stopped candidates' bounds in
+         * the IQR; the next threshold is the mu-th best key of this
+         * generation, and never below the best so far */
+        if (nstop > 0) {
+            int below = 0;
+            double lowest = HUGE_VAL; /* the lowest key a stopped candidate can have */
+            for (k = 0; k < lambda; k++)
+                if (out[k].stopped && fsel[k] < lowest) lowest = fsel[k];
+            for (k = 0; k < lambda; k++)
+                if (!out[k].stopped && fsel[k] < lowest) below++;
+            if (below < s.es.mu || s.es.pen_base != pen_before) {
+                s.rej_inexact++;
+                inexact = 1;
+            }
+        }
+        /* ---- best so far (the evaluated, in-box vector; a stopped
+         * candidate cannot be it: the threshold is never below it) */
+        if (!out[gbest].stopped && rank_key(&o, &res[gbest], gbest_f, walked[gbest]) <
             rank_key(&o, &s.best_res, s.best_f, s.best_walked)) {
             s.best_f = gbest_f;
             s.best_res = res[gbest];
@@ -2082,9 +2350,15 @@ int main(int argc, char **argv)
             memcpy(s.best_x, X + (size_t)gbest * GAIT_NPARAM, sizeof s.best_x);
             improved = 1;
         }
-        {
+        if (!out[gbest].stopped) {
             double gkey = rank_key(&o, &res[gbest], gbest_f, walked[gbest]);
             if (gkey < s.run_best_f) s.run_best_f = gkey;
+        }
+        if (!o.no_reject) { /* the next generation's threshold */
+            double bkey = rank_key(&o, &s.best_res, s.best_f, s.best_walked);
+            for (k = 0; k < lambda; k++) sorted[k] = fsel[k];
+            qsort(sorted, (size_t)lambda, sizeof(double), cmp_double);
+            s.rej_thr = sorted[s.es.mu - 1] > bkey ? sorted[s.es.mu - 1] : bkey;
         }
         if (!(s.ref_f < HUGE_VAL) || s.run_best_f < s.ref_f - o.patience_tol * fabs(s.ref_f)) {
             s.ref_f = s.run_best_f;
@@ -2125,15 +2399,18 @@ int main(int argc, char **argv)
                    left < left_run ? " (budget)" : o.restarts > 0 ? " (run)" : "");
             if (o.restarts > 0) printf("  [run %d, lambda %d]", s.restart, lambda);
             if (ninv) printf("  (%d invalid)", ninv);
+            if (nstop) printf("  (%d stopped early%s)", nstop, inexact ? ", selection not exact" : "");
             if (nbudget) printf("  (%d stopped by a budget, scored as falls)", nbudget);
             if (improved) printf("  *");
             printf("\n");
             fflush(stdout);
             if (logf) {
                 const gait_result *r = &res[gbest];
-                fprintf(logf, "%ld,%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.3f,%.3f,%d,%d\n",
+                fprintf(logf, "%ld,%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.3f,%.3f,%d,%d,"
+                              "%d,%d,%.6f,%.0f\n",
                         s.gen, s.nevals, s.best_f, gbest_f, med, s.es.sigma, dmax / dmin, r->j_fail, r->j_vel,
-                        r->j_head, r->j_effort, r->speed, r->t_fall, ninv, s.elapsed, rate, s.restart, lambda);
+                        r->j_head, r->j_effort, r->speed, r->t_fall, ninv, s.elapsed, rate, s.restart, lambda,
+                        nstop, inexact, s.sim_spent, s.calls_spent);
                 fflush(logf);
             }
         }
@@ -2142,7 +2419,7 @@ int main(int argc, char **argv)
         /* --verify-each: also the generation's best, when it ranks (by the
          * search's key) ahead of the verified best's key and is not the
          * best just verified */
-        else if (o.verify && o.verify_each &&
+        else if (o.verify && o.verify_each && !out[gbest].stopped &&
                  (!s.ver_have || rank_key(&o, &res[gbest], fraw[gbest], walked[gbest]) <
                                      rank_key(&o, &s.ver_res, s.ver_res.objective, s.ver_walked)))
             verify_vec(&o, &s, X + (size_t)gbest * GAIT_NPARAM, s.gen, s.nevals - lambda + gbest + 1);
@@ -2159,6 +2436,20 @@ int main(int argc, char **argv)
     print_terms(&s.best_res);
     printf("\n");
     if (o.out) printf("best vector: %s\n", o.out);
+    {   /* what the candidate runs cost, and what early rejection saved */
+        double per_s = s.sim_spent > 0 ? s.calls_spent / s.sim_spent : 0.0;
+        printf("simulated: %.1f s in %.0f derivative calls; early rejection %s: %ld candidates stopped in %ld "
+               "generations, %ld of them run on for the selection, %ld generations with a selection that may "
+               "differ from a full evaluation; %.1f s not simulated (at most; about %.0f derivative calls at %.0f "
+               "per simulated second)\n",
+               s.sim_spent, s.calls_spent, o.no_reject ? "off" : "on", s.rej_stopped, s.rej_gens, s.rej_completed,
+               s.rej_inexact, s.sim_saved, s.sim_saved * per_s, per_s);
+        if (logf)
+            fprintf(logf, "# simulated_s %.6f calls %.0f stopped %ld gens_with_stops %ld completed %ld inexact %ld "
+                          "saved_s_at_most %.6f saved_calls_estimate %.0f reject %s\n",
+                    s.sim_spent, s.calls_spent, s.rej_stopped, s.rej_gens, s.rej_completed, s.rej_inexact, s.sim_saved,
+                    s.sim_saved * per_s, o.no_reject ? "off" : "on");
+    }
     if (o.verify) {
         if (s.ver_have)
             printf("verified best (%ld verifications): generation %ld, objective %.17g under DOPRI5, "

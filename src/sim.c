@@ -688,6 +688,31 @@ static int end_return(const gait_sim *s)
     return GAIT_OK;
 }
 
+/* The number of 100 Hz objective samples a run of the given duration takes
+ * (t = k / sample_rate <= duration, as after_step computes them). */
+static double samples_in(double duration)
+{
+    double k = floor(duration * sample_rate);
+    while ((k + 1.0) / sample_rate <= duration) k += 1.0;
+    while (k > 0.0 && k / sample_rate > duration) k -= 1.0;
+    return k + 1.0;
+}
+
+double gait_sim_bound(const gait_sim *s)
+{
+    double n;
+    if (!sim_ok(s)) return GAIT_OBJECTIVE_INVALID;
+    if (s->end_reason != GAIT_END_NONE) {
+        gait_result r;
+        gait_sim_result(s, &r);
+        return r.objective;
+    }
+    /* the same operations as gait_sim_result's with J_fail = J_vel = 0 and
+     * the final sample count: each is monotone, so this is <= the final R */
+    n = samples_in(s->env.duration);
+    return s->model.spec.w_head * (s->jhead_sum / n) + s->effort_sum / (s->model.total_mass * n);
+}
+
 int gait_sim_run(gait_sim *s)
 {
     if (!sim_ok(s)) return GAIT_EINVAL;
