@@ -42,8 +42,8 @@ static const gait_spec default_spec = {
      {0.02, -0.01}},
     {{0.0, 0.0}, {0.0, 0.0}, {0.0, -0.50}, {0.0, -0.50}, {0.0, 0.0}, {0.0, -0.50}, {0.0, -0.50}},
     {0.0, 0.80},                 /* head */
-    {-0.04, -0.08}, {0.16, -0.08}, /* heel, ball */
-    0.01,                        /* sphere radius */
+    {-0.034, -0.06}, {0.136, -0.06}, /* heel, ball (model.md version 2; version 1: docs/models/v1.txt) */
+    0.03,                        /* sphere radius */
     9.81,                        /* gravity */
     {-0.10, 0.35}, 0.15,         /* backpack position, inertia per kg */
     /* contact: the paper's stiffness, dissipation, friction */
