@@ -70,6 +70,7 @@ case " $now " in *" --verify-horizon "*) verify=1 ;; esac
 # one search: start or resume, log its wall time
 run_one() {
     s=$1
+    shift
     base="$dir/${name}_s$s"
     t0=$(date +%s)
     if [ -f "$base.ckpt" ]; then
@@ -97,7 +98,6 @@ for s in $seeds; do
     pids="$pids $!"
     n=$((n + 1))
     if [ "$n" -ge "$jobs" ]; then
-        set -- "$@" # keep the options
         oldest=${pids# }; oldest=${oldest%% *}
         wait "$oldest" || true
         pids=${pids#* "$oldest"}
