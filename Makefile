@@ -12,6 +12,8 @@
 #   make stability        docs/stability.tsv (make check-stability: presets walk 120 s)
 #   make model-study      docs/model_study.md and its figures from the study's runs
 #                         (make model-study-check: the committed ones are current)
+#   make ensemble         docs/ensemble.md from the independent searches of docs/runs/ensemble/
+#                         (make ensemble-check: the committed page is current)
 #   make web              the page build/web/gait.html (docs/web.md); make check-web
 #   make fuzz             libFuzzer targets (docs/hardening.md)
 #   make install          PREFIX=/usr/local, DESTDIR honoured (with the man page gait.1)
@@ -116,7 +118,7 @@ ARCHIVE_CHECK ?= 1
 .SUFFIXES:
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx check-stability stability \
-        check-valgrind check-bits run bench reproduce reproduce-beyond results results-check model-study model-study-check install \
+        check-valgrind check-bits run bench reproduce reproduce-beyond results results-check model-study model-study-check ensemble ensemble-check install \
         uninstall check-install stack-sizes clean FORCE help check-docs
 
 all: lib examples
@@ -195,6 +197,7 @@ check:
 	$(MAKE) check-web
 	$(MAKE) results-check
 	$(MAKE) model-study-check
+	$(MAKE) ensemble-check
 	$(MAKE) check-stability
 
 # Every command line of the ```sh blocks of README.md and docs/cli.md, run in
@@ -325,6 +328,19 @@ model-study: $(BUILD)/walk $(BUILD)/swing $(BUILD)/gait $(BUILD)/results
 model-study-check: $(BUILD)/walk $(BUILD)/swing $(BUILD)/gait $(BUILD)/results
 	sh examples/model_study.sh $(BUILD) $(BUILD)/model-study-check/model_study.md --quick
 	sh tests/check_model_study.sh docs/model_study.md $(BUILD)/model-study-check/model_study.md
+
+# docs/ensemble.md (issue 29) from the independent searches of
+# docs/runs/ensemble/ (examples/ensemble.sh runs them; examples/ensemble_table.sh
+# tabulates them: each verified best evaluated again by build/walk; seconds).
+ensemble: $(BUILD)/walk
+	sh examples/ensemble_table.sh $(BUILD) docs/runs/ensemble docs/ensemble.md
+
+# docs/ensemble.md regenerated under $(BUILD) and compared with the committed one.
+ensemble-check: $(BUILD)/walk
+	@mkdir -p $(BUILD)/ensemble-check
+	sh examples/ensemble_table.sh $(BUILD) docs/runs/ensemble $(BUILD)/ensemble-check/ensemble.md
+	cmp $(BUILD)/ensemble-check/ensemble.md docs/ensemble.md
+	@echo "ensemble-check: docs/ensemble.md is up to date"
 
 # Fails if docs/ is not what `make results` would write now (a stale page).
 results-check: $(BUILD)/results $(BUILD)/exo

@@ -77,8 +77,11 @@ static const double contract40_params[GAIT_NPARAM] = {
 static const double contract60_params[GAIT_NPARAM] = {
 #include "preset_contract60.def"
 };
-#define WEAK(sol, gas) "mtu.SOL.fmax " sol "\nmtu.GAS.fmax " gas "\n"
-#define CONTRACT(sol, gas) "mtu.SOL.lopt " sol "\nmtu.GAS.lopt " gas "\n"
+/* Model version 1's foot (docs/models/v1.txt): the gaits found under version
+ * 1 carry it until they are found again under version 2 (issue 29). */
+#define V1 "sphere_radius 0.01\nheel_x -0.04\nheel_y -0.08\nball_x 0.16\nball_y -0.08\n"
+#define WEAK(sol, gas) V1 "mtu.SOL.fmax " sol "\nmtu.GAS.fmax " gas "\n"
+#define CONTRACT(sol, gas) V1 "mtu.SOL.lopt " sol "\nmtu.GAS.lopt " gas "\n"
 
 /* Chain order (docs/experiments.md): level -> load8 -> load16 -> load24 ->
  * load32, and level -> incline5 -> incline10 -> incline15 -> incline20, with
@@ -86,31 +89,31 @@ static const double contract60_params[GAIT_NPARAM] = {
  * loads are 10, 20, 30, 40 % of the 80 kg body. */
 static const preset presets[] = {
     {"level", "level ground, unloaded (the shipped default)", 0.0, 0.0, level_params, 1.45, 1.55, NULL},
-    {"load8", "level ground, 8 kg backpack (10 % of body mass)", 0.0, 8.0, load8_params, 1.45, 1.55, NULL},
-    {"load16", "level ground, 16 kg backpack (20 % of body mass)", 0.0, 16.0, load16_params, 1.45,
-     1.55, NULL},
-    {"load24", "level ground, 24 kg backpack (30 % of body mass)", 0.0, 24.0, load24_params, 1.45,
-     1.55, NULL},
-    {"load32", "level ground, 32 kg backpack (40 % of body mass)", 0.0, 32.0, load32_params, 1.45,
-     1.55, NULL},
-    {"incline5", "5 deg uphill, unloaded", 5.0, 0.0, incline5_params, 1.45, 1.55, NULL},
-    {"incline10", "10 deg uphill, unloaded", 10.0, 0.0, incline10_params, 1.45, 1.55, NULL},
-    {"incline15", "15 deg uphill, unloaded", 15.0, 0.0, incline15_params, 1.45, 1.55, NULL},
+    {"load8", "level ground, 8 kg backpack (10 % of body mass); model version 1", 0.0, 8.0, load8_params, 1.45, 1.55, V1},
+    {"load16", "level ground, 16 kg backpack (20 % of body mass); model version 1", 0.0, 16.0, load16_params, 1.45,
+     1.55, V1},
+    {"load24", "level ground, 24 kg backpack (30 % of body mass); model version 1", 0.0, 24.0, load24_params, 1.45,
+     1.55, V1},
+    {"load32", "level ground, 32 kg backpack (40 % of body mass); model version 1", 0.0, 32.0, load32_params, 1.45,
+     1.55, V1},
+    {"incline5", "5 deg uphill, unloaded; model version 1", 5.0, 0.0, incline5_params, 1.45, 1.55, V1},
+    {"incline10", "10 deg uphill, unloaded; model version 1", 10.0, 0.0, incline10_params, 1.45, 1.55, V1},
+    {"incline15", "15 deg uphill, unloaded; model version 1", 15.0, 0.0, incline15_params, 1.45, 1.55, V1},
     /* below the paper's band: the fastest climb the model sustains (issue 21) */
-    {"incline20", INCLINE20_DESCRIPTION, 20.0, 0.0, incline20_params, INCLINE20_SPEED_LO,
-     INCLINE20_SPEED_HI, NULL},
+    {"incline20", INCLINE20_DESCRIPTION "; model version 1", 20.0, 0.0, incline20_params, INCLINE20_SPEED_LO,
+     INCLINE20_SPEED_HI, V1},
     /* plantarflexor deficits, each chain from level (docs/deficits.md) */
-    {"weak40", "level, SOL and GAS F_max -40 % (plantarflexor weakness)", 0.0, 0.0, weak40_params,
+    {"weak40", "level, SOL and GAS F_max -40 % (plantarflexor weakness); model version 1", 0.0, 0.0, weak40_params,
      1.45, 1.55, WEAK("2400", "900")},
-    {"weak60", "level, SOL and GAS F_max -60 % (plantarflexor weakness)", 0.0, 0.0, weak60_params,
+    {"weak60", "level, SOL and GAS F_max -60 % (plantarflexor weakness); model version 1", 0.0, 0.0, weak60_params,
      1.45, 1.55, WEAK("1600", "600")},
-    {"weak80", "level, SOL and GAS F_max -80 % (plantarflexor weakness)", 0.0, 0.0, weak80_params,
+    {"weak80", "level, SOL and GAS F_max -80 % (plantarflexor weakness); model version 1", 0.0, 0.0, weak80_params,
      1.45, 1.55, WEAK("800", "300")},
-    {"contract20", "level, SOL and GAS l_opt -20 % (plantarflexor contracture)", 0.0, 0.0,
+    {"contract20", "level, SOL and GAS l_opt -20 % (plantarflexor contracture); model version 1", 0.0, 0.0,
      contract20_params, 1.45, 1.55, CONTRACT("0.032", "0.04")},
-    {"contract40", "level, SOL and GAS l_opt -40 % (plantarflexor contracture)", 0.0, 0.0,
+    {"contract40", "level, SOL and GAS l_opt -40 % (plantarflexor contracture); model version 1", 0.0, 0.0,
      contract40_params, 1.45, 1.55, CONTRACT("0.024", "0.03")},
-    {"contract60", "level, SOL and GAS l_opt -60 % (plantarflexor contracture)", 0.0, 0.0,
+    {"contract60", "level, SOL and GAS l_opt -60 % (plantarflexor contracture); model version 1", 0.0, 0.0,
      contract60_params, 1.45, 1.55, CONTRACT("0.016", "0.02")},
 };
 

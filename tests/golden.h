@@ -1,7 +1,8 @@
 /* golden.h - golden objectives, to the bit (docs/determinism.md).
  *
  * gait_eval of the shipped default (gait_params_default) and of the initial
- * guess (gait_params_guess), both at gait_env_default(). The library uses only
+ * guess (gait_params_guess), both at gait_env_default() under model.md
+ * version 2 (gait_spec_default). The library uses only
  * IEEE-754 basic arithmetic and its own elementary functions, so every
  * configuration listed in docs/determinism.md must give exactly these bits:
  * tests/test_walk.c, tests/test_sim.c and tests/bits.c (make check-bits)
@@ -12,7 +13,10 @@
 #ifndef GAIT_TEST_GOLDEN_H
 #define GAIT_TEST_GOLDEN_H
 
-#define GOLDEN_DEFAULT_OBJECTIVE 0x1.6ea3de6982647p+1 /* 2.8643758788282727 */
-#define GOLDEN_GUESS_OBJECTIVE 0x1.2be59e14f0f7dp+3   /* 9.3717794808396722 */
+#define GOLDEN_DEFAULT_OBJECTIVE 0x1.69b5a2a8353e8p+1 /* 2.825855571873479 */
+#define GOLDEN_GUESS_OBJECTIVE 0x1.156d719b0c67p+3    /* 8.669609835461614 */
+/* Model version 1 (docs/models/v1.txt) with its shipped default
+ * (docs/runs/v1/level.txt): the default before model version 2 (issue 29) */
+#define GOLDEN_V1_DEFAULT_OBJECTIVE 0x1.6ea3de6982647p+1 /* 2.8643758788282727 */
 
 #endif

@@ -13,6 +13,7 @@
  *     and a reason, and leave the spec untouched. */
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "harness.h"
@@ -60,6 +61,58 @@ static int named(const gait_spec *sp, const char *field)
     return ok;
 }
 
+/* The file at path (relative to the repository's top, where make test runs)
+ * in a malloc'd buffer, NUL-terminated; NULL if unreadable. */
+static char *slurp(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    char *buf = NULL;
+    long n;
+    if (!f) return NULL;
+    if (fseek(f, 0, SEEK_END) == 0 && (n = ftell(f)) >= 0 && fseek(f, 0, SEEK_SET) == 0 &&
+        (buf = malloc((size_t)n + 1)) != NULL) {
+        *len = fread(buf, 1, (size_t)n, f);
+        buf[*len] = '\0';
+    }
+    fclose(f);
+    return buf;
+}
+
+/* Model version 1 stays reachable (issue 29): docs/models/v1.txt over the
+ * default is version 1's foot, and with version 1's default vector
+ * (docs/runs/v1/level.txt) gives that default's golden objective. */
+static void test_model_v1(void)
+{
+    gait_spec v1, d;
+    gait_result r;
+    double p[GAIT_NPARAM];
+    size_t nm = 0, np = 0;
+    int line = 0;
+    char *model = slurp("docs/models/v1.txt", &nm), *params = slurp("docs/runs/v1/level.txt", &np);
+    CHECK(model != NULL && params != NULL);
+    if (!model || !params) { free(model); free(params); return; }
+    gait_spec_default(&d);
+    CHECK(d.sphere_radius == 0.03 && d.heel[0] == -0.034 && d.heel[1] == -0.06 && d.ball[0] == 0.136 &&
+          d.ball[1] == -0.06); /* version 2 */
+    v1 = d;
+    CHECK(gait_spec_parse(model, nm, &v1, &line, NULL) == GAIT_OK);
+    CHECK(v1.sphere_radius == 0.01 && v1.heel[0] == -0.04 && v1.heel[1] == -0.08 && v1.ball[0] == 0.16 &&
+          v1.ball[1] == -0.08);
+    v1.sphere_radius = d.sphere_radius; /* nothing else differs */
+    memcpy(v1.heel, d.heel, sizeof v1.heel);
+    memcpy(v1.ball, d.ball, sizeof v1.ball);
+    CHECK(memcmp(&v1, &d, offsetof(gait_spec, toe_off_debounce) + sizeof(double)) == 0);
+    v1 = d;
+    CHECK(gait_spec_parse(model, nm, &v1, &line, NULL) == GAIT_OK);
+    gait_params_default(p);
+    CHECK(gait_params_parse(params, np, p, &line) == GAIT_OK);
+    CHECK(gait_eval_spec(p, NULL, &v1, &r) == GAIT_OK && r.objective == GOLDEN_V1_DEFAULT_OBJECTIVE);
+    /* and under version 2 that vector is another gait */
+    CHECK(gait_eval_spec(p, NULL, &d, &r) == GAIT_OK && r.objective != GOLDEN_V1_DEFAULT_OBJECTIVE);
+    free(model);
+    free(params);
+}
+
 void test_spec(void)
 {
     gait_spec d, e, back;
@@ -72,6 +125,7 @@ void test_spec(void)
     int line = 0;
     const char *why = NULL;
 
+    test_model_v1();
     gait_params_default(p);
     gait_spec_default(&d);
     CHECK(gait_spec_check(&d) == GAIT_OK && gait_spec_invalid(&d, NULL) == NULL);
