@@ -455,6 +455,22 @@ EXAMPLE_SMOKE += $(OPT_HSMOKE) --out $(BUILD)/smoke_hz.txt --verify $(BUILD)/smo
     grep -q 'walked 0.9 of 0.9 s' $(BUILD)/smoke_hz.out && \
     grep -q '^\# gait optimize: verified objective' $(BUILD)/smoke_hz_v.txt || \
     { echo 'make test: the optimize --verify-horizon checks failed' >&2; exit 1; };
+# early rejection (docs/optimize.md): candidates are stopped (the search's
+# output says so), and the search is the same bits on 1 and 2 threads and
+# when interrupted and resumed (its checkpoint's rejection counters too)
+OPT_RSMOKE = $(BUILD)/optimize --gens 4 --pop 8 --duration 1 --horizon 2 --sigma-rel 0.005 \
+    --env integrator=rkc --seed 7
+EXAMPLE_SMOKE += $(OPT_RSMOKE) --threads 1 --out $(BUILD)/smoke_rj1.txt --checkpoint $(BUILD)/smoke_rj1.ckpt \
+        > $(BUILD)/smoke_rj1.out && \
+    $(OPT_RSMOKE) --threads 2 --out $(BUILD)/smoke_rj2.txt --checkpoint $(BUILD)/smoke_rj2.ckpt >/dev/null && \
+    $(OPT_RSMOKE) --threads 1 --max-evals 17 --out $(BUILD)/smoke_rj3.txt \
+        --checkpoint $(BUILD)/smoke_rj3.ckpt >/dev/null && \
+    $(BUILD)/optimize --resume $(BUILD)/smoke_rj3.ckpt --max-evals 0 --threads 2 >/dev/null && \
+    grep -q 'stopped early' $(BUILD)/smoke_rj1.out && \
+    cmp $(BUILD)/smoke_rj1.txt $(BUILD)/smoke_rj2.txt && cmp $(BUILD)/smoke_rj1.txt $(BUILD)/smoke_rj3.txt && \
+    [ "$$(grep '^reject' $(BUILD)/smoke_rj1.ckpt)" = "$$(grep '^reject' $(BUILD)/smoke_rj2.ckpt)" ] && \
+    [ "$$(grep '^reject' $(BUILD)/smoke_rj1.ckpt)" = "$$(grep '^reject' $(BUILD)/smoke_rj3.ckpt)" ] || \
+    { echo 'make test: the optimize early-rejection checks failed' >&2; exit 1; };
 # ------------------------------------------------- the gait tool (issue 9)
 # build/gait (examples/gait.c) and its header-only writers (examples/*.h);
 # `make install` also installs it, with the optimiser and the gait-cycle

@@ -331,8 +331,79 @@ static void test_overflowing_start(void)
     CHECK(gait_sim_frame_at(&sim, 0.05, &f) == GAIT_OK && frame_finite(&f));
 }
 
+/* gait_sim_bound (early rejection, docs/optimize.md): at every step end a
+ * lower bound of the final objective, non-decreasing, the final objective
+ * itself once the run has ended; for a run that walks, for one that falls
+ * (the guess on a 10 deg slope falls within 10 s) and after gait_sim_extend.
+ * A bound from the current sample count (the objective "so far") would not
+ * be one: it is checked to exceed the final value somewhere, so this test
+ * fails for that wrong bound. */
+static void check_bound(const double *p, const gait_env *env, int expect_fall)
+{
+    static gait_sim sim;
+    gait_result r, now;
+    double prev = -1.0, b;
+    long above = 0, decrease = 0, steps = 0, naive_above = 0;
+    CHECK(gait_sim_init(&sim, p, env) == GAIT_OK);
+    CHECK(gait_sim_bound(&sim) >= 0.0);
+    while (gait_sim_step(&sim) == GAIT_OK) {
+        b = gait_sim_bound(&sim);
+        if (b < prev) decrease++;
+        prev = b;
+        steps++;
+        gait_sim_result(&sim, &now);
+        if (now.j_head * 25.0 + now.j_effort > b * 1.001) naive_above++; /* the so-far R is larger */
+    }
+    gait_sim_result(&sim, &r);
+    CHECK(gait_sim_bound(&sim) == r.objective);
+    CHECK(steps > 1000 && decrease == 0 && prev <= r.objective);
+    CHECK((r.j_fail > 0) == expect_fall);
+    /* replay: every step's bound below the final objective */
+    CHECK(gait_sim_init(&sim, p, env) == GAIT_OK);
+    while (gait_sim_step(&sim) == GAIT_OK)
+        if (gait_sim_bound(&sim) > r.objective) above++;
+    CHECK(above == 0);
+    CHECK(naive_above > 0);
+    printf("info: gait_sim_bound over %ld steps: last %.6g before the end, final R %.6g%s\n", steps, prev,
+           r.objective, expect_fall ? " (a fall)" : "");
+}
+
+static void test_bound(void)
+{
+    static gait_sim sim;
+    double p[GAIT_NPARAM];
+    gait_env e;
+    gait_result r, h;
+    double b;
+    gait_params_default(p);
+    gait_env_default(&e);
+    e.duration = 3.0;
+    check_bound(p, &e, 0);
+    gait_params_guess(p);
+    e.incline = 10.0 * GAIT_PI / 180.0;
+    e.duration = 10.0;
+    check_bound(p, &e, 1);
+    /* extended: the bound is the longer duration's */
+    gait_params_default(p);
+    gait_env_default(&e);
+    e.duration = 2.0;
+    CHECK(gait_sim_init(&sim, p, &e) == GAIT_OK && gait_sim_run(&sim) == GAIT_OK);
+    gait_sim_result(&sim, &r);
+    CHECK(gait_sim_extend(&sim, 4.0) == GAIT_OK);
+    b = gait_sim_bound(&sim);
+    CHECK(b < r.objective && b > 0.4 * r.objective); /* about half of the 2 s R: half the samples of 4 s */
+    gait_sim_run(&sim);
+    gait_sim_result(&sim, &h);
+    CHECK(b <= h.objective && gait_sim_bound(&sim) == h.objective);
+    /* refused input */
+    CHECK(gait_sim_bound(NULL) == GAIT_OBJECTIVE_INVALID);
+    memset(&sim, 0, sizeof sim);
+    CHECK(gait_sim_bound(&sim) == GAIT_OBJECTIVE_INVALID);
+}
+
 void test_step(void)
 {
+    test_bound();
     test_advance_bad_input();
     test_budgets();
     test_overflowing_start();
