@@ -93,8 +93,8 @@ expect "the fall is reported" "grep -q 'FELL' '$tmp/out'"
 
 # strides are counted over the whole run, however long (they used to stop
 # at the 64th right heel strike): strides = right heel strikes - 3, the
-# first two strides being left out; 72 s of the previous default (walks 200 s)
-check "eval of a long run" 0 "$gait" eval --params docs/runs/level/root.txt --duration 72 --json
+# first two strides being left out; 72 s of a version-1 default (walks 200 s)
+check "eval of a long run" 0 "$gait" eval --params docs/runs/level/root.txt --model docs/models/v1.txt --duration 72 --json
 hs=$(sed -n 's/.*"heel_strikes_right": \([0-9]*\),.*/\1/p' "$tmp/out")
 ns=$(sed -n 's/.*"strides": \([0-9]*\),.*/\1/p' "$tmp/out")
 expect "a long run: $ns strides of $hs right heel strikes" "[ -n '$hs' ] && [ '$hs' -gt 66 ] && [ '$ns' -eq \$(($hs - 3)) ]"

@@ -7,7 +7,11 @@
  * material point at the midpoint of the overlap, no force at all from a
  * sphere that does not touch or separates fast. The expected values are
  * written here from the spec; sphere centres come from gait_point (tested
- * in test_dynamics.c). */
+ * in test_dynamics.c) and the radius r from the model (m->sphere_radius,
+ * checked against model.md's 0.03 m), so the laws are tested as laws; the
+ * posed tests run on model.md version 2's foot (the default) and again on
+ * version 1's (r = 0.01 m at (-0.04, -0.08), (0.16, -0.08): docs/models/v1.txt),
+ * a model whose contact differs in r and the sphere centres alone. */
 #include <math.h>
 #include <string.h>
 #include "../gait.h"
@@ -16,7 +20,7 @@
 /* model.md sec. 5 */
 #define HC_K 9.4281e5 /* N m^-1.5 */
 #define HC_C 2.0      /* s/m */
-#define RADIUS 0.01   /* m */
+#define RADIUS 0.03   /* m, version 2 (sec. 2); version 1: 0.01 */
 
 static double spec_normal(double h, double hdot)
 {
@@ -106,7 +110,7 @@ static double clearance(const gait_model *m, const double *q, int sphere)
 {
     double c[2];
     gait_point(m, q, NULL, m->sphere_point[sphere], c, NULL);
-    return c[0] * m->ground_n[0] + c[1] * m->ground_n[1] - RADIUS;
+    return c[0] * m->ground_n[0] + c[1] * m->ground_n[1] - m->sphere_radius;
 }
 
 /* Puts the hip at x and at the height where sphere `sphere` penetrates the
@@ -118,7 +122,7 @@ static void place(const gait_model *m, double *q, double x, int sphere, double h
     q[GAIT_Q_X] = 0.0, q[GAIT_Q_Y] = 0.0;
     gait_point(m, q, NULL, m->sphere_point[sphere], c0, NULL);
     q[GAIT_Q_X] = x;
-    q[GAIT_Q_Y] = (RADIUS - h - (c0[0] + x) * n[0]) / n[1] - c0[1];
+    q[GAIT_Q_Y] = (m->sphere_radius - h - (c0[0] + x) * n[0]) / n[1] - c0[1];
 }
 
 /* Expected contact of sphere 0 (heel_r) from the spec: the foot's material
@@ -127,7 +131,7 @@ static void expected_heel(const gait_model *m, const double *q, const double *qd
                           double f[2], double p[2])
 {
     const double *n = m->ground_n, *t = m->ground_t;
-    double c[2], vc[2], v[2], d = RADIUS - 0.5 * h, fn, s;
+    double c[2], vc[2], v[2], d = m->sphere_radius - 0.5 * h, fn, s;
     double w = -qd[GAIT_Q_LEAN] + qd[GAIT_Q_HIP_R] - qd[GAIT_Q_KNEE_R] + qd[GAIT_Q_ANKLE_R];
     gait_point(m, q, qd, GAIT_PT_HEEL_R, c, vc);
     p[0] = c[0] - d * n[0];
@@ -173,13 +177,25 @@ static void heel_pose(const gait_model *m, double *q, double x, double h)
     place(m, q, x, 0, h);
 }
 
-static void test_level(void)
+/* Model version 1's foot (model.md's opening note; docs/models/v1.txt): the
+ * default with r = 0.01 m, heel (-0.04, -0.08), ball (0.16, -0.08). */
+static void spec_v1(gait_spec *sp)
+{
+    gait_spec_default(sp);
+    sp->sphere_radius = 0.01;
+    sp->heel[0] = -0.04, sp->heel[1] = -0.08;
+    sp->ball[0] = 0.16, sp->ball[1] = -0.08;
+}
+
+static void test_level(const gait_spec *sp)
 {
     const double h = 0.0037, fn0 = HC_K * 0.0037 * sqrt(0.0037);
     gait_model m;
-    double q[GAIT_NQ], qd[GAIT_NQ] = {0}, f[GAIT_NSPHERE][2], p[GAIT_NSPHERE][2], c[2];
+    double q[GAIT_NQ], qd[GAIT_NQ] = {0}, f[GAIT_NSPHERE][2], p[GAIT_NSPHERE][2], c[2], r, stand;
     int i;
-    CHECK(gait_model_init(&m, 0.0, 0.0) == GAIT_OK);
+    CHECK(gait_model_init_spec(&m, sp, 0.0, 0.0) == GAIT_OK);
+    r = m.sphere_radius;
+    CHECK(r == sp->sphere_radius);
     heel_pose(&m, q, 0.4371, h);
     CHECK_NEAR(clearance(&m, q, 0), -h, 1e-15);
     for (i = 1; i < GAIT_NSPHERE; i++) CHECK(clearance(&m, q, i) > 0.005);
@@ -190,7 +206,9 @@ static void test_level(void)
     CHECK(f[0][0] == 0.0);
     gait_point(&m, q, NULL, GAIT_PT_HEEL_R, c, NULL);
     CHECK_NEAR(p[0][0], c[0], 1e-15);
-    CHECK_NEAR(p[0][1], c[1] - (0.01 - 0.5 * h), 1e-15);
+    CHECK_NEAR(p[0][1], c[1] - (r - 0.5 * h), 1e-15);
+    /* on level ground the centre is at y = r - h, so p_y = (r - h) - (r - h/2)
+     * = -h/2 = -0.00185 m whatever the radius */
     CHECK_NEAR(p[0][1], -0.00185, 1e-14);
     for (i = 1; i < GAIT_NSPHERE; i++) CHECK(f[i][0] == 0.0 && f[i][1] == 0.0);
 
@@ -218,7 +236,9 @@ static void test_level(void)
         double fe[2], pe[2], vc[2];
         expected_heel(&m, q, qd, h, fe, pe);
         gait_point(&m, q, qd, GAIT_PT_HEEL_R, c, vc);
-        /* the centre's slip differs by w (r - h/2) = 0.0258 m/s */
+        /* the centre's slip differs by w (r - h/2): 3.17 (0.03 - 0.00185) =
+         * 0.0892 m/s for version 2's foot, 3.17 (0.01 - 0.00185) = 0.0258
+         * m/s for version 1's */
         CHECK(fabs(fabs(fe[0]) - spec_mu(vc[0]) * fe[1]) > 0.01 * fe[1]);
     }
     /* separating fast, still sliding: no force at all, no friction either */
@@ -229,16 +249,22 @@ static void test_level(void)
     qd[GAIT_Q_Y] = 0.1139;
     check_heel_only(&m, q, qd, h, 1);
 
-    /* all four spheres: standing with the feet flat, 2.9 mm deep */
+    /* all four spheres: standing with the feet flat, 2.9 mm deep. With the
+     * spheres just touching the hip is at r - heel_y + 0.5 + 0.5 (sec. 2):
+     * 0.03 + 0.06 + 1.0 = 1.09 m in version 2, 0.01 + 0.08 + 1.0 = 1.09 m in
+     * version 1 (the sole 0.09 m below the ankle in both) */
+    CHECK(sp->heel[1] == sp->ball[1]); /* a flat sole */
+    stand = r - sp->heel[1] + 0.5 + 0.5;
+    CHECK_NEAR(stand, 1.09, 1e-15);
     for (i = 0; i < GAIT_NQ; i++) q[i] = 0.0, qd[i] = 0.0;
-    q[GAIT_Q_X] = -0.283, q[GAIT_Q_Y] = 1.09 - 0.0029;
+    q[GAIT_Q_X] = -0.283, q[GAIT_Q_Y] = stand - 0.0029;
     CHECK(gait_contact(&m, q, qd, f, p) == 4);
     for (i = 0; i < GAIT_NSPHERE; i++) {
         CHECK_REL(f[i][1], HC_K * pow(0.0029, 1.5), 1e-9, 0.0);
         CHECK(f[i][0] == 0.0);
     }
     /* just out of contact */
-    q[GAIT_Q_Y] = 1.09 + 1e-9;
+    q[GAIT_Q_Y] = stand + 1e-9;
     CHECK(gait_contact(&m, q, qd, f, p) == 0);
 }
 
@@ -270,28 +296,29 @@ static void test_level_random(void)
 /* On a slope the normal is n = (-sin a, cos a) and friction acts along
  * t = (cos a, sin a); the pose is built so the heel penetrates the inclined
  * line by 3.1 mm. */
-static void test_incline(void)
+static void test_incline(const gait_spec *sp)
 {
     static const double slopes[2] = {0.2618, -0.2618};
-    const double h = 0.0031, fn0 = HC_K * 0.0031 * sqrt(0.0031);
+    const double h = 0.0031, fn0 = HC_K * 0.0031 * sqrt(0.0031), r = sp->sphere_radius;
     int is, i;
     for (is = 0; is < 2; is++) {
         gait_model m;
         double q[GAIT_NQ], qd[GAIT_NQ] = {0}, f[GAIT_NSPHERE][2], p[GAIT_NSPHERE][2], c[2];
         double a = slopes[is], n[2], t[2], v[2];
-        CHECK(gait_model_init(&m, a, 0.0) == GAIT_OK);
+        CHECK(gait_model_init_spec(&m, sp, a, 0.0) == GAIT_OK);
+        CHECK(m.sphere_radius == r);
         n[0] = -sin(a), n[1] = cos(a), t[0] = cos(a), t[1] = sin(a);
         heel_pose(&m, q, 0.8131, h);
         gait_point(&m, q, NULL, GAIT_PT_HEEL_R, c, NULL);
-        CHECK_NEAR(RADIUS - (c[0] * n[0] + c[1] * n[1]), h, 1e-15);
+        CHECK_NEAR(r - (c[0] * n[0] + c[1] * n[1]), h, 1e-15);
         for (i = 1; i < GAIT_NSPHERE; i++) CHECK(clearance(&m, q, i) > 0.005);
 
         /* at rest */
         CHECK(gait_contact(&m, q, qd, f, p) == 1);
         CHECK_REL(f[0][1], fn0, 1e-10, 0.0);
         CHECK(fabs(f[0][0]) <= 1e-12 * fn0);
-        CHECK_NEAR(p[0][0], c[0] - (RADIUS - 0.5 * h) * n[0], 1e-15);
-        CHECK_NEAR(p[0][1], c[1] - (RADIUS - 0.5 * h) * n[1], 1e-15);
+        CHECK_NEAR(p[0][0], c[0] - (r - 0.5 * h) * n[0], 1e-15);
+        CHECK_NEAR(p[0][1], c[1] - (r - 0.5 * h) * n[1], 1e-15);
         for (i = 1; i < GAIT_NSPHERE; i++) CHECK(f[i][0] == 0.0 && f[i][1] == 0.0);
 
         /* translating at v = 0.0529 t - 0.0187 n: slip 0.0529, hdot 0.0187 */
@@ -328,9 +355,19 @@ static void test_incline(void)
 
 void test_contact(void)
 {
+    gait_spec v2, v1;
+    gait_model m;
     test_normal_law();
     test_friction_law();
-    test_level();
+    /* the default is model.md version 2's foot (sec. 2) */
+    gait_spec_default(&v2);
+    CHECK(v2.sphere_radius == RADIUS);
+    CHECK(v2.heel[0] == -0.034 && v2.heel[1] == -0.06 && v2.ball[0] == 0.136 && v2.ball[1] == -0.06);
+    CHECK(gait_model_init(&m, 0.0, 0.0) == GAIT_OK && m.sphere_radius == RADIUS);
+    spec_v1(&v1);
+    test_level(&v2);
+    test_level(&v1);
     test_level_random();
-    test_incline();
+    test_incline(&v2);
+    test_incline(&v1);
 }

@@ -49,6 +49,11 @@ static const double spec_mass[NB] = {53.5, 8.5, 3.5, 1.25, 8.5, 3.5, 1.25};
 static const double spec_inertia[NB] = {3.0, 0.15, 0.05, 0.005, 0.15, 0.05, 0.005};
 static const double spec_com[NB][2] = {
     {0, 0.35}, {0, -0.20}, {0, -0.20}, {0.02, -0.01}, {0, -0.20}, {0, -0.20}, {0.02, -0.01}};
+/* the foot's contact spheres, model.md version 2 (sec. 2; version 1 had
+ * r = 0.01 at (-0.04, -0.08) and (0.16, -0.08)); the sole, r below the
+ * centres, is 0.09 m below the ankle in both */
+static const double spec_heel[2] = {-0.034, -0.06}, spec_ball[2] = {0.136, -0.06};
+#define SPEC_RADIUS 0.03
 
 /* Body parameters with the backpack merged (model.md sec. 3): inertia
  * about the trunk origin first, then shifted to the merged COM. */
@@ -312,7 +317,8 @@ static void test_model_fields(void)
         CHECK_NEAR(m.body_mass_noload, 80.0, 1e-12);
         CHECK_NEAR(m.load, L, 0.0);
         CHECK_NEAR(m.gravity, G_SPEC, 0.0);
-        CHECK_NEAR(m.sphere_radius, 0.01, 0.0);
+        CHECK_NEAR(m.sphere_radius, SPEC_RADIUS, 0.0);
+        CHECK_NEAR(spec_heel[1] - SPEC_RADIUS, -0.09, 1e-15);
         CHECK_NEAR(m.incline, 0.1745, 0.0);
         CHECK_NEAR(m.ground_t[0], cos(0.1745), 1e-15);
         CHECK_NEAR(m.ground_t[1], sin(0.1745), 1e-15);
@@ -320,6 +326,13 @@ static void test_model_fields(void)
         CHECK_NEAR(m.ground_n[1], cos(0.1745), 1e-15);
         CHECK(m.sphere_point[0] == GAIT_PT_HEEL_R && m.sphere_point[1] == GAIT_PT_BALL_R);
         CHECK(m.sphere_point[2] == GAIT_PT_HEEL_L && m.sphere_point[3] == GAIT_PT_BALL_L);
+        for (p = 0; p < GAIT_NSPHERE; p++) {
+            const double *e = p % 2 ? spec_ball : spec_heel;
+            int sp = m.sphere_point[p];
+            CHECK(m.point_body[sp] == (p < 2 ? GAIT_BODY_FOOT_R : GAIT_BODY_FOOT_L));
+            CHECK_NEAR(m.point_local[sp][0], e[0], 0.0);
+            CHECK_NEAR(m.point_local[sp][1], e[1], 0.0);
+        }
         for (p = GAIT_PT_COM_TRUNK; p < GAIT_NPOINT; p++) {
             b = p - GAIT_PT_COM_TRUNK;
             CHECK(m.point_body[p] == b);
@@ -375,10 +388,11 @@ static void test_zero_pose(const gait_model *m)
     check_point(m, q, GAIT_PT_KNEE_L, 0.0, -0.5);
     check_point(m, q, GAIT_PT_ANKLE_R, 0.0, -1.0);
     check_point(m, q, GAIT_PT_ANKLE_L, 0.0, -1.0);
-    check_point(m, q, GAIT_PT_BALL_R, 0.16, -1.08);
-    check_point(m, q, GAIT_PT_HEEL_R, -0.04, -1.08);
-    check_point(m, q, GAIT_PT_BALL_L, 0.16, -1.08);
-    check_point(m, q, GAIT_PT_HEEL_L, -0.04, -1.08);
+    /* sphere centres: ankle (0, -1) + (0.136, -0.06) and (-0.034, -0.06) */
+    check_point(m, q, GAIT_PT_BALL_R, 0.136, -1.06);
+    check_point(m, q, GAIT_PT_HEEL_R, -0.034, -1.06);
+    check_point(m, q, GAIT_PT_BALL_L, 0.136, -1.06);
+    check_point(m, q, GAIT_PT_HEEL_L, -0.034, -1.06);
     check_point(m, q, GAIT_PT_COM_TRUNK, 0.0, 0.35);
     check_point(m, q, GAIT_PT_COM_THIGH_L, 0.0, -0.2);
     check_point(m, q, GAIT_PT_COM_SHANK_R, 0.0, -0.7);
@@ -421,14 +435,17 @@ static void test_pose_signs(const gait_model *m)
     CHECK(a[0] < 0.0);
 
     q[GAIT_Q_KNEE_L] = 0.0, q[GAIT_Q_ANKLE_R] = ank; /* toes up */
-    check_point(m, q, GAIT_PT_BALL_R, 0.16 * cos(ank) + 0.08 * sin(ank),
-                -1.0 + 0.16 * sin(ank) - 0.08 * cos(ank));
-    check_point(m, q, GAIT_PT_HEEL_R, -0.04 * cos(ank) + 0.08 * sin(ank),
-                -1.0 - 0.04 * sin(ank) - 0.08 * cos(ank));
+    /* the foot turns ccw by ank about the ankle (0, -1): (x, y) -> (x cos -
+     * y sin, x sin + y cos) with the centres (0.136, -0.06), (-0.034, -0.06) */
+    check_point(m, q, GAIT_PT_BALL_R, 0.136 * cos(ank) + 0.06 * sin(ank),
+                -1.0 + 0.136 * sin(ank) - 0.06 * cos(ank));
+    check_point(m, q, GAIT_PT_HEEL_R, -0.034 * cos(ank) + 0.06 * sin(ank),
+                -1.0 - 0.034 * sin(ank) - 0.06 * cos(ank));
     point_at(m, q, GAIT_PT_BALL_R, p);
     point_at(m, q, GAIT_PT_BALL_L, pl);
-    CHECK(p[1] > -1.08 + 0.04);
-    CHECK_NEAR(pl[1], -1.08, 1e-14);
+    /* the ball rises by 0.136 sin(ank) + 0.06 (1 - cos(ank)) = 0.0439 m */
+    CHECK(p[1] > -1.06 + 0.04);
+    CHECK_NEAR(pl[1], -1.06, 1e-14);
 }
 
 /* Random states: every named point equals the oracle's; x, y translate

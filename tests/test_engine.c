@@ -399,19 +399,67 @@ static void test_hold(void)
     for (i = 0; i < GAIT_NQ; i++) CHECK(sk.tau[i] == tau1[i]);
 }
 
+/* Mean world x of the four contact sphere centres: with the feet flat, side
+ * by side, the middle of the support. */
+static double support_middle(const gait_model *m, const double *q)
+{
+    double c[2], x = 0.0;
+    int s;
+    for (s = 0; s < GAIT_NSPHERE; s++) {
+        gait_point(m, q, NULL, m->sphere_point[s], c, NULL);
+        x += 0.25 * c[0];
+    }
+    return x;
+}
+
+/* standing_pose (examples/standpd.h) with the trunk re-leaned over the feet:
+ * lean and both hips changed by the same d keep the legs' world angles, so
+ * the feet and the hip height stay; d is found by bisection such that the
+ * whole-body COM lies over the middle of the support (the COM x grows with
+ * the lean). */
+static void centred_pose(const gait_model *m, double q[GAIT_NQ])
+{
+    double lo = -0.3, hi = 0.5, c[2], base[GAIT_NQ];
+    int it;
+    standing_pose(m, base);
+    for (it = 0; it < 60; it++) {
+        double d = 0.5 * (lo + hi);
+        memcpy(q, base, sizeof base);
+        q[GAIT_Q_LEAN] += d, q[GAIT_Q_HIP_R] += d, q[GAIT_Q_HIP_L] += d;
+        gait_com(m, q, NULL, c, NULL);
+        if (c[0] < support_middle(m, q)) lo = d;
+        else hi = d;
+    }
+}
+
 /* Standing under PD at 1 kHz (the law of examples/stand.c, examples/standpd.h):
- * crouched pose with flat feet, joint PD, and sway damping at the ankles. */
+ * crouched pose with flat feet, joint PD, and sway damping at the ankles.
+ * Model version 2: standpd's pose leaves the COM 0.019 m ahead of the ankle,
+ * 0.032 m behind the middle of version 2's shorter foot (heel -0.034, ball
+ * 0.136 m: middle 0.051 m; version 1's: -0.04, 0.16, middle 0.06 m) and 0.053
+ * m ahead of its heel (0.059 m on version 1's); under this law the body then
+ * rocks back onto its heels, the balls unload by 1.75 s and it topples
+ * backwards at about 3.5 s (it stood on version 1's foot). So the test stands
+ * the body with its COM over the middle of its feet (centred_pose; trunk lean
+ * about 0.19 rad), where standing holds on either foot. */
 static void test_stand(void)
 {
     static gait_skeleton sk;
     gait_model m;
     double ref[GAIT_NQ], tau[GAIT_NQ], c[2], h0, force[GAIT_NSPHERE][2], fn = 0.0;
-    double maxrate = 0.0;
+    double maxrate = 0.0, p0[2], p1[2], x_heel, x_ball;
     int s, i, k, st = GAIT_OK;
     gait_model_init(&m, 0.0, 0.0);
-    standing_pose(&m, ref);
-    CHECK(gait_skeleton_init(&sk, &m, ref, NULL, GAIT_SKEL_ALL, NULL) == GAIT_OK);
+    centred_pose(&m, ref);
     gait_com(&m, ref, NULL, c, NULL);
+    CHECK_NEAR(c[0], support_middle(&m, ref), 1e-12);
+    CHECK(ref[GAIT_Q_LEAN] > 0.0);
+    /* the feet flat, lowest spheres just touching: all four at r */
+    for (s = 0; s < GAIT_NSPHERE; s++) {
+        gait_point(&m, ref, NULL, m.sphere_point[s], p0, NULL);
+        CHECK_NEAR(p0[1], m.sphere_radius, 1e-12);
+    }
+    CHECK(gait_skeleton_init(&sk, &m, ref, NULL, GAIT_SKEL_ALL, NULL) == GAIT_OK);
     h0 = c[1];
     for (k = 0; k < 2500 && st == GAIT_OK; k++) {
         pd_control(ref, sk.ode.y, sk.ode.y + GAIT_NQ, tau);
@@ -420,10 +468,23 @@ static void test_stand(void)
     CHECK(st == GAIT_OK);
     CHECK(sk.ode.t == 2.5);
     gait_com(&m, sk.ode.y, NULL, c, NULL);
-    /* still up, settled a few mm into the ground, the trunk forward */
+    /* still up, settled a few mm into the ground, the trunk forward and near
+     * its reference (it sags forward under its weight: the hip's PD gives
+     * 0.03 rad to the trunk's 43 N m, and the body rocks a little onto the
+     * balls), the feet where they were (no slip) and the COM over them:
+     * between the heel and the ball sphere centres */
     CHECK(c[1] > h0 - 0.02 && c[1] < h0);
-    CHECK(fabs(sk.ode.y[GAIT_Q_X]) < 0.03);
-    CHECK(sk.ode.y[GAIT_Q_LEAN] > 0.0 && sk.ode.y[GAIT_Q_LEAN] < 0.06);
+    CHECK(fabs(sk.ode.y[GAIT_Q_X] - ref[GAIT_Q_X]) < 0.05);
+    CHECK(sk.ode.y[GAIT_Q_LEAN] > 0.0 && fabs(sk.ode.y[GAIT_Q_LEAN] - ref[GAIT_Q_LEAN]) < 0.1);
+    for (s = 0; s < GAIT_NSPHERE; s++) {
+        gait_point(&m, ref, NULL, m.sphere_point[s], p0, NULL);
+        gait_point(&m, sk.ode.y, NULL, m.sphere_point[s], p1, NULL);
+        CHECK_NEAR(p1[0], p0[0], 0.002);
+    }
+    gait_point(&m, sk.ode.y, NULL, GAIT_PT_HEEL_R, p0, NULL);
+    gait_point(&m, sk.ode.y, NULL, GAIT_PT_BALL_R, p1, NULL);
+    x_heel = p0[0], x_ball = p1[0];
+    CHECK(c[0] > x_heel && c[0] < x_ball);
     for (i = 0; i < GAIT_NQ; i++) maxrate = fmax(maxrate, fabs(sk.ode.y[GAIT_NQ + i]));
     CHECK(maxrate < 0.05);
     /* both feet flat on the ground, carrying the body's weight */
@@ -433,6 +494,11 @@ static void test_stand(void)
         fn += force[s][1];
     }
     CHECK_REL(fn, 80.0 * 9.81, 0.01, 0.0);
+    printf("info: engine: standing 2.5 s under PD, reference lean %.4f rad: lean %.4f, hip x "
+           "%+.4f m, COM x %+.4f m (heel %+.4f, ball %+.4f), max rate %.4f, least sphere "
+           "force %.1f N\n", ref[GAIT_Q_LEAN], sk.ode.y[GAIT_Q_LEAN], sk.ode.y[GAIT_Q_X], c[0],
+           x_heel, x_ball, maxrate,
+           fmin(fmin(force[0][1], force[1][1]), fmin(force[2][1], force[3][1])));
 }
 
 /* ------------------------------------------------------------ bad input */
