@@ -300,11 +300,14 @@ reproduce-beyond: $(BUILD)/optimize
 # self-selected-speed sweeps of docs/deficits.md (level, weak80, contract60 at
 # the targets 1.25 and 1.0 m/s)
 SWEEP = $(foreach c,level weak80 contract60,$(foreach v,1.25 1.0,\
-    $(c)_v$(v):0:0:docs/runs/deficits/$(c)_v$(v).verified.txt:$(if $(filter level,$(c)),,docs/models/$(c).txt):$(v)))
-RESULTS_ARGS ?= decline5:-5:0:docs/runs/decline5.txt $(SWEEP)
+    $(c)_v$(v):0:0:docs/runs/deficits/$(c)_v$(v).verified.txt:$(if $(filter level,$(c)),docs/models/v1.txt,docs/models/$(c).txt):$(v)))
+# (the gaits of decline5 and of the sweeps were found under model version 1: each carries its file)
+RESULTS_ARGS ?= decline5:-5:0:docs/runs/decline5.txt:docs/models/v1.txt $(SWEEP)
 # the ankle exoskeleton example (examples/exo.c) with its re-optimised gait;
 # exit 1 = a run fell (the shipped gait with the assist does), reported in the file
-EXO_RUN = $(BUILD)/exo --params docs/runs/exo/exo_2230.verified.txt
+# (found under model version 1: run with that model and its default, the same figures)
+EXO_RUN = $(BUILD)/exo --model docs/models/v1.txt --base docs/runs/v1/level.txt \
+    --params docs/runs/exo/exo_2230.verified.txt
 results: $(BUILD)/results $(BUILD)/exo
 	$(EXO_RUN) > docs/exo_results.txt || [ $$? -eq 1 ]
 	$(BUILD)/results --out docs --exo docs/exo_results.txt \

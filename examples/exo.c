@@ -3,7 +3,13 @@
  * "Devices"): the two ways to attach a device, and what it does to the
  * metabolic power.
  *
- *   exo [--params FILE] [--duration S]
+ *   exo [--params FILE] [--duration S] [--model FILE] [--base FILE]
+ *
+ * --model FILE: the model ("name value" lines over gait_spec_default) the
+ * gaits run on, the assist added to it; --base FILE: the gait of 1-3
+ * instead of the shipped default (e.g. docs/runs/v1/level.txt with
+ * docs/models/v1.txt: the gaits of model version 1, which the committed
+ * docs/runs/exo/ search was made under).
  *
  * 1. The shipped gait without a device: the baseline.
  * 2. The same gait with an ideal powered plantarflexion assist given as data
@@ -81,10 +87,10 @@ static char *slurp(const char *path, size_t *len)
 int main(int argc, char **argv)
 {
     const profile prof = {20.0, 0.25, 0.45, 0.55};
-    const char *params_file = NULL;
+    const char *params_file = NULL, *model_file = NULL, *base_file = NULL;
     double p[GAIT_NPARAM], mass = 80.0;
     gait_env env;
-    gait_spec spec;
+    gait_spec spec, base_spec;
     gait_result base, data, cb, reopt;
     gait_sim *sim;
     int i, ok = 1;
@@ -93,8 +99,10 @@ int main(int argc, char **argv)
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--params") && i + 1 < argc) params_file = argv[++i];
         else if (!strcmp(argv[i], "--duration") && i + 1 < argc) env.duration = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--model") && i + 1 < argc) model_file = argv[++i];
+        else if (!strcmp(argv[i], "--base") && i + 1 < argc) base_file = argv[++i];
         else {
-            fprintf(stderr, "usage: exo [--params FILE] [--duration S]\n");
+            fprintf(stderr, "usage: exo [--params FILE] [--duration S] [--model FILE] [--base FILE]\n");
             return 2;
         }
     }
@@ -103,9 +111,32 @@ int main(int argc, char **argv)
         return 2;
     }
     gait_params_default(p);
+    gait_spec_default(&spec);
+    if (model_file) {
+        size_t len = 0;
+        int line = 0;
+        char *text = slurp(model_file, &len);
+        if (!text || gait_spec_parse(text, len, &spec, &line, NULL) != GAIT_OK) {
+            fprintf(stderr, "exo: cannot read the model %s (line %d)\n", model_file, line);
+            free(text);
+            return 2;
+        }
+        free(text);
+    }
+    if (base_file) {
+        size_t len = 0;
+        int line = 0;
+        char *text = slurp(base_file, &len);
+        if (!text || gait_params_parse(text, len, p, &line) != GAIT_OK) {
+            fprintf(stderr, "exo: cannot read %s (line %d)\n", base_file, line);
+            free(text);
+            return 2;
+        }
+        free(text);
+    }
+    base_spec = spec;
 
     /* 1-2: without and with the assist as data */
-    gait_spec_default(&spec);
     gait_eval_spec(p, &env, &spec, &base);
     spec.exo_peak = prof.peak;
     spec.exo_onset = prof.onset;
@@ -116,7 +147,7 @@ int main(int argc, char **argv)
     /* 3: the same assist as a callback on the step API */
     sim = malloc(sizeof *sim);
     if (!sim) return 2;
-    gait_sim_init(sim, p, &env);
+    gait_sim_init_spec(sim, p, &env, &base_spec);
     gait_sim_set_device(sim, exo_device, (void *)&prof);
     gait_sim_run(sim);
     gait_sim_result(sim, &cb);
