@@ -13,7 +13,7 @@
 /* Crouched pose (rad): hip h + lean, knee 2h, ankle h keep each shank and
  * thigh at +-h from vertical with the foot flat and the ankle under the hip;
  * the extra hip flexion tilts the trunk forward by `lean`, over the feet. */
-static const double standpd_crouch = 0.10, standpd_lean = 0.05;
+static const double standpd_crouch = 0.10, standpd_lean = 0.12; /* 0.05 under model version 1 */
 /* PD gains per leg joint: hip, knee, ankle (N m/rad, N m s/rad); the
  * ankle's stiffness exceeds the body's toppling stiffness m g h (about
  * 750 N m/rad) on its own. Sway damping at each ankle (N m s/rad). */

@@ -439,9 +439,10 @@ static void centred_pose(const gait_model *m, double q[GAIT_NQ])
  * 0.136 m: middle 0.051 m; version 1's: -0.04, 0.16, middle 0.06 m) and 0.053
  * m ahead of its heel (0.059 m on version 1's); under this law the body then
  * rocks back onto its heels, the balls unload by 1.75 s and it topples
- * backwards at about 3.5 s (it stood on version 1's foot). So the test stands
- * the body with its COM over the middle of its feet (centred_pose; trunk lean
- * about 0.19 rad), where standing holds on either foot. */
+ * backwards within 4 s (it stood on version 1's foot). So the test stands the
+ * body with its COM over the middle of its feet (centred_pose; trunk lean
+ * 0.187 rad on version 2's foot, 0.226 on version 1's), where this law holds
+ * it on either foot. */
 static void test_stand(void)
 {
     static gait_skeleton sk;

@@ -51,7 +51,7 @@ static double clearance(const gait_model *m, const double *q)
         if (c[0] * m->ground_n[0] + c[1] * m->ground_n[1] < low)
             low = c[0] * m->ground_n[0] + c[1] * m->ground_n[1];
     }
-    return low - 0.01;
+    return low - m->sphere_radius;
 }
 
 static void test_initial_state(void)
@@ -64,10 +64,17 @@ static void test_initial_state(void)
     int i;
 
     /* the guess on level ground: y(0) = 1.0861 (model.md sec. 9.1), left
-     * foot in stance, right leg in early swing, th_TO = lean(0) */
+     * foot in stance, right leg in early swing, th_TO = lean(0). The left
+     * foot is flat (thigh vertical, shank back 0.0873, ankle 0.0873), so its
+     * sole, r below the sphere centres and 0.09 m below the ankle in either
+     * model version, is 2 mm deep at y = 0.5 + 0.5 cos(0.0873) + 0.09 - 0.002
+     * = 1.0861; the clearance counts from the sphere's bottom, r = 0.03 m
+     * below its centre (version 2) */
+    CHECK(TM->sphere_radius == 0.03);
     gait_params_guess(p);
     CHECK(gait_sim_init(&s, p, NULL) == GAIT_OK);
     CHECK_NEAR(s.ode.y[GAIT_Q_Y], 1.0861, 5e-5);
+    CHECK_NEAR(s.ode.y[GAIT_Q_Y], 0.5 + 0.5 * cos(0.0873) + 0.09 - 0.002, 1e-12);
     CHECK_NEAR(clearance(&s.model, s.ode.y), -0.002, 1e-14);
     CHECK(s.ode.y[GAIT_Q_X] == 0.0 && s.ode.y[GAIT_Q_LEAN] == 0.0873);
     CHECK(s.ode.y[GAIT_NQ + GAIT_Q_X] == 1.3);
@@ -314,8 +321,9 @@ typedef struct run_record {
     double x0, x_end, jhead_sum;
     long nsample;
     int mismatches, toe_offs, th_to_bad, rebounds, scuffs, late;
+    int hs_early, hs_late; /* heel strikes ending an early / a late swing */
     double first_to[2]; /* s, each leg's first toe-off, -1 if none */
-    double min_gap;
+    double min_gap, first_gap; /* s, the shortest and the first stance rebound */
     gait_result result;
 } run_record;
 
@@ -361,6 +369,8 @@ static void oracle_step(const gait_sim *s, const gait_frame *f, oracle *o, run_r
     for (L = 0; L < 2; L++) {
         if (o->mode[L] != GAIT_MODE_STANCE) {
             if (f->touch[L] && ank[L] > ank[1 - L]) {
+                if (o->mode[L] == GAIT_MODE_EARLY_SWING) R->hs_early++;
+                else R->hs_late++;
                 o->mode[L] = GAIT_MODE_STANCE;
                 o->hs[L]++;
                 o->off[L] = -1.0;
@@ -379,6 +389,7 @@ static void oracle_step(const gait_sim *s, const gait_frame *f, oracle *o, run_r
             }
         } else if (f->touch[L]) {
             if (o->off[L] >= 0.0) {
+                if (!R->rebounds) R->first_gap = t - o->off[L];
                 R->rebounds++;
                 if (t - o->off[L] < R->min_gap) R->min_gap = t - o->off[L];
             }
@@ -411,7 +422,7 @@ static void replay(const double *p, const gait_env *env, double inject_t, int in
     oracle o;
     int L, injected = inject_leg < 0;
     memset(R, 0, sizeof *R);
-    R->min_gap = 1.0;
+    R->min_gap = R->first_gap = 1.0;
     R->first_to[0] = R->first_to[1] = -1.0;
     CHECK(gait_sim_init(&s, p, env) == GAIT_OK);
     gait_sim_frame(&s, &f);
@@ -483,11 +494,17 @@ static void test_debounce(void)
      * wait for the full debounce */
     env.duration = t_land + 0.4;
     replay(p, &env, t_land - 0.006, 0, GAIT_MODE_STANCE, &rec2);
-    printf("info: rebound 6 ms before landing: %d rebounds (gap %.2f ms), right toe-off at "
-           "%.3f s, %d mismatches\n", rec2.rebounds, 1e3 * rec2.min_gap, rec2.first_to[0],
-           rec2.mismatches);
+    printf("info: rebound 6 ms before landing: %d rebounds (first gap %.2f ms, shortest %.2f "
+           "ms), right toe-off at %.3f s, %d mismatches\n", rec2.rebounds, 1e3 * rec2.first_gap,
+           1e3 * rec2.min_gap, rec2.first_to[0], rec2.mismatches);
     CHECK(rec2.mismatches == 0 && rec2.th_to_bad == 0);
-    CHECK(rec2.rebounds >= 1 && rec2.min_gap < 0.010 && rec2.min_gap > 0.002);
+    /* the crafted one is the first rebound: off from the step after the
+     * injection to the landing, a little under 6 ms (the changed control may
+     * move the landing by a fraction of a ms). (Under model version 2
+     * the landing heel then bounces once more, for under 2 ms; any rebound is
+     * shorter than the debounce, or it would have been a toe-off) */
+    CHECK(rec2.rebounds >= 1 && rec2.first_gap < 0.007 && rec2.first_gap > 0.002);
+    CHECK(rec2.min_gap < 0.010);
     CHECK(rec2.first_to[0] > t_land + 0.03); /* none in the rebound, one later */
     for (i = 0; i < rec2.nhs; i++) CHECK(rec2.hs_leg[i] == 1 || rec2.hs_t[i] > rec2.first_to[0]);
     env.duration = t_land + 0.03;
@@ -518,14 +535,24 @@ static void test_state_machine(void)
     const gait_result *r = &rec.result;
     double jv = 0.0, tprev = 0.0, xprev = rec.x0;
     int i, repeats = 0, first_alt = -1;
-    printf("info: guess run: %ld steps, %d heel strikes, %d toe-offs, %d late-swing entries, "
-           "%d stance rebounds (shortest %.2f ms), %d scuff steps, %d mode mismatches\n",
-           rec.n - 1, rec.nhs, rec.toe_offs, rec.late, rec.rebounds, 1e3 * rec.min_gap,
-           rec.scuffs, rec.mismatches);
+    printf("info: guess run: %ld steps, %d heel strikes (%d from early swing, %d from late), "
+           "%d toe-offs, %d late-swing entries, %d stance rebounds (shortest %.2f ms), %d scuff "
+           "steps, %d mode mismatches\n",
+           rec.n - 1, rec.nhs, rec.hs_early, rec.hs_late, rec.toe_offs, rec.late, rec.rebounds,
+           1e3 * rec.min_gap, rec.scuffs, rec.mismatches);
     CHECK(rec.mismatches == 0);
     CHECK(rec.th_to_bad == 0);
     CHECK(rec.toe_offs >= 10);
-    CHECK(rec.late >= 10);
+    /* the replay exercises every transition of the swing, several times:
+     * early -> late, late -> stance and early -> stance (a foot that lands
+     * before its ankle is p[55] ahead of the COM). Under model version 1 this
+     * run entered late swing at least 10 times (the test asked for that);
+     * under version 2 it does in 5 of its 18 steps and lands from early swing
+     * in the others. Each swing enters late swing at most once, and a late
+     * swing ends in a heel strike or at the end of the run. */
+    CHECK(rec.late >= 3 && rec.hs_late >= 3 && rec.hs_early >= 3);
+    CHECK(rec.hs_early + rec.hs_late == rec.nhs);
+    CHECK(rec.late <= rec.toe_offs + 1 && rec.hs_late <= rec.late && rec.late <= rec.hs_late + 2);
 
     /* J_vel from the heel strikes and the final step, recomputed */
     CHECK(rec.nhs == r->heel_strikes && rec.nhs < MAXHS);
@@ -543,10 +570,12 @@ static void test_state_machine(void)
     CHECK_REL(r->objective, 50 * r->j_vel + 25 * r->j_head + r->j_effort, 1e-15, 0);
     CHECK_REL(r->distance, rec.x_end - rec.x0, 1e-15, 0);
 
-    /* heel strikes alternate once the start-up is over. (At about 1 s the
-     * landing left foot of the guess rebounds for 14.8 ms, longer than the
-     * debounce, so it toes off and strikes again: by the rules of model.md
-     * sec. 8 that is a second left step.) */
+    /* heel strikes alternate once the start-up is over. (Under model
+     * version 1, at about 1 s the landing left foot of the guess rebounded
+     * for 14.8 ms, longer than the debounce, so it toed off and struck again:
+     * by the rules of model.md sec. 8 a second left step. Under version 2
+     * the guess's 18 strikes alternate from the first; one repeat in the
+     * start-up stays allowed.) */
     for (i = 1; i < rec.nhs; i++)
         if (rec.hs_leg[i] == rec.hs_leg[i - 1]) {
             repeats++;

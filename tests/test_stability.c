@@ -119,8 +119,9 @@ void test_stability(void)
     /* ---- located events: the default gait for 4 s. With events located
      * inside the step, RKC at 1e-4 and DOPRI5 at 1e-8 agree with DOPRI5 at
      * 1e-9 more closely, in R and in the right heel strike times, than with
-     * events at step ends (measured on the default: RKC 6.9e-4 against
-     * 4.6e-3 in R), and 1e-8 and 1e-9 within 1e-3 */
+     * events at step ends (measured on model version 1's default: RKC
+     * 6.9e-4 against 4.6e-3 in R; the info line prints today's), and 1e-8
+     * and 1e-9 within 1e-3 */
     {
         double t9[2][32], tk[2][32], R9[2], Rk[2], R8 = 0.0, dk[2] = {0.0, 0.0};
         int n9[2], nk[2], loc, k;
@@ -159,17 +160,21 @@ void test_stability(void)
         CHECK(r.objective != GOLDEN_DEFAULT_OBJECTIVE && fabs(r.objective / GOLDEN_DEFAULT_OBJECTIVE - 1) < 0.05);
     }
 
-    /* ---- push recovery, confirmed by fresh runs */
+    /* ---- push recovery, confirmed by fresh runs. load16 is a gait of its
+     * own model (model version 1's foot, gait_preset_model): every run of
+     * its vector, the measure's and the confirming ones, takes that spec */
     {
         gait_push pr;
         int preset = gait_preset_index("load16");
         double q[GAIT_NPARAM];
         gait_env pe;
+        gait_spec ps;
         CHECK(gait_stability_push(p, &env, NULL, 2.0, 20.0, 2000.0, 5.0, NULL, &pr) == GAIT_EINVAL);
         CHECK(gait_stability_push(p, &env, NULL, -1.0, 20.0, 2000.0, 5.0, work, &pr) == GAIT_EINVAL);
         CHECK(gait_stability_push(p, &env, NULL, 2.0, 20.0, 0.0, 5.0, work, &pr) == GAIT_EINVAL);
         CHECK(preset >= 0 && gait_preset(preset, q, &pe) == GAIT_OK);
-        CHECK(gait_stability_push(q, &pe, NULL, 3.0, 5.0, 2000.0, 10.0, work, &pr) == GAIT_OK);
+        CHECK(gait_preset_spec(preset, &ps) == GAIT_OK);
+        CHECK(gait_stability_push(q, &pe, &ps, 3.0, 5.0, 2000.0, 10.0, work, &pr) == GAIT_OK);
         printf("info: load16, push at %.3f s (stride %.3f s), 5 s to recover: forward %.0f N "
              "(fails %.0f), backward %.0f N (fails %.0f)\n", pr.t_push, pr.stride, pr.forward,
              pr.forward_fail, pr.backward, pr.backward_fail);
@@ -181,15 +186,15 @@ void test_stability(void)
         e.push_duration = 0.1;
         if (pr.forward > 0) {
             e.push_fx = pr.forward;
-            CHECK(gait_eval(q, &e, &r) == GAIT_OK && r.end_reason == GAIT_END_TIME);
+            CHECK(gait_eval_spec(q, &e, &ps, &r) == GAIT_OK && r.end_reason == GAIT_END_TIME);
         }
         if (pr.forward_fail > 0) {
             e.push_fx = pr.forward_fail;
-            CHECK(gait_eval(q, &e, &r) == GAIT_OK && r.end_reason != GAIT_END_TIME);
+            CHECK(gait_eval_spec(q, &e, &ps, &r) == GAIT_OK && r.end_reason != GAIT_END_TIME);
         }
         if (pr.backward_fail > 0) {
             e.push_fx = -pr.backward_fail;
-            CHECK(gait_eval(q, &e, &r) == GAIT_OK && r.end_reason != GAIT_END_TIME);
+            CHECK(gait_eval_spec(q, &e, &ps, &r) == GAIT_OK && r.end_reason != GAIT_END_TIME);
         }
     }
 
