@@ -109,7 +109,10 @@ VALGRIND_FLAGS ?= -q --error-exitcode=1 --leak-check=full
 
 # Variant builds of `make check`.
 ASAN_CFLAGS ?= -g -O1
-SANITIZE ?= -fsanitize=address,undefined -fno-sanitize-recover=all
+# float-cast-overflow (a double converted to an integer type it does not
+# fit) is part of clang's -fsanitize=undefined but not of gcc's, so it is
+# named; -fno-sanitize-recover=all makes every report stop the run (exit 1).
+SANITIZE ?= -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
 # 0 skips tests/check_archive.sh (sanitizers add their own symbols).
 ARCHIVE_CHECK ?= 1
 

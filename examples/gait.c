@@ -772,8 +772,9 @@ static int cmd_stability(int argc, char **argv)
                 if (!(d >= 0 && d <= 3000)) { errmsg("stability", "--settle must be in [0, 3000], not %s", argv[i + 1]); return EXIT_USAGE; }
                 settle = d;
             } else {
-                v = (long)d;
-                if (d != (double)v || v < 3 || v > GAIT_MULT_MAXSTRIDE) {
+                /* the range before the conversion (1e300 does not fit a long) */
+                v = d >= 3 && d <= GAIT_MULT_MAXSTRIDE ? (long)d : 0;
+                if (v == 0 || d != (double)v) {
                     errmsg("stability", "--strides must be an integer in [3, 32], not %s", argv[i + 1]);
                     return EXIT_USAGE;
                 }

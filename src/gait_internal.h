@@ -103,6 +103,10 @@ size_t gaitP_point(char *line, size_t n);
 /* The lever trigonometry of a spec: cos, sin of phi_max, sin(phi_ref -
  * phi_max) per MTU and lever. */
 void gaitS_lever_trig(const gait_spec *sp, double trig[8][2][3]);
+/* The i-th angle (deg) of the lever table whose sine and cosine are fixed
+ * values rather than computed (spec.c): 1 and *deg set for i in range, else
+ * 0. For the tests. */
+int gaitS_exact_angle(int i, double *deg);
 /* Sets a sim's duration and, for budgets of 0, the integrator's budgets
  * scaled to it (as gait_sim_init does); nothing else. */
 void gaitS_set_duration(gait_sim *s, double duration);

@@ -86,30 +86,48 @@ void gait_spec_default(gait_spec *sp)
 
 /* ------------------------------------------------------ lever geometry */
 
-/* cos and sin of an angle in degrees: for the angles of model.md's table the
- * values the library has always used (so that the default model keeps its
- * bits), else gaitF_sincos of the angle in radians. */
+/* Angles (deg) whose sine and cosine come from this table rather than from
+ * gaitF_sincos: model.md's lever angles, with the values the library has
+ * always used for them (so that the default model keeps its bits). The
+ * table serves both uses of gaitS_lever_trig: phi_max, whose sine and
+ * cosine are both used, and phi_ref - phi_max, whose sine alone is. Every
+ * row therefore holds the sine and the cosine of its angle, each within
+ * 3e-16 of the exact value (tests/test_spec.c checks every row in both
+ * uses). The cosines of -40, -30, 25 and 30 were once 0 (the default model
+ * reads only their sines), which gave a lever with phi_max at exactly one of
+ * those angles a moment arm of 0. */
+static const struct exact_angle {
+    double deg, s, c;
+} exact_angles[] = {
+    {180, 1.2246467991473532e-16, -1.0},
+    {165, 0.25881904510252102, -0.9659258262890682},
+    {110, 0.93969262078590843, -0.34202014332566871},
+    {140, 0.64278760968653947, -0.7660444431189779},
+    {80, 0.98480775301220802, 0.17364817766693041},
+    {0, 0.0, 1.0},
+    {-40, -0.64278760968653903, 0.76604444311897801},
+    {-30, -0.5, 0.8660254037844386},
+    {25, 0.42261826174069939, 0.90630778703664994},
+    {30, 0.5, 0.8660254037844386},
+};
+#define NEXACT_ANGLE ((int)(sizeof exact_angles / sizeof exact_angles[0]))
+
+int gaitS_exact_angle(int i, double *deg)
+{
+    if (i < 0 || i >= NEXACT_ANGLE) return 0;
+    if (deg) *deg = exact_angles[i].deg;
+    return 1;
+}
+
+/* sin and cos of an angle in degrees: the table's values for its angles,
+ * else gaitF_sincos of the angle in radians. */
 static void deg_sincos(double deg, double *s, double *c)
 {
-    static const struct {
-        double deg, s, c;
-    } exact[] = {
-        {180, 1.2246467991473532e-16, -1.0},
-        {165, 0.25881904510252102, -0.9659258262890682},
-        {110, 0.93969262078590843, -0.34202014332566871},
-        {140, 0.64278760968653947, -0.7660444431189779},
-        {80, 0.98480775301220802, 0.17364817766693041},
-        {0, 0.0, 1.0},
-        {-40, -0.64278760968653903, 0.0},
-        {-30, -0.5, 0.0},
-        {25, 0.42261826174069939, 0.0},
-        {30, 0.5, 0.0},
-    };
-    size_t i;
-    for (i = 0; i < sizeof exact / sizeof exact[0]; i++)
-        if (deg == exact[i].deg) {
-            *s = exact[i].s;
-            *c = exact[i].c;
+    int i;
+    for (i = 0; i < NEXACT_ANGLE; i++)
+        if (deg == exact_angles[i].deg) {
+            *s = exact_angles[i].s;
+            *c = exact_angles[i].c;
             return;
         }
     gaitF_sincos(deg * GAIT_DEG, s, c);
@@ -218,7 +236,16 @@ static int spec_line(const char *s, const char *e, gait_spec *sp, const char **w
         return -1;
     }
     if (spec_fields[i].kind == SF_I) {
-        int n = (int)v;
+        int n;
+        /* the range first: converting a double outside int's range is
+         * undefined behaviour (gaitP_number has refused NaN and Inf).
+         * INT_MIN is minus a power of two, so both bounds are exact
+         * doubles whatever the width of int. */
+        if (!(v >= (double)INT_MIN && v < -(double)INT_MIN)) {
+            *why = "out of range (an integer field)";
+            return -1;
+        }
+        n = (int)v;
         if ((double)n != v) {
             *why = "not an integer";
             return -1;

@@ -221,6 +221,9 @@ check "eval --push bad" 2 "$gait" eval --push 30
 check "stability --quick --cap 12" 0 "$gait" stability --quick --cap 12
 expect "three walk times" "[ \$(grep -c 'walked at 12.00 s' '$tmp/out') -eq 3 ]"
 check "stability --strides 2" 2 "$gait" stability --strides 2
+# beyond a long: refused before the conversion (undefined behaviour otherwise)
+check "stability --strides 1e300" 2 "$gait" stability --strides 1e300
+check "stability --strides 4.5" 2 "$gait" stability --strides 4.5
 
 # ------------------------------------------- what a new user trips on
 # one exit-code table (docs/cli.md), in gait --help too

@@ -9,8 +9,19 @@
  *     gait_model_init_spec, gait_sim_init_spec and gait_eval_spec refuse
  *     an invalid spec;
  *   - parse errors (unknown name, '1,25', nan, inf, 1e400, trailing text, a
- *     NUL byte, an integer field given 0.5) give GAIT_EPARSE with the line
- *     and a reason, and leave the spec untouched. */
+ *     NUL byte, an integer field given 0.5, or one beyond int's range such as
+ *     1e10, which was converted to int before its range was known: undefined
+ *     behaviour) give GAIT_EPARSE with the line and a reason, and leave the
+ *     spec untouched;
+ *   - the lever trigonometry (issue 36): every angle of spec.c's table of
+ *     fixed values gets its own sine and cosine as phi_max and its sine as
+ *     phi_ref - phi_max, in every lever slot, as does every half degree of
+ *     the range (the cosines of -40, -30, 25 and 30 deg were 0); the rows
+ *     whose cosine that fixed are read for their sine alone by every shipped
+ *     model (the default, the presets' models, docs/models/), so those keep
+ *     their bits; a lever at exactly 30 deg walks as one at 30 + 1e-9 deg. */
+#define _POSIX_C_SOURCE 200112L
+#include <dirent.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -18,6 +29,7 @@
 #include "harness.h"
 #include "golden.h"
 #include "../gait.h"
+#include "../src/gait_internal.h"
 
 static int parse_fails(const char *text, int want_line)
 {
@@ -58,6 +70,202 @@ static int named(const gait_spec *sp, const char *field)
     int ok = f && !strcmp(f, field) && range && range[0] && gait_spec_check(sp) == GAIT_EINVAL;
     if (!ok) printf("FAIL   expected field %s, got %s\n", field, f ? f : "NULL");
     return ok;
+}
+
+/* An integer field given a value beyond int's range: refused with the
+ * range as the reason (not "not an integer"), spec untouched. */
+static int int_out_of_range(const char *text)
+{
+    gait_spec sp, before;
+    int line = -1, st;
+    const char *why = NULL;
+    gait_spec_default(&sp);
+    before = sp;
+    st = gait_spec_parse(text, strlen(text), &sp, &line, &why);
+    if (st != GAIT_EPARSE || line != 1 || !why || !strstr(why, "range") ||
+        memcmp(&sp, &before, sizeof sp) != 0) {
+        printf("FAIL   parse of '%s': status %d, line %d, why %s\n", text, st, line,
+               why ? why : "NULL");
+        return 0;
+    }
+    return 1;
+}
+
+#define TEST_PI 3.14159265358979323846
+
+/* Every lever slot's trigonometry with phi_max = pmax and phi_ref = pref
+ * against libm's sine and cosine of the angles in radians (tol); counts the
+ * bad values into *bad, printing the first few. */
+static void lever_trig_against_libm(double pmax, double pref, double tol, long *bad)
+{
+    gait_spec sp;
+    double trig[8][2][3];
+    int i, k, c;
+    gait_spec_default(&sp);
+    for (i = 0; i < 8; i++)
+        for (k = 0; k < 2; k++) {
+            sp.mtu[i].lever[k].phi_max = pmax;
+            sp.mtu[i].lever[k].phi_ref = pref;
+        }
+    gaitS_lever_trig(&sp, trig);
+    for (i = 0; i < 8; i++)
+        for (k = 0; k < 2; k++) {
+            const double want[3] = {cos(pmax * (TEST_PI / 180.0)), sin(pmax * (TEST_PI / 180.0)),
+                                    sin((pref - pmax) * (TEST_PI / 180.0))};
+            for (c = 0; c < 3; c++)
+                if (!(fabs(trig[i][k][c] - want[c]) <= tol)) {
+                    if (++*bad <= 5)
+                        printf("FAIL   lever trig [%d][%d][%d] for phi_max %g, phi_ref %g: "
+                               "%.17g, libm %.17g\n", i, k, c, pmax, pref, trig[i][k][c], want[c]);
+                }
+        }
+}
+
+/* Which angles of the fixed table a model's variable levers read: bit i of
+ *cos_rows for phi_max (sine and cosine), of *sin_rows for phi_ref - phi_max
+ * (sine only). Constant levers read neither. */
+static void table_rows_read(const gait_spec *sp, unsigned *cos_rows, unsigned *sin_rows)
+{
+    int i, k, r;
+    double deg;
+    for (i = 0; i < 8; i++)
+        for (k = 0; k < 2; k++) {
+            const gait_lever *lv = &sp->mtu[i].lever[k];
+            if (!lv->variable || lv->joint < 0) continue;
+            for (r = 0; gaitS_exact_angle(r, &deg); r++) {
+                if (lv->phi_max == deg) *cos_rows |= 1u << r;
+                if (lv->phi_ref - lv->phi_max == deg) *sin_rows |= 1u << r;
+            }
+        }
+}
+
+/* The table's angles of the bits in rows, as text. */
+static const char *rows_text(unsigned rows, char *buf, size_t cap)
+{
+    int r;
+    double deg;
+    size_t n = 0;
+    buf[0] = '\0';
+    for (r = 0; gaitS_exact_angle(r, &deg) && n < cap; r++)
+        if (rows & (1u << r)) n += (size_t)snprintf(buf + n, cap - n, "%s%g", n ? " " : "", deg);
+    return buf;
+}
+
+/* The model files of docs/models/ over the default, read from the working
+ * directory or its parent: the rows they read (added to *cos_rows,
+ * *sin_rows); the number of files, -1 if the directory is not found. */
+static int model_files_rows(unsigned *cos_rows, unsigned *sin_rows, int *bad)
+{
+    const char *dirs[2] = {"docs/models", "../docs/models"};
+    int d, files = 0;
+    for (d = 0; d < 2; d++) {
+        DIR *dir = opendir(dirs[d]);
+        struct dirent *de;
+        if (!dir) continue;
+        while ((de = readdir(dir)) != NULL) {
+            char path[512], text[8192];
+            size_t n, len = strlen(de->d_name);
+            FILE *f;
+            gait_spec sp;
+            if (len < 5 || strcmp(de->d_name + len - 4, ".txt") != 0) continue;
+            snprintf(path, sizeof path, "%s/%s", dirs[d], de->d_name);
+            f = fopen(path, "rb");
+            if (!f) continue;
+            n = fread(text, 1, sizeof text, f);
+            fclose(f);
+            gait_spec_default(&sp);
+            if (n == sizeof text || gait_spec_parse(text, n, &sp, NULL, NULL) != GAIT_OK ||
+                gait_spec_check(&sp) != GAIT_OK) {
+                printf("FAIL   model file %s: not read\n", path);
+                ++*bad;
+                continue;
+            }
+            table_rows_read(&sp, cos_rows, sin_rows);
+            files++;
+        }
+        closedir(dir);
+        return files;
+    }
+    return -1;
+}
+
+static void test_lever_table(void)
+{
+    gait_spec d, e;
+    gait_model m;
+    gait_env env;
+    gait_result r0, r1;
+    double p[GAIT_NPARAM], deg, x;
+    long bad = 0;
+    int i, rows = 0, files, file_bad = 0;
+    unsigned cos_rows = 0, sin_rows = 0, fixed_cos = 0;
+    int nfixed = 0;
+    char b1[128], b2[128];
+
+    gait_spec_default(&d);
+    /* every row in both uses, through gait_model_init_spec (TA's lever) and
+     * in every lever slot; the table's values are within 3e-16 of the exact
+     * ones, libm's of the rounded radians within about as much */
+    for (i = 0; gaitS_exact_angle(i, &deg); i++) {
+        double rad = deg * (TEST_PI / 180.0);
+        rows++;
+        e = d;
+        e.mtu[7].lever[0].phi_max = deg;
+        e.mtu[7].lever[0].phi_ref = deg + 0.5;
+        CHECK(gait_model_init_spec(&m, &e, 0.0, 0.0) == GAIT_OK);
+        CHECK_NEAR(m.lever_trig[7][0][0], cos(rad), 1e-15);
+        CHECK_NEAR(m.lever_trig[7][0][1], sin(rad), 1e-15);
+        e.mtu[7].lever[0].phi_max = 0.5;
+        e.mtu[7].lever[0].phi_ref = deg + 0.5; /* phi_ref - phi_max = deg exactly */
+        CHECK(gait_model_init_spec(&m, &e, 0.0, 0.0) == GAIT_OK);
+        CHECK_NEAR(m.lever_trig[7][0][2], sin(rad), 1e-15);
+        lever_trig_against_libm(deg, deg + 0.5, 1e-15, &bad);
+        lever_trig_against_libm(0.5, deg + 0.5, 1e-15, &bad);
+        lever_trig_against_libm(deg, 0.0, 1e-15, &bad); /* -deg: the table's or computed */
+        if (deg == -40.0 || deg == -30.0 || deg == 25.0 || deg == 30.0) {
+            fixed_cos |= 1u << i;
+            nfixed++;
+        }
+    }
+    CHECK(rows >= 10 && rows <= 32);
+    CHECK(nfixed == 4); /* the four rows whose cosine was 0 are in the table */
+    /* every half degree of the range as phi_max (whatever the table holds),
+     * and phi_ref - phi_max from -360 to 720; wider tolerance for |x| up
+     * to 4 pi (the rounding of the radians) */
+    for (x = -360.0; x <= 360.0; x += 0.5) lever_trig_against_libm(x, x / 2.0 + 180.0, 4e-15, &bad);
+    for (x = -360.0; x <= 360.0; x += 0.5) lever_trig_against_libm(0.0, x, 4e-15, &bad);
+    for (x = -360.0; x <= 360.0; x += 0.5) lever_trig_against_libm(-360.0, x, 4e-15, &bad);
+    CHECK(bad == 0);
+
+    /* the shipped models: the default, the presets' models, docs/models/ */
+    table_rows_read(&d, &cos_rows, &sin_rows);
+    for (i = 0; i < gait_preset_count(); i++) {
+        CHECK(gait_preset_spec(i, &e) == GAIT_OK);
+        table_rows_read(&e, &cos_rows, &sin_rows);
+    }
+    files = model_files_rows(&cos_rows, &sin_rows, &file_bad);
+    CHECK(file_bad == 0);
+    printf("info: lever table: the default, %d preset models and %d files of docs/models%s read "
+           "phi_max at %s (sine and cosine), phi_ref - phi_max at %s (sine)\n", gait_preset_count(),
+           files < 0 ? 0 : files, files < 0 ? " (not found, skipped)" : "",
+           rows_text(cos_rows, b1, sizeof b1), rows_text(sin_rows, b2, sizeof b2));
+    CHECK(cos_rows != 0 && sin_rows != 0);
+    CHECK((cos_rows & fixed_cos) == 0); /* none reads a corrected cosine: same bits */
+
+    /* a lever at exactly 30 deg behaves as its neighbours (it fell at 0.98 s
+     * with a moment arm of 0, against 1.59 s at 30 + 1e-9 deg) */
+    gait_params_default(p);
+    gait_env_default(&env);
+    env.duration = 2.0;
+    e = d;
+    e.mtu[7].lever[0].phi_max = 30.0;
+    CHECK(gait_model_init_spec(&m, &e, 0.0, 0.0) == GAIT_OK && m.lever_trig[7][0][0] > 0.866);
+    CHECK(gait_eval_spec(p, &env, &e, &r0) == GAIT_OK);
+    e.mtu[7].lever[0].phi_max = 30.0 + 1e-9;
+    CHECK(gait_eval_spec(p, &env, &e, &r1) == GAIT_OK);
+    printf("info: TA's phi_max at 30 deg: ends %.3f s (%d), at 30 + 1e-9 deg %.3f s (%d)\n",
+           r0.t_end, r0.end_reason, r1.t_end, r1.end_reason);
+    CHECK(r0.end_reason == r1.end_reason && fabs(r0.t_end - r1.t_end) < 0.01);
 }
 
 void test_spec(void)
@@ -174,6 +382,29 @@ void test_spec(void)
     CHECK(parse_fails("mtu.SOL.fmax 4000 N\n", 1));
     CHECK(parse_fails("mtu.SOL.fmax\n", 1));
     CHECK(parse_fails("mtu.SOL.lever0.joint 0.5\n", 1));
+    /* integer fields beyond int's range, and non-finite ones */
+    CHECK(int_out_of_range("mtu.SOL.lever0.joint 1e10\n"));
+    CHECK(int_out_of_range("mtu.SOL.lever0.joint -1e10\n"));
+    CHECK(int_out_of_range("mtu.SOL.lever0.joint 1e300\n"));
+    CHECK(int_out_of_range("mtu.SOL.lever0.joint -1e300\n"));
+    CHECK(int_out_of_range("mtu.TA.lever1.variable 2147483648\n"));
+    CHECK(int_out_of_range("mtu.TA.lever1.variable -2147483649\n"));
+    CHECK(int_out_of_range("mtu.TA.lever1.variable 0x1p31\n"));
+    CHECK(parse_fails("mtu.SOL.lever0.joint nan\n", 1));
+    CHECK(parse_fails("mtu.SOL.lever0.joint inf\n", 1));
+    CHECK(parse_fails("mtu.SOL.lever0.joint -inf\n", 1));
+    CHECK(parse_fails("mtu.SOL.lever0.joint 1e400\n", 1));
+    CHECK(parse_fails("mtu.SOL.lever0.joint 2147483647.5\n", 1));
+    /* int's ends themselves are integers (then out of the field's range) */
+    e = d;
+    CHECK(gait_spec_parse("mtu.SOL.lever0.joint 2147483647\n", 32, &e, &line, &why) == GAIT_OK &&
+          e.mtu[6].lever[0].joint == 2147483647 && named(&e, "mtu.SOL.lever0.joint"));
+    e = d;
+    CHECK(gait_spec_parse("mtu.SOL.lever0.joint -2147483648\n", 33, &e, &line, &why) == GAIT_OK &&
+          e.mtu[6].lever[0].joint == -2147483647 - 1 && named(&e, "mtu.SOL.lever0.joint"));
+    e = d;
+    CHECK(gait_spec_parse("mtu.SOL.lever0.joint -0\n", 24, &e, &line, &why) == GAIT_OK &&
+          e.mtu[6].lever[0].joint == 0);
     {
         const char nul[] = "gravity 9.81\ngra\0vity 1\n";
         gait_spec sp = d;
@@ -183,4 +414,6 @@ void test_spec(void)
     e = d;
     CHECK(gait_spec_parse("gravity 1.5 # comment\n  \n# only a comment\n", 42, &e, &line, &why) == GAIT_OK &&
           e.gravity == 1.5);
+
+    test_lever_table();
 }
