@@ -1020,8 +1020,13 @@ typedef struct gait_push {
 /* For each direction: pushes of 25, 50, 100 ... N up to f_max until one
  * fails (the walker falls or leaves its range within `recover` s after the
  * push ends), then bisection to f_tol N between the last that walked and the
- * first that failed. Returns GAIT_OK, GAIT_EDONE if the reference run fell
- * before the push, GAIT_EINVAL for bad arguments or input. */
+ * first that failed (f_max in (0, 1e5] N; f_tol finite and at least
+ * f_max x 2^-52 = f_max x 2.22e-16, about the spacing of doubles near f_max,
+ * the finest bracket doubles can hold; the bisection also stops when the
+ * bracket's ends are adjacent doubles, after at most 64 halvings). Returns
+ * GAIT_OK, GAIT_EDONE if the reference run fell before the push, GAIT_EINVAL
+ * for bad arguments (among them an f_tol that is not finite, not positive or
+ * below f_max x 2^-52) or input. */
 int gait_stability_push(const double *params, const gait_env *env, const gait_spec *spec,
                         double settle, double recover, double f_max, double f_tol,
                         gait_sim work[2], gait_push *out);

@@ -23,6 +23,12 @@
 #include "gait_internal.h"
 
 #define PUSH_DURATION 0.1 /* s, the push of both measures */
+/* gait_stability_push: the smallest f_tol relative to f_max, 2^-52 (doubles
+ * in [0, f_max] lie at most f_max x 2^-52 apart, so a bracket can always
+ * shrink to it), and a bound on the bisection's halvings, above the 53 or
+ * so that this tolerance needs from a bracket of f_max */
+#define PUSH_TOL_MIN_REL 2.220446049250313e-16
+#define PUSH_MAX_BISECT 64
 
 /* s(q) of the section: right ankle minus left ankle along the ground. */
 static double section_fn(const gait_model *m, const double *q)
@@ -165,14 +171,16 @@ int gait_stability_push(const double *params, const gait_env *env, const gait_sp
                         gait_sim work[2], gait_push *out)
 {
     gait_sim *a, *b;
-    int dir, st;
+    int dir, st, k;
     double stride, hs;
     if (!out) return GAIT_EINVAL;
     memset(out, 0, sizeof *out);
+    /* f_tol at least what doubles resolve in [0, f_max] (PUSH_TOL_MIN_REL;
+     * gait.h): a finer tolerance could never be reached */
     if (!params || !env || !work || !gait_isfinite(settle) || !(settle >= 0.0) ||
         !gait_isfinite(recover) || !(recover > 0.0) || !gait_isfinite(f_max) ||
-        !(f_max > 0.0 && f_max <= 1e5) || !gait_isfinite(f_tol) || !(f_tol > 0.0) ||
-        settle + 3.0 + recover > 3600.0)
+        !(f_max > 0.0 && f_max <= 1e5) || !gait_isfinite(f_tol) ||
+        !(f_tol > 0.0 && f_tol >= f_max * PUSH_TOL_MIN_REL) || settle + 3.0 + recover > 3600.0)
         return GAIT_EINVAL;
     a = &work[0];
     b = &work[1];
@@ -213,9 +221,16 @@ int gait_stability_push(const double *params, const gait_env *env, const gait_sp
             if (lo < f_max && recovers(a, b, sign * f_max, recover)) lo = f_max;
             else if (lo < f_max) hi = f_max;
         }
+        /* bisection: each step halves hi - lo (at most f_max at the start;
+         * up to rounding), so an allowed f_tol (>= f_max x 2^-52) is reached
+         * in about 53 steps; the bound, and the test of mid against the
+         * bracket's ends, stop it in any case once lo and hi are adjacent
+         * doubles (the midpoint is then one of them and the bracket would
+         * not shrink again: with f_tol 1e-300 it once pushed forever) */
         if (hi > 0.0)
-            while (hi - lo > f_tol) {
+            for (k = 0; k < PUSH_MAX_BISECT && hi - lo > f_tol; k++) {
                 double mid = 0.5 * (lo + hi);
+                if (!(mid > lo && mid < hi)) break;
                 if (recovers(a, b, sign * mid, recover)) lo = mid;
                 else hi = mid;
             }

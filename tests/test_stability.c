@@ -11,18 +11,28 @@
  *     events at step ends do;
  *   - gait_stability_push: the recovered and the failing push it reports
  *     are confirmed by fresh runs that carry the push in their environment
- *     (a branch of a sim is the run itself up to the push);
+ *     (a branch of a sim is the run itself up to the push); an f_tol that
+ *     is not finite, not positive or finer than doubles resolve near f_max
+ *     (1e-300 once bisected forever: its midpoint stops moving) is refused
+ *     at once, and the finest one allowed ends with a bracket within it;
  *   - gait_stability_multiplier: argument checks, and an estimate that is
  *     finite and positive with the distances it is fitted to. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include "harness.h"
 #include "golden.h"
 #include "../gait.h"
 
 static gait_sim work[2];
+
+/* Processor seconds (for the info lines). */
+static double cpu_s(void)
+{
+    return (double)clock() / CLOCKS_PER_SEC;
+}
 
 /* Times of leg 0's heel strikes (up to cap) of a run. */
 static int heel_strike_times(const double *p, const gait_env *env, double *t, int cap)
@@ -168,6 +178,26 @@ void test_stability(void)
         CHECK(gait_stability_push(p, &env, NULL, 2.0, 20.0, 2000.0, 5.0, NULL, &pr) == GAIT_EINVAL);
         CHECK(gait_stability_push(p, &env, NULL, -1.0, 20.0, 2000.0, 5.0, work, &pr) == GAIT_EINVAL);
         CHECK(gait_stability_push(p, &env, NULL, 2.0, 20.0, 0.0, 5.0, work, &pr) == GAIT_EINVAL);
+        {   /* f_tol: refused unless finite and >= f_max x 2^-52; the finest
+             * allowed bisects to adjacent doubles' scale and returns (a
+             * short recovery, so a few seconds in all) */
+            const double f_max = 2000.0, f_min = f_max * 2.220446049250313e-16;
+            double tm = cpu_s();
+            CHECK(gait_stability_push(p, &env, NULL, 2.0, 0.3, f_max, 1e-300, work, &pr) == GAIT_EINVAL);
+            CHECK(gait_stability_push(p, &env, NULL, 2.0, 0.3, f_max, 0.0, work, &pr) == GAIT_EINVAL);
+            CHECK(gait_stability_push(p, &env, NULL, 2.0, 0.3, f_max, -1.0, work, &pr) == GAIT_EINVAL);
+            CHECK(gait_stability_push(p, &env, NULL, 2.0, 0.3, f_max, NAN, work, &pr) == GAIT_EINVAL);
+            CHECK(gait_stability_push(p, &env, NULL, 2.0, 0.3, f_max, INFINITY, work, &pr) == GAIT_EINVAL);
+            CHECK(gait_stability_push(p, &env, NULL, 2.0, 0.3, f_max, f_min * 0.5, work, &pr) == GAIT_EINVAL);
+            CHECK(gait_stability_push(p, &env, NULL, 2.0, 0.3, 1e5, 1e-12, work, &pr) == GAIT_EINVAL);
+            CHECK(gait_stability_push(p, &env, NULL, 2.0, 0.3, f_max, f_min, work, &pr) == GAIT_OK);
+            printf("info: default gait, f_tol %.3g N (the finest for f_max %g N), 0.3 s to recover: "
+                   "forward %.17g N (fails %.17g), backward %.17g N (fails %.17g), %.2f s\n", f_min,
+                   f_max, pr.forward, pr.forward_fail, pr.backward, pr.backward_fail, cpu_s() - tm);
+            CHECK(pr.forward_fail < 0 || (pr.forward_fail > pr.forward && pr.forward_fail - pr.forward <= f_min));
+            CHECK(pr.backward_fail < 0 || (pr.backward_fail > pr.backward && pr.backward_fail - pr.backward <= f_min));
+            CHECK(pr.forward_fail > 0 || pr.backward_fail > 0); /* one bisection ran */
+        }
         CHECK(preset >= 0 && gait_preset(preset, q, &pe) == GAIT_OK);
         CHECK(gait_stability_push(q, &pe, NULL, 3.0, 5.0, 2000.0, 10.0, work, &pr) == GAIT_OK);
         printf("info: load16, push at %.3f s (stride %.3f s), 5 s to recover: forward %.0f N "
