@@ -304,8 +304,9 @@ reproduce-beyond: $(BUILD)/optimize
 # the targets 1.25 and 1.0 m/s)
 SWEEP = $(foreach c,level weak80 contract60,$(foreach v,1.25 1.0,\
     $(c)_v$(v):0:0:docs/runs/deficits/$(c)_v$(v).verified.txt:$(if $(filter level,$(c)),docs/models/v1.txt,docs/models/$(c).txt):$(v)))
-# (the gaits of decline5 and of the sweeps were found under model version 1: each carries its file)
-RESULTS_ARGS ?= decline5:-5:0:docs/runs/decline5.txt:docs/models/v1.txt $(SWEEP)
+# (the gaits of decline5 and of the sweeps were found under model version 1: each carries its file;
+# level_v1, version 1's level gait, is the level of the chains' trends until they are found again)
+RESULTS_ARGS ?= level_v1:0:0:docs/runs/v1/level.txt:docs/models/v1.txt decline5:-5:0:docs/runs/decline5.txt:docs/models/v1.txt $(SWEEP)
 # the ankle exoskeleton example (examples/exo.c) with its re-optimised gait;
 # exit 1 = a run fell (the shipped gait with the assist does), reported in the file
 # (found under model version 1: run with that model and its default, the same figures)

@@ -81,6 +81,8 @@ typedef struct condition {
     double params[GAIT_NPARAM];
     gait_spec spec;               /* the model (gait_spec_default unless has_model) */
     int has_model;                /* a preset's model or a model file: not model.md's */
+    int other_model;              /* a model that differs from model.md's beyond the foot */
+    int foot;                     /* 0: the default's (version 2), 1: version 1's, 2: another */
     char model[PATH_CAP];         /* "model.md", "preset" or the model file */
     double weak_pct, contract_pct; /* plantarflexor deficits of spec, % (0: none) */
     /* outcome */
@@ -167,6 +169,39 @@ static void set_deficits(condition *c)
     if (fabs(c->contract_pct) < 1e-9) c->contract_pct = 0.0;
 }
 
+/* The foot of c's model (model.md version 2's = the default's, version 1's,
+ * or another) and whether it differs elsewhere from the default: the series
+ * and the comparisons (the paper's trends, the deficits against level) take
+ * the conditions of one foot, that of the presets found under it (see
+ * basis_foot), so that no trend mixes the two models. */
+static void set_model_class(condition *c)
+{
+    gait_spec d, v;
+    static const double v1_heel[2] = {-0.04, -0.08}, v1_ball[2] = {0.16, -0.08};
+    gait_spec_default(&d);
+    v = c->spec;
+    if (v.sphere_radius == d.sphere_radius && v.heel[0] == d.heel[0] && v.heel[1] == d.heel[1] &&
+        v.ball[0] == d.ball[0] && v.ball[1] == d.ball[1])
+        c->foot = 0;
+    else if (v.sphere_radius == 0.01 && v.heel[0] == v1_heel[0] && v.heel[1] == v1_heel[1] &&
+             v.ball[0] == v1_ball[0] && v.ball[1] == v1_ball[1])
+        c->foot = 1;
+    else
+        c->foot = 2;
+    v.sphere_radius = d.sphere_radius;
+    memcpy(v.heel, d.heel, sizeof v.heel);
+    memcpy(v.ball, d.ball, sizeof v.ball);
+    c->other_model = memcmp(&v, &d, offsetof(gait_spec, toe_off_debounce) + sizeof(double)) != 0;
+}
+
+/* The foot of the series and comparisons: that of the first condition off
+ * level or loaded without another model (the experiment chains), else the
+ * default's; set once in main after the conditions are read. */
+static int basis_foot;
+
+/* c belongs with the chains' conditions: no model beyond the basis foot */
+static int chain_model(const condition *c) { return !c->other_model && c->foot == basis_foot; }
+
 /* Adds preset i as a condition. */
 static int add_preset(condition *c, int i)
 {
@@ -176,6 +211,7 @@ static int add_preset(condition *c, int i)
     c->has_model = gait_preset_model(i) != NULL;
     snprintf(c->model, sizeof c->model, "%s", c->has_model ? "preset" : "model.md");
     set_deficits(c);
+    set_model_class(c);
     snprintf(c->name, sizeof c->name, "%s", gait_preset_name(i));
     snprintf(c->desc, sizeof c->desc, "%s", gait_preset_description(i));
     snprintf(c->source, sizeof c->source, "preset");
@@ -231,6 +267,7 @@ static int add_extra(condition *c, const char *arg)
         snprintf(c->model, sizeof c->model, "%s", f[4]);
     }
     set_deficits(c);
+    set_model_class(c);
     if (!f[0][0] || strlen(f[0]) >= NAME_CAP || strspn(f[0], "abcdefghijklmnopqrstuvwxyz"
         "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.+") != strlen(f[0])) {
         fprintf(stderr, "results: bad condition name '%s' (letters, digits, _-.+)\n", f[0]);
@@ -448,10 +485,11 @@ static int default_target(const condition *c)
 static int in_series(const char *what, const condition *c)
 {
     if (!usable(c) || !default_target(c)) return 0;
-    if (what[0] == 'l') return !c->has_model && fabs(c->incline_deg) < 1e-9;
-    if (what[0] == 'i') return !c->has_model && fabs(c->load) < 1e-9;
+    if (what[0] == 'l') return chain_model(c) && fabs(c->incline_deg) < 1e-9;
+    if (what[0] == 'i') return chain_model(c) && fabs(c->load) < 1e-9;
     if (fabs(c->incline_deg) > 1e-9 || fabs(c->load) > 1e-9) return 0;
-    if (!c->has_model) return 1; /* level */
+    if (c->foot != basis_foot) return 0;
+    if (!c->other_model) return 1; /* level */
     return what[0] == 'w' ? c->weak_pct > 0.0 && c->contract_pct == 0.0
                           : c->contract_pct > 0.0 && c->weak_pct == 0.0;
 }
@@ -478,7 +516,7 @@ static const condition *find(const condition *conds, int n, double incline, doub
 {
     int i;
     for (i = 0; i < n; i++)
-        if (usable(&conds[i]) && !conds[i].has_model && default_target(&conds[i]) &&
+        if (usable(&conds[i]) && chain_model(&conds[i]) && default_target(&conds[i]) &&
             fabs(conds[i].incline_deg - incline) < 1e-6 &&
             fabs(conds[i].load - load) < 1e-6)
             return &conds[i];
@@ -1001,7 +1039,7 @@ static void table_deficits(FILE *f, const condition *c, int n)
         const condition *k = &c[i];
         const summary *s = &k->s;
         if (fabs(k->incline_deg) > 1e-9 || fabs(k->load) > 1e-9) continue;
-        if (k->has_model && k->weak_pct == 0.0 && k->contract_pct == 0.0) continue;
+        if (k->foot != basis_foot || (k->other_model && k->weak_pct == 0.0 && k->contract_pct == 0.0)) continue;
         row_name(f, k);
         fprintf(f, " %.3g | %.3g | %.3g | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s "
                 "| %s | %s |\n", k->weak_pct, k->contract_pct, k->env.target_speed,
@@ -2152,6 +2190,12 @@ static int parse_args(int argc, char **argv, options *o, condition *c, int *n)
                 fprintf(stderr, "results: condition name '%s' given twice\n", c[i].name);
                 return -1;
             }
+    basis_foot = 0;
+    for (i = 0; i < *n; i++)
+        if (!c[i].other_model && (fabs(c[i].incline_deg) > 1e-9 || fabs(c[i].load) > 1e-9)) {
+            basis_foot = c[i].foot;
+            break;
+        }
     return 0;
 }
 
