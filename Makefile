@@ -263,8 +263,9 @@ run: $(BUILD)/walk
 	$(BUILD)/walk --csv $(BUILD)/gait_cycle.csv --svg $(BUILD)/gait_cycle.svg
 
 # Speed, accuracy and memory figures (docs/performance.md); about 3 minutes.
-bench: $(BUILD)/bench
+bench: $(BUILD)/bench $(BUILD)/optimize
 	$(BUILD)/bench
+	sh examples/bench_search.sh $(BUILD)
 
 # Stack needed per compiler and optimisation level (docs/embedding.md, the
 # GAIT_*_STACK_SIZE of gait.h): the library and examples/stack.c built with
