@@ -16,7 +16,8 @@
  *                   same bits (exit 1 if not) and they must differ from the
  *                   default's
  *   rebound_*       a gait whose right heel lands again before the left one
- *                   lands (docs/runs/decline5.txt at -5 deg, read from the
+ *                   lands (docs/runs/decline5.txt at -5 deg, a gait of model
+ *                   version 1 run on incline5's preset model, read from the
  *                   working directory, the project root under make): the
  *                   page's strides, rebounds, stride time and length, toe-off
  *                   and mean cycles must be examples/gaitcycle.h's, which
@@ -82,6 +83,15 @@ static int rebound_check(void)
     char *text = web_text();
     size_t n;
     int st, ok, v, i, cap = web_text_cap();
+    /* decline5 was found under model version 1: run it on a preset that
+       carries version 1's foot and nothing else (incline5), as the page
+       does with a preset's model */
+    int base = gait_preset_index("incline5");
+    gait_spec spec;
+    if (base < 0 || gait_preset_spec(base, &spec) != GAIT_OK) {
+        fprintf(stderr, "native: no preset incline5\n");
+        return 1;
+    }
     if (!fp) {
         fprintf(stderr, "native: cannot open %s (run from the project root)\n", path);
         return 1;
@@ -93,15 +103,15 @@ static int rebound_check(void)
         fprintf(stderr, "native: cannot read %s whole into web_text()\n", path);
         return 1;
     }
-    if (web_setup(0, (int)n, incline, 0.0, 1.5, 10.0, GAIT_ODE_DOPRI5) != GAIT_OK) {
+    if (web_setup(base, (int)n, incline, 0.0, 1.5, 10.0, GAIT_ODE_DOPRI5) != GAIT_OK) {
         fprintf(stderr, "native: web_setup of %s\n", path);
         return 1;
     }
     while (!web_advance(0.5)) {}
     c = web_cycle();
-    /* the same run as web_setup's: preset 0's environment and vector with
-       these replaced, model.md's model */
-    gait_preset(0, p, &env);
+    /* the same run as web_setup's: the base preset's environment and vector
+       with these replaced, its model */
+    gait_preset(base, p, &env);
     if (gait_params_parse(text, n, p, NULL) != GAIT_OK) {
         fprintf(stderr, "native: %s does not parse\n", path);
         return 1;
@@ -117,7 +127,7 @@ static int rebound_check(void)
         return 1;
     }
     gc_init(rec, incline);
-    if (gc_simulate(p, &env, NULL, rec, &res, &st) != 0 || rec->out_of_memory) {
+    if (gc_simulate(p, &env, &spec, rec, &res, &st) != 0 || rec->out_of_memory) {
         fprintf(stderr, "native: gaitcycle.h's run of %s failed\n", path);
         free(rec->buf);
         free(rec);
