@@ -373,11 +373,13 @@ $(BUILD)/results: examples/gaitcycle.h examples/svgplot.h examples/results_exper
 # committed page (docs/, read only) against the same checks and its notes;
 # --notes and --stability on hand-made inputs; docs/validation.md against
 # build/walk's output now.
+# (level_v1: the level of the chains' model, version 1, that the trends are drawn against)
+RESULTS_SMOKE_ARGS = fall5:5:0: level_v1:0:0:docs/runs/v1/level.txt:docs/models/v1.txt
 EXAMPLE_SMOKE += $(BUILD)/results --quiet --out $(BUILD)/results-smoke --duration 4 \
-    fall5:5:0: && $(BUILD)/walk --duration 4 --csv $(BUILD)/results-smoke-walk.csv \
+    $(RESULTS_SMOKE_ARGS) && $(BUILD)/walk --duration 4 --csv $(BUILD)/results-smoke-walk.csv \
     --svg $(BUILD)/results-smoke-walk.svg > $(BUILD)/results-smoke-walk.txt && \
     sh tests/check_results.sh --self-test --walk $(BUILD)/results-smoke-walk.txt \
-    $(BUILD)/results-smoke $(BUILD)/results fall5:5:0: && \
+    $(BUILD)/results-smoke $(BUILD)/results $(RESULTS_SMOKE_ARGS) && \
     sh tests/check_results.sh --notes docs/results_notes.md docs $(BUILD)/results $(RESULTS_ARGS) && \
     sh tests/check_results_options.sh $(BUILD)/results $(BUILD)/results-options && \
     sh tests/check_validation.sh $(BUILD)/walk docs/validation.md $(BUILD)/validation-check || \
