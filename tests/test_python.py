@@ -75,8 +75,8 @@ except gait.GaitError as e:
     check(e.status == -1 and "duration = 5000 is outside (0, 3600] s" in str(e),
           "invalid environment named: %s" % e)
 check(any(n == "level" for n, _ in gait.presets()), "the level preset")
-pl, el = gait.preset("level")
-check(pl == p and el.duration == 10.0, "level = the default gait")
+pl, el, ml = gait.preset("level")
+check(pl == p and el.duration == 10.0 and ml == gait.Model(), "level = the default gait, model.md's model")
 
 # evaluate: the same bits as `gait eval --json` (both through gait_eval)
 e = gait.env(duration=1.0)
@@ -245,6 +245,84 @@ for name, _ in gait.presets():
     if name.startswith("weak"):
         check(pm.get("mtu.SOL.fmax") < 4000.0 and pm.get("mtu.GAS.fmax") < 1500.0,
               "preset %s: SOL and GAS weakened" % name)
+
+# a preset brings its model (issue 34): evaluate(*preset(name)) is `gait eval
+# --preset NAME` to the bit, for a deficit preset (its SOL and GAS) and a
+# version-1 preset (its foot); under model.md's they are other gaits
+for name in ("weak60", "load8"):
+    pr = gait.preset(name)
+    rp = gait.evaluate(*gait.preset(name))
+    jp = json.loads(tool("eval", "--preset", name, "--json").stdout)
+    check(rp["objective"].hex() == float(jp["objective"]).hex() and rp["end"] == jp["end"] == "time",
+          "evaluate(*preset(%r)) = gait eval --preset %s: %r %s vs %r %s"
+          % (name, name, rp["objective"], rp["end"], jp["objective"], jp["end"]))
+    check(pr.model == gait.preset_model(name) and pr.model != gait.Model(), "preset(%r).model" % name)
+    # its vector without a model is refused (model.md's would run another gait), in both APIs
+    for what, call in (("evaluate", lambda: gait.evaluate(pr.params, pr.env)),
+                       ("Sim", lambda: gait.Sim(pr.params, pr.env)),
+                       ("evaluate_many", lambda: gait.evaluate_many([pr.params], env=pr.env))):
+        try:
+            call()
+            check(False, "preset %s's vector without its model raises (%s)" % (name, what))
+        except gait.PresetModelError as err:
+            check(err.preset == name and err.status == -1 and "gait.preset_model('%s')" % name in str(err),
+                  "refused with the preset named (%s): %s" % (what, err))
+    e1m = gait.env(duration=1.0, incline=pr.env.incline, load=pr.env.load)
+    r_md = gait.evaluate(pr.params, e1m, model=gait.Model())  # on purpose: model.md's
+    r_own = gait.evaluate(pr.params, e1m, model=pr.model)
+    check(r_md["objective"] != r_own["objective"], "%s: model=Model() runs model.md's on purpose" % name)
+try:
+    pv, ev = gait.preset("weak60")
+    check(False, "two-value unpacking of a preset raises")
+except ValueError:
+    check(True, "")
+check(gait.evaluate(*gait.preset("level"))["objective"].hex() == golden.hex(), "evaluate(*preset('level'))")
+# Sim(*preset) runs the same as evaluate(*preset)
+pw = gait.preset("weak60")
+pw.env.duration = 1.0
+simp = gait.Sim(*pw)
+while simp.step():
+    pass
+rw1 = gait.evaluate(*pw)
+jw1 = json.loads(tool("eval", "--preset", "weak60", "--duration", "1", "--json").stdout)
+check(simp.result()["objective"] == rw1["objective"] and rw1["objective"].hex() == float(jw1["objective"]).hex(),
+      "Sim(*preset) = evaluate(*preset) = gait eval --preset weak60 --duration 1")
+
+# evaluate_many: in threads, in order, each the same bits as evaluate(), a
+# preset's tuple with its own env and model, a vector with the call's
+pl8 = gait.preset("load8")
+pl8.env.duration = 1.0
+e1 = gait.env(duration=1.0)
+jobs = [pw, pl8, p, (p, gait.env(duration=1.0, load=24.0, incline=0.0873))]
+serial = [gait.evaluate(*pw), gait.evaluate(*pl8), gait.evaluate(p, e1),
+          gait.evaluate(p, gait.env(duration=1.0, load=24.0, incline=0.0873))]
+for th in (1, 2, 3):
+    many = gait.evaluate_many(jobs, env=e1, threads=th)
+    check(len(many) == 4 and all(a == b for a, b in zip(many, serial)),
+          "evaluate_many(threads=%d) = evaluate, in order: %r" % (th, [m["objective"] for m in many]))
+many = gait.evaluate_many(list(reversed(jobs)), env=e1, threads=2)
+check([m["objective"] for m in many] == [m["objective"] for m in reversed(serial)], "evaluate_many keeps the order")
+check(many[-1]["objective"].hex() == float(jw1["objective"]).hex(), "evaluate_many: the preset's model")
+check(gait.evaluate_many([], threads=2) == [], "evaluate_many of nothing")
+for bad_threads in (0, -1, 1.5, True):
+    try:
+        gait.evaluate_many([p], threads=bad_threads)
+        check(False, "threads=%r raises" % (bad_threads,))
+    except ValueError:
+        check(True, "")
+try:
+    gait.evaluate_many([p, (p, gait.env(duration=5000.0))], threads=2)
+    check(False, "an invalid job raises")
+except gait.GaitError as err:
+    check("duration = 5000" in str(err), "evaluate_many names the invalid environment: %s" % err)
+
+# every key of a result and a frame is documented with its unit
+check(set(r) == set(gait.RESULT_KEYS) and all(len(v) == 2 and v[0] for v in gait.RESULT_KEYS.values()),
+      "RESULT_KEYS documents every result key: %s" % sorted(set(r) ^ set(gait.RESULT_KEYS)))
+check(set(frames[0]) == set(gait.FRAME_KEYS), "FRAME_KEYS documents every frame key: %s"
+      % sorted(set(frames[0]) ^ set(gait.FRAME_KEYS)))
+check(gait.Model().body_mass() == 80.0 and gait.Model().set("body.trunk.mass", 63.5).body_mass() == 90.0,
+      "Model.body_mass")
 
 # lists, or NumPy arrays when NumPy is installed
 arr = gait.frames_to_arrays(frames)

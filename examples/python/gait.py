@@ -12,6 +12,8 @@ this file (a source tree), then on the system's library path.
     r = gait.evaluate()                       # the shipped gait, level, 10 s
     print(r["objective"], r["speed"])
     r = gait.evaluate(env=gait.env(incline=0.05, load=8.0, duration=5.0))
+    r = gait.evaluate(*gait.preset("weak60"))  # params, env and the preset's model
+    rs = gait.evaluate_many([gait.preset(n) for n in ("level", "load8")], threads=2)
     sim = gait.Sim(gait.default_params())
     while sim.step():
         f = sim.frame()                       # dict: t, q, qd, moment, ...
@@ -19,6 +21,8 @@ this file (a source tree), then on the system's library path.
     m.set("mtu.SOL.fmax", 1600)
     r = gait.evaluate(model=m)
 """
+import collections
+import concurrent.futures
 import ctypes
 import ctypes.util
 import math
@@ -71,6 +75,55 @@ class Result(ctypes.Structure):
                 ("metabolic", ctypes.c_double), ("hpe", ctypes.c_double),
                 ("steps", ctypes.c_long), ("rejected", ctypes.c_long), ("evals", ctypes.c_long),
                 ("device_power", ctypes.c_double), ("device_power_pos", ctypes.c_double)]
+
+
+# The keys of a result dict (evaluate, evaluate_many, Sim.result): gait_result's
+# fields and "end", with their units and meaning (model.md sec. 11; gait.h).
+RESULT_KEYS = {
+    "objective": ("-", "R = 500000 j_fail + 50 j_vel + 25 j_head + j_effort"),
+    "j_fail": ("-", "(T - T_fall) / T_fall; 0 for a run that walked the duration"),
+    "j_vel": ("(m/s)^2", "mean squared step-velocity error beyond the dead band"),
+    "j_head": ("(m/s)^2", "mean squared head-minus-COM velocity beyond the dead band"),
+    "j_effort": ("W/kg", "muscle metabolic power + 0.005 HPE, per kg of body + load"),
+    "t_fall": ("s", "time the run stopped early (any end but 'time'), else the duration"),
+    "t_end": ("s", "simulated time reached"),
+    "end_reason": ("-", "enum gait_end: 1 time, 2 fall, 3 range, 4 integrator, 5 budget"),
+    "end": ("-", "end_reason as a word: time, fall, range, integrator, budget"),
+    "end_status": ("-", "0, or the gait_status of an integrator or budget end (-2, -3, -4)"),
+    "distance": ("m", "forward COM displacement along the ground"),
+    "speed": ("m/s", "distance / t_end"),
+    "heel_strikes": ("-", "heel strikes, both legs"),
+    "heel_strikes_leg": ("-", "[right, left] heel strikes"),
+    "metabolic": ("W", "mean muscle metabolic power over the 100 Hz samples (no basal)"),
+    "hpe": ("N^2 m^2", "mean hyperextension penalty (sum of squared limit torques)"),
+    "steps": ("-", "accepted integrator steps"),
+    "rejected": ("-", "rejected integrator steps"),
+    "evals": ("-", "derivative calls"),
+    "device_power": ("W", "mean mechanical power of the devices (exo, AFO) into the ankles"),
+    "device_power_pos": ("W", "mean of its positive part"),
+}
+
+# The keys of a frame dict (Sim.frame, Sim.frame_at, Sim.frames): gait_frame.
+FRAME_KEYS = {
+    "t": ("s", "time"),
+    "q": ("m, rad", "the 9 coordinates, in the order of COORDS"),
+    "qd": ("m/s, rad/s", "their rates"),
+    "moment": ("N m", "net internal joint moment of muscles and limits, hip_r knee_r ankle_r "
+               "hip_l knee_l ankle_l: hip extensor +, knee extensor +, ankle plantarflexor +"),
+    "limit_torque": ("N m", "the soft joint limits' part of moment"),
+    "muscle_force": ("N", "MTU (tendon) force, in the order of MUSCLES"),
+    "muscle_act": ("-", "activation"),
+    "muscle_exc": ("-", "excitation (the controller's output)"),
+    "muscle_len": ("-", "fibre length l_CE / l_opt"),
+    "muscle_vel": ("m/s", "contractile velocity (shortening -)"),
+    "grf": ("N", "[[forward, normal], ...] per foot (right, left), in the ground's frame"),
+    "com": ("m", "whole-body COM (world)"),
+    "com_vel": ("m/s", "its velocity"),
+    "head_vel": ("m/s", "head velocity (world)"),
+    "metabolic": ("W", "muscle metabolic power now (no basal)"),
+    "mode": ("-", "gait mode per leg: 0 stance, 1 early swing, 2 late swing"),
+    "touch": ("-", "foot in contact, per leg (0/1)"),
+}
 
 
 class Frame(ctypes.Structure):
@@ -277,28 +330,73 @@ def presets():
             for i in range(lib.gait_preset_count())]
 
 
+# A shipped gait: its design vector, its environment and the model it was
+# optimised with; evaluate(*preset(name)) and Sim(*preset(name)) run it as
+# `gait eval --preset NAME` does.
+Preset = collections.namedtuple("Preset", "params env model")
+
+
 def preset(name):
-    """(params, env) of a shipped gait."""
+    """Preset(params, env, model) of a shipped gait: gait_preset's design
+    vector and environment and gait_preset_spec's model (model.md's for
+    "level"; model version 1's foot, and SOL and GAS changed for the
+    plantarflexor deficits, for the others). evaluate(*preset(name)) is
+    `gait eval --preset NAME`, to the bit. Three values: `p, e =
+    preset(name)` raises ValueError, so that no caller runs a preset's
+    vector without its model by accident."""
     for i, (n, _) in enumerate(presets()):
         if n == name:
             p = (ctypes.c_double * NPARAM)()
             e = Env()
             lib.gait_preset(i, p, ctypes.byref(e))
-            return list(p), e
+            m = Model()
+            lib.gait_preset_spec(i, m._buf)
+            return Preset(list(p), e, m)
     raise KeyError(name)
 
 
 def preset_model(name):
-    """The Model a shipped gait was optimised with (gait_preset_spec):
-    model.md's for the paper's conditions, SOL and GAS changed for the
-    plantarflexor deficit presets (weak40 ..., contract20 ...). A preset is
-    evaluate(*preset(name), model=preset_model(name))."""
-    for i, (n, _) in enumerate(presets()):
-        if n == name:
-            m = Model()
-            lib.gait_preset_spec(i, m._buf)
-            return m
-    raise KeyError(name)
+    """The Model a shipped gait was optimised with (gait_preset_spec; the
+    third value of preset(name))."""
+    return preset(name).model
+
+
+_own_model_vectors = None
+
+
+def _preset_of(params):
+    """The name of the preset whose design vector params is, bit for bit,
+    if that preset has a model of its own (gait_preset_model), else None."""
+    global _own_model_vectors
+    if _own_model_vectors is None:
+        vecs = {}
+        for i in range(lib.gait_preset_count()):
+            if lib.gait_preset_model(i):
+                p = (ctypes.c_double * NPARAM)()
+                lib.gait_preset(i, p, None)
+                vecs.setdefault(tuple(p), lib.gait_preset_name(i).decode())
+        _own_model_vectors = vecs
+    try:
+        return _own_model_vectors.get(tuple(float(x) for x in params))
+    except (TypeError, ValueError):
+        return None
+
+
+class PresetModelError(GaitError):
+    """A preset's design vector given without a model (model=None) when the
+    preset was optimised with a model of its own: run under model.md's it
+    is not that preset's gait (it may fall), so evaluate and Sim refuse it.
+    .preset names the preset; pass model=preset_model(name) (what
+    evaluate(*preset(name)) does), or model=Model() to run the vector under
+    model.md's on purpose."""
+
+    def __init__(self, name):
+        super().__init__(-1, "these are preset %s's parameters, optimised with a model of its own "
+                             "(gait.preset_model(%r)): pass model=gait.preset_model(%r), as "
+                             "gait.evaluate(*gait.preset(%r)) and `gait eval --preset %s` do, or "
+                             "model=gait.Model() to run them under model.md's on purpose"
+                         % (name, name, name, name, name))
+        self.preset = name
 
 
 def env(**fields):
@@ -434,6 +532,11 @@ class Model:
         v = "%d" % value if isinstance(value, int) else "%.17g" % value
         return self.update("%s %s\n" % (name, v))
 
+    def body_mass(self):
+        """kg, the sum of the bodies' masses (no load; 80 for model.md's):
+        what "per kg of body" and "body weights" divide by for this model."""
+        return sum(v for k, v in self.fields().items() if k.startswith("body.") and k.endswith(".mass"))
+
     def invalid(self):
         """(field, range) of the first invalid field (gait_spec_invalid), or
         None if the model is valid."""
@@ -465,38 +568,90 @@ def _spec(model):
     return model.check()._buf
 
 
+def _prepare(params, env, model):
+    """The checked arguments of one run: (params array, env pointer or None,
+    spec or None). Raises as evaluate does."""
+    _check_env(env)
+    spec = _spec(model)
+    if model is None and params is not None:
+        name = _preset_of(params)
+        if name is not None:
+            raise PresetModelError(name)
+    return _params(params), (ctypes.byref(env) if env is not None else None), spec
+
+
+def _run(prepared):
+    p, pe, spec = prepared
+    r = Result()
+    if spec is None:
+        st = lib.gait_eval(p, pe, ctypes.byref(r))
+    else:
+        st = lib.gait_eval_spec(p, pe, spec, ctypes.byref(r))
+    return st, r
+
+
 def evaluate(params=None, env=None, model=None):
     """gait_eval (gait_eval_spec with model=, a Model): the objective and its
-    terms as a dict (see gait_result).
+    terms as a dict (keys and units: RESULT_KEYS). evaluate(*preset(name))
+    runs a preset with its own model, as `gait eval --preset NAME` does;
+    the vector of a preset that has a model of its own, given with
+    model=None, raises PresetModelError.
     A run that a budget stopped is returned too, with "end" == "budget" and
     its status in "end_status" (scored as a fall at t_end); other errors
     raise GaitError."""
-    r = Result()
-    _check_env(env)
-    spec = _spec(model)
-    pe = ctypes.byref(env) if env is not None else None
-    if spec is None:
-        st = lib.gait_eval(_params(params), pe, ctypes.byref(r))
-    else:
-        st = lib.gait_eval_spec(_params(params), pe, spec, ctypes.byref(r))
+    st, r = _run(_prepare(params, env, model))
     if st != 0 and st not in BUDGET_STATUSES:
         raise GaitError(st)
     return _result(r)
 
 
+def evaluate_many(jobs, env=None, model=None, threads=1):
+    """Evaluates many gaits on `threads` threads at once (the library is
+    re-entrant and ctypes releases the GIL during each gait_eval_spec).
+    Each job is a design vector, run in env with model (this call's), or a
+    tuple (params, env[, model]) such as preset() returns, run with its own
+    env and model (None: this call's). Every job is checked before any runs
+    (the errors of evaluate). Returns the result dicts in the order of
+    jobs, each the same, to the bit, as evaluate() of that job."""
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+        raise ValueError("threads must be an integer >= 1, not %r" % (threads,))
+    prepared = []
+    for job in jobs:
+        if isinstance(job, tuple) and len(job) in (2, 3) and not isinstance(job[0], (int, float)):
+            jp, je = job[0], job[1] if job[1] is not None else env
+            jm = job[2] if len(job) == 3 and job[2] is not None else model
+        else:
+            jp, je, jm = job, env, model
+        # env and model objects are kept alive by the job list while the
+        # threads read them (pointers to them are in prepared)
+        prepared.append((_prepare(jp, je, jm), je, jm))
+    if threads == 1 or len(prepared) < 2:
+        outs = [_run(p) for p, _, _ in prepared]
+    else:
+        with concurrent.futures.ThreadPoolExecutor(max_workers=min(threads, len(prepared))) as pool:
+            outs = list(pool.map(_run, [p for p, _, _ in prepared]))
+    results = []
+    for st, r in outs:
+        if st != 0 and st not in BUDGET_STATUSES:
+            raise GaitError(st)
+        results.append(_result(r))
+    return results
+
+
 class Sim:
     """A running simulation (gait_sim_init / step / frame / result; with
-    model=, a Model, gait_sim_init_spec: the sim keeps its own copy)."""
+    model=, a Model, gait_sim_init_spec: the sim keeps its own copy).
+    Sim(*preset(name)) runs a preset with its model; a preset's vector that
+    needs its own model, given with model=None, raises PresetModelError.
+    Frames are dicts (keys and units: FRAME_KEYS), results as evaluate's."""
 
     def __init__(self, params=None, env=None, model=None):
         self._buf = ctypes.create_string_buffer(SIM_BYTES)
-        _check_env(env)
-        spec = _spec(model)
-        pe = ctypes.byref(env) if env is not None else None
+        p, pe, spec = _prepare(params, env, model)
         if spec is None:
-            st = lib.gait_sim_init(self._buf, _params(params), pe)
+            st = lib.gait_sim_init(self._buf, p, pe)
         else:
-            st = lib.gait_sim_init_spec(self._buf, _params(params), pe, spec)
+            st = lib.gait_sim_init_spec(self._buf, p, pe, spec)
         if st != 0:
             raise GaitError(st)
 

@@ -21,9 +21,9 @@ ap.add_argument("--duration", type=float, default=10.0, help="simulated time, s"
 ap.add_argument("--out", default="gait_cycle.png", help="figure (needs matplotlib)")
 args = ap.parse_args()
 
-params, env = gait.preset(args.preset)
+params, env, model = gait.preset(args.preset)  # the preset's model too (load8 ...: version 1's foot)
 env.duration = args.duration
-sim = gait.Sim(params, env)
+sim = gait.Sim(params, env, model)
 frames = list(sim.frames(every=4))  # every 4th step: ~0.7 ms apart, plenty
 r = sim.result()
 print("preset %s, %.1f s: objective %.6g, speed %.3f m/s, end: %s"
@@ -35,7 +35,7 @@ for label, key, i, scale in (("hip flexion", "q", gait.COORDS.index("hip_r"), ga
                              ("ankle dorsiflexion", "q", gait.COORDS.index("ankle_r"), gait.DEG)):
     pct, mean, strides = gait.gait_cycles(frames, key, i, skip=1)
     curves[label] = (pct, [v * scale for v in mean], len(strides))
-weight = 80.0 * 9.81
+weight = model.body_mass() * model.get("gravity")  # the body weight of the model in use (no load)
 pct, grf, _ = gait.gait_cycles([dict(f, grf_v=f["grf"][0][1] / weight) for f in frames], "grf_v", skip=1)
 
 n = curves["hip flexion"][2]
