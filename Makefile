@@ -480,7 +480,7 @@ EXAMPLE_SMOKE += $(OPT_RSMOKE) --threads 1 --out $(BUILD)/smoke_rj1.txt --checkp
 # ------------------------------------------------- the gait tool (issue 9)
 # build/gait (examples/gait.c) and its header-only writers (examples/*.h);
 # `make install` also installs it, with the optimiser and the gait-cycle
-# report it runs as gait-optimize and gait-walk. make test runs the CLI test,
+# report it runs as gait-optimize and gait-walk. make test runs the CLI tests,
 # and the Python test where python3 exists (not in sanitized builds: an
 # ASan libgait.so cannot be loaded into python).
 BINDIR ?= $(PREFIX)/bin
@@ -491,6 +491,9 @@ PYTHONDIR ?= $(PREFIX)/lib/python3/dist-packages
 EXAMPLE_HEADERS := $(wildcard examples/*.h)
 $(EXAMPLES) $(TEST_OBJ): $(EXAMPLE_HEADERS)
 EXAMPLE_SMOKE += sh tests/test_cli.sh $(BUILD);
+# what a study reads off the tools follows the model in use; the budgets;
+# the measures of eval --json (issue 34)
+EXAMPLE_SMOKE += sh tests/test_study.sh $(BUILD);
 ifeq ($(findstring sanitize,$(XCFLAGS)),)
 EXAMPLE_SMOKE += sh tests/test_python.sh $(BUILD);
 test: $(LIB_SO)

@@ -592,8 +592,19 @@ static void json_str(FILE *f, const char *s)
     fputc('"', f);
 }
 
+/* The body mass (kg, no load) of a model: the sum of its bodies' masses, in
+ * the library's order (80 kg for model.md's). What "per kg of the body" and
+ * the basal power divide and multiply by. */
+static double body_mass(const gait_spec *sp)
+{
+    double m = 0.0;
+    int b;
+    for (b = 0; b < GAIT_NBODY; b++) m += sp->body_mass[b];
+    return m;
+}
+
 static void print_result_json(FILE *f, const char *source, const gait_env *env, const gait_result *r,
-                              const strides *sd)
+                              const strides *sd, double body)
 {
     fprintf(f, "{\"source\": ");
     json_str(f, source);
@@ -608,14 +619,14 @@ static void print_result_json(FILE *f, const char *source, const gait_env *env, 
                "\"stride_length\": %.17g, \"stride_time\": %.17g,\n", r->heel_strikes_leg[0],
             r->heel_strikes_leg[1], sd->n, sd->length, sd->time);
     fprintf(f, " \"metabolic_w\": %.17g, \"metabolic_w_per_kg\": %.17g, \"steps\": %ld, "
-               "\"rejected\": %ld, \"evals\": %ld}\n", r->metabolic, r->metabolic / 80.0, r->steps,
-            r->rejected, r->evals);
+               "\"rejected\": %ld, \"evals\": %ld,\n \"body_mass_kg\": %.17g}\n", r->metabolic,
+            r->metabolic / body, r->steps, r->rejected, r->evals, body);
 }
 
 static void print_result_text(FILE *f, const gait_env *env, const gait_result *r, const strides *sd,
-                              double wall)
+                              double wall, double body)
 {
-    double mass = 80.0 + env->load;
+    double mass = body + env->load;
     fprintf(f, "end               %s at t = %.4f s\n", end_text(r), r->t_end);
     fprintf(f, "objective         %.17g = 500000 J_fail + 50 J_vel + 25 J_head + J_effort\n",
             r->objective);
@@ -630,9 +641,9 @@ static void print_result_text(FILE *f, const gait_env *env, const gait_result *r
         fprintf(f, "strides           %d (from stride %d): length %.3f m, time %.3f s, cadence %.1f steps/min\n",
                 sd->n, SKIP_STRIDES + 1, sd->length, sd->time, 120.0 / sd->time);
     else fprintf(f, "strides           none past the first %d\n", SKIP_STRIDES);
-    fprintf(f, "metabolic         %.3f W/kg muscles, %.3f W/kg with basal %.2f (per kg of the 80 kg "
+    fprintf(f, "metabolic         %.3f W/kg muscles, %.3f W/kg with basal %.2f (per kg of the %g kg "
                "body, not the load; whole run)\n",
-            r->metabolic / 80.0, r->metabolic / 80.0 + BASAL_W_PER_KG, BASAL_W_PER_KG);
+            r->metabolic / body, r->metabolic / body + BASAL_W_PER_KG, BASAL_W_PER_KG, body);
     fprintf(f, "integrator        %ld steps (+%ld rejected), %ld derivative calls\n", r->steps,
             r->rejected, r->evals);
     fprintf(f, "wall time         %.3f s (%.3g x real time: simulated s per wall s)\n", wall,
@@ -687,7 +698,7 @@ static int cmd_eval(int argc, char **argv)
         errmsg("eval", "the simulation could not start: %s", gait_status_string(st));
         return EXIT_USAGE;
     }
-    if (json) print_result_json(stdout, source, &env, &r, &sd);
+    if (json) print_result_json(stdout, source, &env, &r, &sd, body_mass(&g.spec));
     else {
         printf("gait %s eval: %s; ", gait_version(), source);
         print_env(stdout, &env);
@@ -695,7 +706,7 @@ static int cmd_eval(int argc, char **argv)
             printf("; model %s%s%s", g.preset_model ? "of the preset" : "",
                    g.preset_model && g.model_file ? " + " : "", g.model_file ? g.model_file : "");
         printf("\n");
-        print_result_text(stdout, &env, &r, &sd, wall);
+        print_result_text(stdout, &env, &r, &sd, wall, body_mass(&g.spec));
     }
     return run_exit(&r);
 }

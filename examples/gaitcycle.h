@@ -8,9 +8,10 @@
  * GC_SKIP_STRIDES strides are transients (model.md sec. 12); every further
  * stride is resampled to GC_NPT points by linear interpolation in time, and
  * the mean and SD across strides are kept (Welford). Right leg; angles in
- * degrees, moments per kg of the 80 kg body, GRF in body weights of the 80 kg
- * body (the load not included), rotated from the ground frame to world
- * vertical / anterior on an incline. Besides the cycle it keeps the
+ * degrees, moments per kg of the body of the model in use (its bodies'
+ * masses: 80 kg for model.md's), GRF in body weights of that body (the load
+ * not included; its mass times the model's gravity), rotated from the ground
+ * frame to world vertical / anterior on an incline. Besides the cycle it keeps the
  * spatio-temporal parameters, the heel-strike transient (peaks in the first
  * GC_TRANSIENT_FRAC of stance, from the recorded frames, not the resampled
  * cycle), the step times and a count of heel strikes that do not alternate
@@ -44,8 +45,9 @@
 #define GC_SKIP_STRIDES 2             /* transient strides left out (model.md sec. 12) */
 #define GC_MAX_STRIDE_S 5.0           /* s, a longer "stride" is standing, not walking */
 #define GC_MAX_STRIDE_SAMPLES 400000L /* frames buffered per stride, at most */
-#define GC_BODY_MASS 80.0             /* kg, moments per kg and body weight (no load) */
-#define GC_GRAVITY 9.81               /* m/s^2 */
+#define GC_BODY_MASS 80.0             /* kg, model.md's body (no load); gc_simulate divides
+                                         by the body mass of the model in use (gc_body_mass) */
+#define GC_GRAVITY 9.81               /* m/s^2, model.md's (gc_simulate: the model's) */
 #define GC_TRANSIENT_FRAC 0.15        /* heel-strike transient: the first 15 % of stance */
 
 /* Per-frame variables resampled over each stride: the 8 of the Bovi 2011
@@ -86,7 +88,8 @@ static double gc_stat_sd(const gc_stat *s)
 
 typedef struct gc_recorder {
     double incline;        /* rad */
-    double mass, weight;   /* kg, N: the 80 kg body without the load */
+    double mass, weight;   /* kg, N: the body without the load (gc_init: 80 kg and
+                              its weight; gc_simulate: the model's, gc_body_mass) */
     gc_sample *buf;        /* frames of the open stride (from its heel strike) */
     long n, cap;
     int open;              /* a right heel strike started buf */
@@ -258,6 +261,22 @@ static void gc_add(gc_recorder *r, const gait_frame *f)
     gc_start_stride(r, &s);
 }
 
+/* The body mass (kg, no load) of the model spec (NULL: model.md's, 80 kg):
+ * the sum of its bodies' masses, in the order the library sums them
+ * (gait_model.body_mass_noload). */
+static double gc_body_mass(const gait_spec *spec)
+{
+    gait_spec d;
+    double m = 0.0;
+    int b;
+    if (!spec) {
+        gait_spec_default(&d);
+        spec = &d;
+    }
+    for (b = 0; b < GAIT_NBODY; b++) m += spec->body_mass[b];
+    return m;
+}
+
 /* Sets up a zeroed recorder for a run on the ground slope incline (rad). */
 static void gc_init(gc_recorder *r, double incline)
 {
@@ -269,8 +288,11 @@ static void gc_init(gc_recorder *r, double incline)
 }
 
 /* Simulates params in env with the model spec (NULL: model.md's), feeding a
- * frame after every accepted step to r (from gc_init). Returns 0, or -1 (out of memory, or gait_sim_init failed:
- * *status says which status, 0 for memory). */
+ * frame after every accepted step to r (from gc_init), with moments and GRF
+ * divided by that model's body mass and weight (r->mass, r->weight; the
+ * model's gravity, or GC_GRAVITY for a weightless model). Returns 0, or -1
+ * (out of memory, or gait_sim_init failed: *status says which status, 0 for
+ * memory). */
 static int gc_simulate(const double *params, const gait_env *env, const gait_spec *spec,
                        gc_recorder *r, gait_result *res, int *status)
 {
@@ -286,6 +308,8 @@ static int gc_simulate(const double *params, const gait_env *env, const gait_spe
         free(sim);
         return -1;
     }
+    r->mass = sim->model.body_mass_noload;
+    r->weight = r->mass * (sim->model.gravity > 0.0 ? sim->model.gravity : GC_GRAVITY);
     gait_sim_frame(sim, &frame);
     r->prev_mode[0] = frame.mode[0];
     r->prev_mode[1] = frame.mode[1];

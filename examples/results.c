@@ -40,7 +40,7 @@
 #include "emg_onoff.h"
 #include "dorn2015_reported.h"
 
-#define BASAL_W_PER_KG 1.51  /* model.md sec. 10, of the 80 kg body */
+#define BASAL_W_PER_KG 1.51  /* model.md sec. 10, per kg of the body (no load) */
 #define MAX_COND 64
 #define SPEED_LO 1.45        /* m/s, the target band of J_vel (model.md sec. 11) */
 #define SPEED_HI 1.55
@@ -59,7 +59,7 @@ typedef struct summary {
     double speed, stride_len, cadence, stance, toe_off; /* per-stride means */
     double stride_len_sd, cadence_sd; /* SD across strides */
     double met_w;                 /* W, muscles, mean over the analysed strides */
-    double met_kg, met_basal_kg;  /* W per kg of the 80 kg body */
+    double met_kg, met_basal_kg;  /* W per kg of the body (the model's: 80 kg for model.md's) */
     double met_tot, met_basal_tot; /* W per kg of body + load */
     double cot_basal;             /* J/(kg m), met_basal_kg over the strides' speed (NAN at 0) */
     double ankle_hs;              /* deg, ankle dorsiflexion at foot contact (0 % of the cycle) */
@@ -82,7 +82,9 @@ typedef struct condition {
     gait_spec spec;               /* the model (gait_spec_default unless has_model) */
     int has_model;                /* a preset's model or a model file: not model.md's */
     char model[PATH_CAP];         /* "model.md", "preset" or the model file */
-    double weak_pct, contract_pct; /* plantarflexor deficits of spec, % (0: none) */
+    double weak_pct, contract_pct; /* plantarflexor deficits of spec, % (0: none): SOL's,
+                                      or GAS's where SOL's is 0 (set_deficits) */
+    double weak[2], contract[2];  /* the same of SOL and GAS each (set_deficits) */
     /* outcome */
     int evaluated;                /* the simulation ran */
     int walks;                    /* reached its duration without falling */
@@ -150,21 +152,52 @@ static int parse_double(const char *s, double *out)
     return end == s || *end != '\0' || errno == ERANGE || !isfinite(*out) ? -1 : 0;
 }
 
-/* The plantarflexor deficits of c's model against model.md's: weakness =
- * SOL's F_max loss, contracture = SOL's l_opt shortening (or, for a model
- * that keeps l_opt, its l_slack shortening), in % (GAS is changed with SOL
- * in every deficit model of docs/models/). */
+/* The plantarflexor deficits of c's model against model.md's, of SOL and
+ * GAS each: weakness = the F_max loss, contracture = the l_opt shortening
+ * (or, for a muscle that keeps l_opt, its l_slack shortening), in %. A
+ * condition's deficit (weak_pct, contract_pct: the series' x) is SOL's, or
+ * GAS's where SOL is unchanged; its labels name the muscles changed
+ * (deficit_text), so that a soleus-only model is not called SOL+GAS. */
 static void set_deficits(condition *c)
 {
     gait_spec d;
-    const gait_mtu_spec *m = &c->spec.mtu[GAIT_M_SOL], *m0;
+    int k;
     gait_spec_default(&d);
-    m0 = &d.mtu[GAIT_M_SOL];
-    c->weak_pct = 100.0 * (1.0 - m->fmax / m0->fmax);
-    c->contract_pct = m->lopt != m0->lopt ? 100.0 * (1.0 - m->lopt / m0->lopt)
-                                          : 100.0 * (1.0 - m->lslack / m0->lslack);
-    if (fabs(c->weak_pct) < 1e-9) c->weak_pct = 0.0;
-    if (fabs(c->contract_pct) < 1e-9) c->contract_pct = 0.0;
+    for (k = 0; k < 2; k++) {
+        const int mi = k ? GAIT_M_GAS : GAIT_M_SOL;
+        const gait_mtu_spec *m = &c->spec.mtu[mi], *m0 = &d.mtu[mi];
+        c->weak[k] = 100.0 * (1.0 - m->fmax / m0->fmax);
+        c->contract[k] = m->lopt != m0->lopt ? 100.0 * (1.0 - m->lopt / m0->lopt)
+                                             : 100.0 * (1.0 - m->lslack / m0->lslack);
+        if (fabs(c->weak[k]) < 1e-9) c->weak[k] = 0.0;
+        if (fabs(c->contract[k]) < 1e-9) c->contract[k] = 0.0;
+    }
+    c->weak_pct = c->weak[0] != 0.0 ? c->weak[0] : c->weak[1];
+    c->contract_pct = c->contract[0] != 0.0 ? c->contract[0] : c->contract[1];
+}
+
+/* Are c's SOL and GAS changed alike (by the same %, or neither) in kind
+ * 'w' (F_max) or 'c' (shortening)? */
+static int deficit_alike(const condition *c, int kind)
+{
+    const double *v = kind == 'w' ? c->weak : c->contract;
+    return fabs(v[0] - v[1]) < 1e-9;
+}
+
+/* c's plantarflexor deficit of kind 'w' or 'c' as its model has it, in %:
+ * "40" when SOL and GAS are changed alike (or "0": neither) and `plain`;
+ * else the muscles named: "SOL+GAS 40", "SOL 50", "GAS 20", "SOL 50, GAS
+ * 20" (a model that changes one of them differently). */
+static const char *deficit_text(const condition *c, int kind, int plain, char *buf, size_t cap)
+{
+    const double *v = kind == 'w' ? c->weak : c->contract;
+    if (deficit_alike(c, kind)) {
+        if (plain || v[0] == 0.0) snprintf(buf, cap, "%.3g", v[0]);
+        else snprintf(buf, cap, "SOL+GAS %.3g", v[0]);
+    } else if (v[1] == 0.0) snprintf(buf, cap, "SOL %.3g", v[0]);
+    else if (v[0] == 0.0) snprintf(buf, cap, "GAS %.3g", v[1]);
+    else snprintf(buf, cap, "SOL %.3g, GAS %.3g", v[0], v[1]);
+    return buf;
 }
 
 /* Adds preset i as a condition. */
@@ -293,12 +326,37 @@ static int peak_at(const double *y, int i0, int i1)
     return at;
 }
 
+/* What "per kg of body" divides by, as the page says it: "the 80 kg body"
+ * when every condition's model has the same body mass (model.md's: 80 kg),
+ * else each condition's own (set_body_phrase, from the models). */
+static char body_phrase[96] = "the 80 kg body";
+static char body_kg[48] = "80 kg";
+static char basal_phrase[96] = "1.51 W/kg x 80 kg = 120.8 W";
+
+static void set_body_phrase(const condition *c, int n)
+{
+    int i, same = 1;
+    for (i = 1; i < n; i++) same &= gc_body_mass(&c[i].spec) == gc_body_mass(&c[0].spec);
+    if (n > 0 && same) {
+        snprintf(body_phrase, sizeof body_phrase, "the %g kg body", gc_body_mass(&c[0].spec));
+        snprintf(body_kg, sizeof body_kg, "%g kg", gc_body_mass(&c[0].spec));
+        snprintf(basal_phrase, sizeof basal_phrase, "%.2f W/kg x %g kg = %.1f W", BASAL_W_PER_KG,
+                 gc_body_mass(&c[0].spec), BASAL_W_PER_KG * gc_body_mass(&c[0].spec));
+    } else {
+        snprintf(body_phrase, sizeof body_phrase, "the body of each condition's model");
+        snprintf(body_kg, sizeof body_kg, "its body mass");
+        snprintf(basal_phrase, sizeof basal_phrase, "%.2f W/kg x the body mass of each "
+                 "condition's model", BASAL_W_PER_KG);
+    }
+}
+
 /* Fills c->s from the recorder. Stance is 0 % to the mean toe-off (the
- * experiment's when the simulation has none). */
+ * experiment's when the simulation has none). Per kg: of the body of c's
+ * model (its bodies' masses, 80 kg for model.md's). */
 static void summarise(condition *c, const gc_recorder *r)
 {
     summary *s = &c->s;
-    double body = GC_BODY_MASS, total = GC_BODY_MASS + c->load, basal = BASAL_W_PER_KG * body;
+    double body = gc_body_mass(&c->spec), total = body + c->load, basal = BASAL_W_PER_KG * body;
     int v, i, k, to, half;
     s->strides = (int)r->stride_time.n;
     if (s->strides == 0) return;
@@ -583,12 +641,20 @@ static void series_label(const series *s, int k, char *buf, size_t cap)
     const condition *c = s->c[k];
     if (s->what[0] == 'l')
         snprintf(buf, cap, "%s: %.3g kg (%.0f %% BW)", c->name, c->load,
-                 100.0 * c->load / GC_BODY_MASS);
+                 100.0 * c->load / gc_body_mass(&c->spec));
     else if (s->what[0] == 'v')
         snprintf(buf, cap, "%s", c->name);
-    else if (s->what[0] == 'w' || s->what[0] == 'c')
+    else if ((s->what[0] == 'w' || s->what[0] == 'c') && deficit_alike(c, s->what[0]))
         snprintf(buf, cap, "%s: %s %.3g %%", c->name, s->what[0] == 'w' ? "F_max -" : "l_opt -",
                  series_x(s, c));
+    else if (s->what[0] == 'w' || s->what[0] == 'c') {
+        /* the muscles named, from the model: "SOL F_max -50 %", "SOL l_opt -20 %, GAS -10 %" */
+        const double *v = s->what[0] == 'w' ? c->weak : c->contract;
+        const char *q = s->what[0] == 'w' ? "F_max" : "l_opt";
+        if (v[1] == 0.0) snprintf(buf, cap, "%s: SOL %s -%.3g %%", c->name, q, v[0]);
+        else if (v[0] == 0.0) snprintf(buf, cap, "%s: GAS %s -%.3g %%", c->name, q, v[1]);
+        else snprintf(buf, cap, "%s: SOL %s -%.3g %%, GAS -%.3g %%", c->name, q, v[0], v[1]);
+    }
     else snprintf(buf, cap, "%s: %.3g\u00b0", c->name, c->incline_deg);
 }
 
@@ -707,10 +773,12 @@ static int write_cycle_svg(const char *path, const series *s, const char *fig)
                       is_level(s, k) ? "4,3" : NULL);
         }
     }
-    svg_note(f, 40.0, 772.0, "Right leg. Moments: net internal (muscles and joint limits), hip "
-             "extensor, knee extensor, ankle plantarflexor +, per kg of the 80 kg body.");
-    svg_note(f, 40.0, 788.0, "GRF of the right foot in body weights of the 80 kg body (the load "
-             "not included), up +, anterior +. Conditions that did not walk are not drawn.");
+    snprintf(sub, sizeof sub, "Right leg. Moments: net internal (muscles and joint limits), hip "
+             "extensor, knee extensor, ankle plantarflexor +, per kg of %s.", body_phrase);
+    svg_note(f, 40.0, 772.0, sub);
+    snprintf(sub, sizeof sub, "GRF of the right foot in body weights of %s (the load "
+             "not included), up +, anterior +. Conditions that did not walk are not drawn.", body_phrase);
+    svg_note(f, 40.0, 788.0, sub);
     svg_note(f, 40.0, 804.0, "Experimental ankle angle shifted +20\u00b0 (the offset of this "
              "data set). Data: Bovi G, Rabuffetti M, Mazzoleni P, Ferrarin M, Gait & Posture 33 "
              "(2011) 6-13, electronic supplement (adults, medium speed).");
@@ -931,9 +999,13 @@ static int write_metabolic_svg(const char *path, const series *ls, const series 
         if (!level)
             svg_note(f, p.x0 + 8.0, p.y0 + 20.0, "no level condition: ours not drawn");
     }
-    svg_note(f, 40.0, 572.0, "W per kg of the 80 kg body unless marked. Basal: 1.51 W/kg "
-             "(model.md sec. 10) x 80 kg, added to the muscles' power. Increase over level: ours "
-             "muscles only (filled), with basal (open).");
+    {
+        char note[320];
+        snprintf(note, sizeof note, "W per kg of %s unless marked. Basal: 1.51 W/kg "
+                 "(model.md sec. 10) x %s, added to the muscles' power. Increase over level: ours "
+                 "muscles only (filled), with basal (open).", body_phrase, body_kg);
+        svg_note(f, 40.0, 572.0, note);
+    }
     svg_note(f, 40.0, 588.0, "Paper (Dorn et al. 2015, Results): normal walking 3.91 W/kg "
              "including basal; +34 % at 5\u00b0 and +71 % at 10\u00b0 over level; Silder et "
              "al. (people): +113 % at 5.71\u00b0, excluding basal.");
@@ -973,7 +1045,7 @@ static void table_outcome(FILE *f, const condition *c, int n)
         const condition *k = &c[i];
         row_name(f, k);
         fprintf(f, " %.3g | %.3g | %.0f | %s | %s | %.4g | %.3f | %d + %d | %d | %d |",
-                k->incline_deg, k->load, 100.0 * k->load / GC_BODY_MASS, k->source,
+                k->incline_deg, k->load, 100.0 * k->load / gc_body_mass(&k->spec), k->source,
                 end_text(k, e, sizeof e), k->res.objective, k->res.speed,
                 k->res.heel_strikes_leg[0], k->res.heel_strikes_leg[1], k->nonalternating,
                 k->s.strides);
@@ -985,26 +1057,40 @@ static void table_outcome(FILE *f, const condition *c, int n)
 
 /* The plantarflexor deficit conditions (and level, their 0 %): what the
  * deficit does to the gait. */
+static int deficit_row(const condition *k)
+{
+    if (fabs(k->incline_deg) > 1e-9 || fabs(k->load) > 1e-9) return 0;
+    return !(k->has_model && k->weak_pct == 0.0 && k->contract_pct == 0.0);
+}
+
 static void table_deficits(FILE *f, const condition *c, int n)
 {
-    int i;
-    char b[16][32];
+    int i, alike[2] = {1, 1};
+    char b[16][32], dw[48], dc[48];
+    /* "SOL+GAS" in the header only when every row's model changes the two
+     * alike; otherwise each cell names the muscles its model changes */
+    for (i = 0; i < n; i++)
+        if (deficit_row(&c[i])) {
+            alike[0] &= deficit_alike(&c[i], 'w');
+            alike[1] &= deficit_alike(&c[i], 'c');
+        }
     fprintf(f, "<!-- table: deficits -->\n"
-            "| condition | SOL+GAS F_max loss (%%) | SOL+GAS shortening (%%) | target (m/s) | "
+            "| condition | %s F_max loss (%%) | %s shortening (%%) | target (m/s) | "
             "speed (m/s) | stride length (m) | cadence (steps/min) | + basal (W/kg) | cost of "
             "transport + basal (J/(kg m)) | ankle PF moment (N m/kg) | ankle at foot contact (deg) | "
             "ankle dorsiflexion (deg) | "
             "knee flexion, loading (deg) | hip flexion (deg) | late vertical GRF (BW) | SOL "
             "(N) | GAS (N) | angles in band (%%) |\n"
-            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+            alike[0] ? "SOL+GAS" : "plantarflexor", alike[1] ? "SOL+GAS" : "plantarflexor");
     for (i = 0; i < n; i++) {
         const condition *k = &c[i];
         const summary *s = &k->s;
-        if (fabs(k->incline_deg) > 1e-9 || fabs(k->load) > 1e-9) continue;
-        if (k->has_model && k->weak_pct == 0.0 && k->contract_pct == 0.0) continue;
+        if (!deficit_row(k)) continue;
         row_name(f, k);
-        fprintf(f, " %.3g | %.3g | %.3g | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s "
-                "| %s | %s |\n", k->weak_pct, k->contract_pct, k->env.target_speed,
+        fprintf(f, " %s | %s | %.3g | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s "
+                "| %s | %s |\n", deficit_text(k, 'w', alike[0], dw, sizeof dw),
+                deficit_text(k, 'c', alike[1], dc, sizeof dc), k->env.target_speed,
                 num(k, s->speed, 3, b[0], 32), num(k, s->stride_len, 3, b[1], 32),
                 num(k, s->cadence, 1, b[2], 32), num(k, s->met_basal_kg, 2, b[3], 32),
                 num(k, s->cot_basal, 2, b[4], 32),
@@ -1182,7 +1268,7 @@ static double grf_slope(const series *s)
     int k;
     if (!level) return NAN;
     for (k = 0; k < s->n; k++) {
-        double x = 100.0 * s->c[k]->load / GC_BODY_MASS;
+        double x = 100.0 * s->c[k]->load / gc_body_mass(&s->c[k]->spec);
         sxy += x * 100.0 * (s->c[k]->s.grf_late / level->s.grf_late - 1.0);
         sxx += x * x;
     }
@@ -1234,7 +1320,7 @@ static void sentences_load(FILE *f, const series *s)
     /* metabolic */
     series_values(s, g_met_basal, y);
     fprintf(f, "- **Metabolic power with load** (paper: rises with load; its text gives no "
-            "per-load values): with basal, per kg of the 80 kg body, ");
+            "per-load values): with basal, per kg of %s, ", body_phrase);
     list_values(f, s, g_met_basal, 2, " W/kg");
     fprintf(f, "; it %s, %s. ", trend(y, n, b, sizeof b), as_paper(rises(y, n)));
     series_values(s, g_met_tot, y);
@@ -1453,7 +1539,7 @@ static const struct {
     {"ankle_hs_deg", NF_ANKLE_HS, 0, 1, 0}, /* ankle at foot contact, the deficits table's */
     {"nonalternating", NF_NONALT, 0, 0, 0}, /* heel strikes, the outcome table's */
     {"rebounds", NF_REBOUNDS, 0, 0, 0},     /* right-heel rebounds (gaitcycle.h) */
-    {"climb_w", NF_CLIMB_W, 0, 0, 0},       /* W, 80 kg g v sin(incline), v of the run */
+    {"climb_w", NF_CLIMB_W, 0, 0, 0},       /* W, body mass g v sin(incline), v of the run */
     {"climb_w_kg", NF_CLIMB_W_KG, 0, 2, 0}, /* W/kg, g v sin(incline), v of the strides */
     {"efficiency_pct", NF_EFFICIENCY, 0, 0, 0}, /* climb_w_kg / muscles' W/kg, % */
     {"angles_within_sd_pct", NF_ANGLES_SD, 0, 0, 0},  /* table "Against normal walking" */
@@ -1483,7 +1569,7 @@ static double note_value(int k, const condition *c, const series *ls)
     case NF_ANKLE_HS: return have ? s->ankle_hs : NAN;
     case NF_NONALT: return c->nonalternating;
     case NF_REBOUNDS: return c->rebounds;
-    case NF_CLIMB_W: return GC_BODY_MASS * GC_GRAVITY * c->res.speed * sn;
+    case NF_CLIMB_W: return gc_body_mass(&c->spec) * c->spec.gravity * c->res.speed * sn;
     default: break;
     }
     if (!have) return NAN;
@@ -1510,8 +1596,8 @@ static double note_value(int k, const condition *c, const series *ls)
     case NF_KNEE_LR_AT: return s->knee_flex_lr_at;
     case NF_ANKLE_DORSI_AT: return s->ankle_dorsi_at;
     case NF_FORCE: return s->fmax[note_field[k].arg];
-    case NF_CLIMB_W_KG: return GC_GRAVITY * s->speed * sn;
-    case NF_EFFICIENCY: return 100.0 * GC_GRAVITY * s->speed * sn / s->met_kg;
+    case NF_CLIMB_W_KG: return c->spec.gravity * s->speed * sn;
+    case NF_EFFICIENCY: return 100.0 * c->spec.gravity * s->speed * sn / s->met_kg;
     case NF_ANGLES_SD: return band_angles(s);
     case NF_MOMENTS_SD: return band_moments(s);
     default: return NAN;
@@ -1862,24 +1948,25 @@ static int write_markdown(const char *path, const condition *c, int n, const ser
     fprintf(f, "Means over the analysed strides. Stride length: COM displacement along the "
             "ground per stride. Stance: right foot in contact, %% of the stride. Metabolic power: "
             "the muscles' (model.md sec. 10), averaged over the strides; \"+ basal\" adds "
-            "1.51 W/kg x 80 kg = %.1f W. \"W/kg body\" divides by the 80 kg body (as the paper's "
+            "%s. \"W/kg body\" divides by %s (as the paper's "
             "Fig 4), \"W/kg total\" by body + load. References: Bovi et al. 2011 (people, level, "
             "about 1.5 m/s) stride %.2f m, cadence %.1f steps/min, stance %.1f %%; the paper's "
-            "normal walking %.2f W/kg including basal.\n\n", BASAL_W_PER_KG * GC_BODY_MASS,
+            "normal walking %.2f W/kg including basal.\n\n", basal_phrase, body_phrase,
             BOVI_STRIDE_LENGTH_M_MEAN, BOVI_CADENCE_STEPS_PER_MIN_MEAN, BOVI_STANCE_PCT_MEAN,
             DORN_MET_LEVEL_WITH_BASAL_W_PER_KG);
 
     fprintf(f, "## Ground reaction force, joint moments and posture in stance\n\n");
     table_kinetics(f, c, n, level);
     fprintf(f, "From the mean cycle; stance is 0 %% to the mean toe-off, its second half from "
-            "half the toe-off time. GRF in body weights of the 80 kg body (the load not "
+            "half the toe-off time. GRF in body weights of %s (the load not "
             "included; \"vs level\" relative to the level gait). Moments: net internal, per kg of "
-            "the 80 kg body, peaks in stance (knee flexor: the most negative knee moment). "
+            "%s, peaks in stance (knee flexor: the most negative knee moment). "
             "Angles: stance peaks of hip flexion and ankle dorsiflexion; knee flexion: its peak "
             "in loading response, the maximum over the first %d %% of the cycle after heel "
             "strike (build/walk's \"knee flexion, max 0-%d %%\"), so that every condition's "
             "figure is the same event (the maximum over the whole stance would be, on the level, "
-            "the knee flexing for swing at toe-off).\n\n", KNEE_LR_PCT, KNEE_LR_PCT);
+            "the knee flexing for swing at toe-off).\n\n", body_phrase, body_phrase, KNEE_LR_PCT,
+            KNEE_LR_PCT);
 
     fprintf(f, "## Against normal walking\n\n");
     table_band(f, c, n);
@@ -2298,6 +2385,7 @@ int main(int argc, char **argv)
                    "(%.1f s)\n", c[i].name, c[i].incline_deg, c[i].load,
                    end_text(&c[i], e, sizeof e), c[i].res.speed, c[i].s.strides, c[i].wall);
     }
+    set_body_phrase(c, n);
     if (write_all(&o, c, n)) bad = 1;
     if (!o.quiet) printf("%d conditions in %.1f s\n", n, now_s() - t0);
     free(c);

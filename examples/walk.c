@@ -8,8 +8,9 @@
  * next right heel strike; the first two strides are skipped (docs/model.md
  * sec. 12) and every further stride is resampled to 101 points (linear
  * interpolation in time between the recorded frames). The mean and SD across
- * strides of the joint angles, joint moments (per kg of the 80 kg body), ground
- * reaction forces (body weights) and the right leg's muscle force, excitation
+ * strides of the joint angles, joint moments (per kg of the body of the model
+ * in use: 80 kg for model.md's), ground reaction forces (body weights of that
+ * body) and the right leg's muscle force, excitation
  * and activation are written to a CSV file and drawn as an SVG figure next to
  * the reference data of Bovi et al. 2011: the "medium" speed of
  * examples/bovi2011_medium.h (about 1.50 m/s, the paper's), or with --band NAME
@@ -80,8 +81,6 @@ static const double paper_pct[6] = {100.0, 82.0, 95.0, 64.0, 86.0, 83.0};
 
 static const char *const muscle_name[8] = {"ILPSO", "GMAX", "HAMS", "RF",
                                            "VAS", "GAS", "SOL", "TA"};
-/* F_max (N) of the MTUs, model.md sec. 6 (for the "% of F_max" figures). */
-static const double muscle_fmax[8] = {2000, 1500, 3000, 1200, 6000, 1500, 4000, 800};
 static const char *const limit_name[3] = {"hip", "knee", "ankle"};
 
 /* The name of variable v for the CSV header (buf holds at least 64 chars). */
@@ -377,6 +376,8 @@ typedef struct validation {
     /* muscle timing */
     double threshold;                 /* fraction of the mean force's range */
     double fmin[8], fmax[8];          /* N, range of the mean force */
+    double fmax_model[8];             /* N, F_max of the model the gait ran with (the
+                                         "% of F_max" figures) */
     int force_on[8][NCYC];
     int emg_on[NSRC][8][NCYC];
     int have_emg[NSRC][8];
@@ -769,7 +770,7 @@ static void print_timing(const validation *val, const bovi_band *b)
            "Bovi 2011");
     for (m = 0; m < 8; m++) {
         char pk[32];
-        snprintf(pk, sizeof pk, "%.0f N (%.0f %%)", val->fmax[m], 100.0 * val->fmax[m] / muscle_fmax[m]);
+        snprintf(pk, sizeof pk, "%.0f N (%.0f %%)", val->fmax[m], 100.0 * val->fmax[m] / val->fmax_model[m]);
         for (src = 0; src < NSRC; src++) {
             if (val->have_emg[src][m])
                 snprintf(a[src], sizeof a[src], "%.0f %% (%+.2f)", val->agree[src][m], val->kappa[src][m]);
@@ -999,8 +1000,8 @@ static int write_svg(const char *path, const gc_recorder *r, const validation *v
         for (col = 0; col < 4; col++) svg_panel(f, r, o->band, val, row, col);
     fprintf(f, "<text x=\"40\" y=\"%d\" font-size=\"11\" fill=\"#555\">Right leg. "
             "Moments: net internal (muscles and joint limits), hip extensor, knee extensor, "
-            "ankle plantarflexor +, per kg of the 80 kg body. GRF of the right foot in body "
-            "weights (80 kg \u00d7 g), up +, anterior +.</text>\n", SVG_H - 32);
+            "ankle plantarflexor +, per kg of the %g kg body. GRF of the right foot in body "
+            "weights (%g kg \u00d7 g), up +, anterior +.</text>\n", SVG_H - 32, r->mass, r->mass);
     fprintf(f, "<text x=\"40\" y=\"%d\" font-size=\"11\" fill=\"#555\">Experimental "
             "ankle angle shifted +20\u00b0 (the offset of this data set). Data: Bovi G, "
             "Rabuffetti M, Mazzoleni P, Ferrarin M, Gait &amp; Posture 33 (2011) 6-13, "
@@ -1097,7 +1098,7 @@ static int write_timing_svg(const char *path, const gc_recorder *r, const valida
                     y0 + TCURVE_H * (1.0 - thr / val->fmax[m]), COLOR_SIM);
             svg_bars(f, val->force_on[m], yb, COLOR_SIM);
             fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"12\">%.0f N (%.0f %% F_max)</text>\n",
-                    tx(100) + 180.0, y0 + 26.0, val->fmax[m], 100.0 * val->fmax[m] / muscle_fmax[m]);
+                    tx(100) + 180.0, y0 + 26.0, val->fmax[m], 100.0 * val->fmax[m] / val->fmax_model[m]);
         }
         for (src = 0; src < NSRC; src++) {
             const char *col = src == 0 ? COLOR_EMG1 : COLOR_EMG2;
@@ -1191,7 +1192,7 @@ int main(int argc, char **argv)
     gc_recorder *rec;
     gait_spec spec;
     double params[GAIT_NPARAM], wall = 0.0;
-    int st, bad = 0, has_model = 0;
+    int st, m, bad = 0, has_model = 0;
 
     st = parse_args(argc, argv, &o);
     if (st) return st > 0 ? 0 : EXIT_USAGE;
@@ -1207,7 +1208,7 @@ int main(int argc, char **argv)
         return EXIT_NOMEM;
     }
     gc_init(rec, env.incline);
-    rec->met_div = GC_BODY_MASS; /* metabolic power per kg */
+    rec->met_div = gc_body_mass(&spec); /* metabolic power per kg of the model's body */
     if ((st = simulate(params, &env, has_model ? &spec : NULL, rec, &res, &wall)) != 0) {
         free(rec->buf);
         free(rec);
@@ -1215,6 +1216,7 @@ int main(int argc, char **argv)
         return st;
     }
     memset(&val, 0, sizeof val);
+    for (m = 0; m < 8; m++) val.fmax_model[m] = spec.mtu[m].fmax; /* the model in use */
     emg_periods(&val);
     val.threshold = o.force_threshold;
     if (rec->stride_time.n > 0) validate(rec, o.band, o.force_threshold, &val);

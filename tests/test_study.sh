@@ -1,0 +1,94 @@
+#!/bin/sh
+# test_study.sh BUILD - what a study reads off the tools follows the model in
+# use (issue 34): walk's "% of F_max" divides by the model's F_max, results
+# names the muscles a model changes (a soleus-only weakness is not
+# "SOL+GAS") and divides by the model's body mass, eval's figures per kg are
+# of the model's body. Run by `make test`.
+set -u
+build=${1:-build}
+gait="$build/gait"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+passes=0
+
+check() { # check DESCRIPTION EXPECTED-EXIT COMMAND...
+    what=$1 want=$2
+    shift 2
+    "$@" >"$tmp/out" 2>"$tmp/err"
+    got=$?
+    if [ "$got" -eq "$want" ]; then
+        passes=$((passes + 1))
+    else
+        fails=$((fails + 1))
+        echo "FAIL test_study: $what: exit $got, expected $want ($*)"
+        sed 's/^/  | /' "$tmp/err" | head -5
+    fi
+}
+
+expect() { # expect DESCRIPTION SHELL-CONDITION
+    if eval "$2"; then passes=$((passes + 1)); else
+        fails=$((fails + 1))
+        echo "FAIL test_study: $1: $2"
+    fi
+}
+
+"$gait" presets --show weak60 >"$tmp/weak60.txt"
+# model version 1's foot (the presets' own models carry it), then the deficits
+v1='sphere_radius 0.01
+heel_x -0.04
+heel_y -0.08
+ball_x 0.16
+ball_y -0.08'
+printf '%s\nmtu.SOL.fmax 1600\nmtu.GAS.fmax 600\n' "$v1" >"$tmp/weak60_model.txt"
+printf '%s\nmtu.SOL.fmax 2000\n' "$v1" >"$tmp/sol50.txt"
+printf '%s\nmtu.GAS.fmax 750\n' "$v1" >"$tmp/gas50.txt"
+
+# ---- walk: "% of F_max" is of the F_max of the model the gait ran with
+check "walk, weak60 with its model" 0 "$build/walk" --params "$tmp/weak60.txt" \
+    --model "$tmp/weak60_model.txt" --duration 4 --csv "$tmp/w.csv" --svg "$tmp/w.svg"
+for m in "SOL 1600" "GAS 600"; do
+    set -- $m
+    expect "walk: $1's % of the model's F_max ($2 N)" "awk -v m=$1 -v f=$2 '
+        \$1 == m && \$3 == \"N\" { p = substr(\$4, 2) + 0; want = 100 * \$2 / f; d = p - want
+                                 ok = d < 0.6 && d > -0.6 } END { exit !ok }' '$tmp/out'"
+done
+pk=$(awk '$1 == "SOL" && $3 == "N" { print $2 }' "$tmp/out")
+pct=$(awk '$1 == "SOL" && $3 == "N" { print substr($4, 2) + 0 }' "$tmp/out")
+expect "walk: the timing figure says the same % of F_max" \
+    "grep -q '>$pk N ($pct % F_max)<' '$tmp/w_timing.svg'"
+
+# ---- results: the labels name the muscles each model changes
+check "results: a soleus-only, a gastrocnemius-only and a SOL+GAS weakness" 0 "$build/results" \
+    --quiet --no-presets --duration 6 --out "$tmp/res" sol50:0:0:"$tmp/weak60.txt":"$tmp/sol50.txt" \
+    gas50:0:0:"$tmp/weak60.txt":"$tmp/gas50.txt" weak60:0:0:"$tmp/weak60.txt":"$tmp/weak60_model.txt"
+md="$tmp/res/results.md"
+expect "results: no SOL+GAS header over a soleus-only row" \
+    "grep -q '^| condition | plantarflexor F_max loss (%) |' '$md'"
+# (gas50 falls with weak60's vector: its row is there, marked, and not in the figures)
+expect "results: the soleus-only row says SOL" "grep -q '^| sol50 | SOL 50 |' '$md'"
+expect "results: the gastrocnemius-only row says GAS" "grep -q '^| gas50[^|]* | GAS 50 |' '$md'"
+expect "results: the SOL+GAS row says so" "grep -q '^| weak60 | SOL+GAS 60 |' '$md'"
+expect "results: the figure's legend says SOL" \
+    "grep -q 'sol50: SOL F_max -50 %' '$tmp/res/results_weakness_cycle.svg'"
+
+# ---- per kg and % BW are of the model's body: a 10 kg heavier trunk (90 kg)
+printf 'body.trunk.mass 63.5\n' >"$tmp/heavy.txt"
+check "results: a 90 kg body with a 9 kg load" 0 "$build/results" --quiet --no-presets --duration 1 \
+    --out "$tmp/res90" heavy:0:9::"$tmp/heavy.txt"
+expect "results: the load is 10 % of the model's body (not 11 % of 80 kg)" \
+    "grep -q '^| heavy[^|]* | 0 | 9 | 10 |' '$tmp/res90/results.md'"
+expect "results: the page divides by the 90 kg body" \
+    "grep -q 'per kg of the 90 kg body' '$tmp/res90/results.md'"
+"$gait" eval --model "$tmp/heavy.txt" --duration 1 --json >"$tmp/h.json" 2>/dev/null
+met=$(sed -n 's/.*"metabolic_w": \([^,]*\),.*/\1/p' "$tmp/h.json")
+met_kg=$(sed -n 's/.*"metabolic_w_per_kg": \([^,]*\),.*/\1/p' "$tmp/h.json")
+expect "eval: the model's body mass" "grep -q '\"body_mass_kg\": 90[,}]' '$tmp/h.json'"
+expect "eval: metabolic per kg of the model's 90 kg body" \
+    "[ -n '$met' ] && awk -v a='$met' -v b='$met_kg' 'BEGIN { exit !(a / 90 == b + 0) }'"
+check "walk: a 90 kg body" 0 "$build/walk" --model "$tmp/heavy.txt" --duration 1 --csv "$tmp/h.csv" \
+    --svg "$tmp/h.svg"
+expect "walk: its figure says the 90 kg body" "grep -q 'per kg of the 90 kg body' '$tmp/h.svg'"
+
+echo "test_study: $passes passed, $fails failed"
+[ "$fails" -eq 0 ]
