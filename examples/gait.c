@@ -14,7 +14,7 @@
  * every verb, docs/cli.md): 0 walked the whole duration, 1 the walker fell
  * (or stopped at a joint range or the integrator gave up), 2 bad command
  * line or environment, 3 a file could not be read, parsed or written, 4 a
- * budget (--max-evals, max_steps, h_min) stopped the run before its end, 5
+ * budget (--max-calls, max_steps, h_min) stopped the run before its end, 5
  * out of memory, 127 a helper program was not found; `optimize` and `report`
  * otherwise pass on the helper's own exit code.
  */
@@ -32,6 +32,7 @@
 
 #include "gait.h"
 #include "env_error.h"
+#include "budget.h"
 #include "gait_export.h"
 
 #define EXIT_FELL 1
@@ -246,7 +247,7 @@ static const char *end_text(const gait_result *r)
     case GAIT_END_INTEGRATOR: return "FELL: the integrator gave up";
     case GAIT_END_BUDGET:
         switch (r->end_status) {
-        case GAIT_EMAXEVALS: return "STOPPED, not a fall: out of derivative calls (raise --max-evals)";
+        case GAIT_EMAXEVALS: return "STOPPED, not a fall: out of derivative calls (raise --max-calls)";
         case GAIT_EMAXSTEPS: return "STOPPED, not a fall: out of steps (raise --env max_steps)";
         default: return "STOPPED, not a fall: the step fell below h_min (lower --env h_min)";
         }
@@ -294,8 +295,9 @@ static const char common_help[] =
 "  --h-max S          largest integrator step in s (<= 0.005); below h_init\n"
 "                     (the first step, 1e-4 s) it lowers h_init to S too,\n"
 "                     unless --env h_init=... is given (a reference run)\n"
-"  --max-evals N      budget of derivative calls (default 0: 400000 per\n"
-"                     simulated second)\n"
+"  --max-calls N      the run's budget of derivative calls (default 0: 400000\n"
+"                     per simulated second; one too small to reach the\n"
+"                     duration is refused); --max-evals N is its old name\n"
 "  --integrator NAME  dopri5 (default) or rkc (docs/integrator.md)\n"
 "  --model FILE       the model's constants: \"name value\" lines over model.md's\n"
 "                     (gait model --show writes them all; docs/spec.md); - = stdin\n"
@@ -308,8 +310,8 @@ static const char common_help[] =
 static int common_option(const char *verb, int argc, char **argv, int *i, gaitspec *g)
 {
     static const char *const envopt[] = {"--incline", "--load", "--speed", "--duration", "--rtol",
-                                         "--atol", "--h-max", "--max-evals", "--integrator", "--env",
-                                         "--push"};
+                                         "--atol", "--h-max", "--max-evals", "--max-calls",
+                                         "--integrator", "--env", "--push"};
     const char *a = argv[*i];
     size_t k;
     int is_env = 0;
@@ -365,7 +367,8 @@ static int apply_env(const char *verb, const char *opt, const char *val, gait_en
 {
     static const char *const key[][2] = {{"--speed", "target_speed"}, {"--duration", "duration"},
                                          {"--rtol", "rtol"}, {"--atol", "atol"},
-                                         {"--h-max", "h_max"}, {"--max-evals", "max_evals"},
+                                         {"--h-max", "h_max"}, {"--max-calls", "max_evals"},
+                                         {"--max-evals", "max_evals"},
                                          {"--integrator", "integrator"}, {"--load", "load"},
                                          {"--incline", "incline"}};
     char what[256];
@@ -396,6 +399,15 @@ static int apply_env(const char *verb, const char *opt, const char *val, gait_en
         env->push_start = t;
         env->push_duration = dur;
         return 0;
+    }
+    if (!strcmp(opt, "--max-evals")) {
+        /* the old name: it limits the run's derivative calls, which gait
+         * optimize's --max-evals (the search's evaluations) does not */
+        static int noted;
+        if (!noted++)
+            fprintf(stderr, "%s %s: note: --max-evals is the old name of --max-calls (the run's "
+                    "budget of derivative calls; in gait optimize, --max-evals is the search's "
+                    "budget of evaluations)\n", prog, verb);
     }
     snprintf(what, sizeof what, "%s %s", opt, val);
     for (k = 0; k < sizeof key / sizeof key[0]; k++)
@@ -513,7 +525,15 @@ static int make_gait(const char *verb, gaitspec *g, double *p, gait_env *env,
     if (env->h_max > 0.0 && env->h_max <= 0.005 && env->h_init > env->h_max &&
         !env_given(g, "h_init"))
         env->h_init = env->h_max;
-    return check_env(verb, env);
+    if ((st = check_env(verb, env)) != 0) return st;
+    {   /* a per-run budget that cannot reach the duration: refused, not a
+         * run that stops (exit 4) however the gait walks */
+        char prefix[64];
+        snprintf(prefix, sizeof prefix, "%s %s", prog, verb);
+        if (budget_error(stderr, prefix, env, env->duration, "--max-calls, --env max_evals"))
+            return EXIT_USAGE;
+    }
+    return 0;
 }
 
 static void print_env(FILE *f, const gait_env *env)
@@ -1614,9 +1634,13 @@ static int translate(const char *verb, int argc, char **argv, int to_optimize, c
             out[n++] = "--from", out[n++] = "default", out[n++] = "--start", out[n++] = argv[++i];
         } else if (to_optimize && i + 1 < argc &&
                    (!strcmp(a, "--rtol") || !strcmp(a, "--atol") || !strcmp(a, "--h-max") ||
-                    !strcmp(a, "--max-evals") || !strcmp(a, "--integrator"))) {
+                    !strcmp(a, "--integrator"))) {
+            /* (--max-evals, the search's evaluation budget, and --max-calls,
+             * each run's derivative calls, are gait-optimize's own names:
+             * passed on unchanged; --max-evals was once turned into each
+             * run's budget here, so that every candidate stopped early) */
             const char *key = a[2] == 'r' ? "rtol" : a[2] == 'a' ? "atol" : a[2] == 'h' ? "h_max"
-                              : a[2] == 'i' ? "integrator" : "max_evals";
+                              : "integrator";
             if (a[2] == 'h') h_max = strtod(argv[i + 1], NULL);
             snprintf(store[ns], 128, "%s=%s", key, argv[++i]);
             out[n++] = "--env", out[n++] = store[ns++];
@@ -1654,9 +1678,19 @@ static const char optimize_help[] =
 "                     (gait model --show --preset NAME > FILE)\n"
 "  --params FILE      start from the default gait with FILE over it\n"
 "                     (--from default --start FILE)\n"
-"  --rtol, --atol, --h-max, --max-evals, --integrator X   become\n"
-"                     --env rtol=X, ... (--env integrator=X); an h_max below\n"
-"                     h_init (1e-4 s) adds --env h_init=h_max, unless given\n"
+"  --rtol, --atol, --h-max, --integrator X   become --env rtol=X, ...\n"
+"                     (--env integrator=X); an h_max below h_init (1e-4 s)\n"
+"                     adds --env h_init=h_max, unless given\n"
+"  budgets, each named for what it limits (passed on):\n"
+"  --gens G           generations of each run of the search (default 1000;\n"
+"                     with --restarts, of each restart)\n"
+"  --max-evals N      evaluations of the search (candidate runs; 0: none)\n"
+"  --max-time S       wall-clock seconds of this session of the search,\n"
+"                     checked between generations (--resume continues it)\n"
+"  --max-calls N      derivative calls of each candidate's run (0, the\n"
+"                     default: 400000 per simulated second); one too small\n"
+"                     to reach the duration is refused, and so is one that\n"
+"                     stops the start vector before the duration\n"
 "  --incline DEG, --load KG, --speed M/S, --duration S are passed on; so is\n"
 "  every other option (--pop, --seed, --gens, --threads, --out, --checkpoint,\n"
 "  --resume, --log, ...: gait-optimize --help lists them). Without --gens a\n"
@@ -1751,7 +1785,7 @@ static const char main_help[] =
 "  2    bad command line: unknown option, missing or non-numeric value,\n"
 "       unknown preset, environment out of range (the field is named)\n"
 "  3    a file could not be read, parsed or written\n"
-"  4    a budget (--max-evals, max_steps, h_min) stopped the run: not a fall\n"
+"  4    a budget (--max-calls, max_steps, h_min) stopped the run: not a fall\n"
 "  5    out of memory\n"
 "  127  optimize / report: the helper program was not found\n";
 

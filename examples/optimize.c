@@ -58,6 +58,7 @@
 
 #include "gait.h"
 #include "env_error.h"
+#include "budget.h"
 #include "cmaes.h" /* the CMA-ES engine: ask, tell, stop tests, the RNG */
 
 #ifdef GAIT_MPI
@@ -109,6 +110,8 @@ typedef struct options {
     int tol_flat;                /* end a run after this many flat generations in a row (0: off) */
     int restarts;                /* IPOP restarts after the first run */
     long max_evals;              /* evaluation budget of the whole search (0: none) */
+    double max_time;             /* --max-time: wall-clock s of this session (0: none; not in
+                                    the checkpoint, as --threads) */
     double ipop_factor;          /* population growth per restart */
     int restart_from_best;       /* restart at the best so far (1) or at the start (0) */
     int threads;
@@ -165,6 +168,14 @@ static void usage(FILE *f)
 "  --restart-from start|best  mean of a new run: the start vector (default,\n"
 "                        as in IPOP) or the best vector so far\n"
 "  --max-evals N         evaluation budget of the whole search (0: none)\n"
+"  --max-time S          wall-clock limit of this session, s (0: none): checked\n"
+"                        between generations, so the search stops at the first\n"
+"                        generation's end past S, its checkpoint consistent\n"
+"                        (--resume continues it bit for bit); not stored\n"
+"  --max-calls N         derivative calls of each candidate's run, the same as\n"
+"                        --env max_evals=N (0, the default: 400000 per simulated\n"
+"                        second); one too small to reach the duration, or that\n"
+"                        stops the start vector, is refused\n"
 "  --speed-band LO:HI    rank walkers whose mean speed is outside [LO, HI] m/s\n"
 "                        behind those inside (a search constraint; the\n"
 "                        objective itself is unchanged)\n"
@@ -297,7 +308,8 @@ static void parse_args(int argc, char **argv, options *o)
         } else {
             static const char *const known[] = {
                 "--checkpoint", "--duration", "--env", "--from", "--gens", "--horizon", "--incline",
-                "--ipop-factor", "--load", "--log", "--max-evals", "--model", "--out", "--patience",
+                "--ipop-factor", "--load", "--log", "--max-calls", "--max-evals", "--max-time",
+                "--model", "--out", "--patience",
                 "--patience-tol", "--pop", "--restart-from", "--restarts", "--resume", "--seed",
                 "--sigma-rel", "--speed", "--speed-band", "--start", "--target-objective", "--threads",
                 "--tol-flat", "--tol-x", "--verify", "--verify-horizon", "--verify-multiplier"};
@@ -414,6 +426,13 @@ static void parse_args(int argc, char **argv, options *o)
             if (parse_long(val, &l) || l < 0) die("bad --max-evals '%s'", val);
             o->max_evals = l;
             o->max_evals_given = 1;
+        } else if (!strcmp(name, "--max-time")) {
+            if (parse_double(val, &d) || !(d >= 0)) die("bad --max-time '%s' (need S >= 0 s)", val);
+            o->max_time = d;
+        } else if (!strcmp(name, "--max-calls")) {
+            /* each candidate's budget: gait_env.max_evals, stored with the env */
+            if (gait_env_set(&o->env, "max_evals", val) != GAIT_OK) die("bad --max-calls '%s'", val);
+            o->search_given = 1;
         } else if (!strcmp(name, "--ipop-factor")) {
             if (parse_double(val, &d) || !(d >= 1 && d <= 10)) die("bad --ipop-factor '%s' (need 1..10)", val);
             o->ipop_factor = d;
@@ -2039,7 +2058,7 @@ int main(int argc, char **argv)
     FILE *logf = NULL;
     const char *stop = NULL;
     char stopbuf[256], runbuf[256];
-    double t_session0 = now_s(), elapsed0;
+    double t_session0 = now_s(), elapsed0, t_start = t_session0;
     long nevals_session0;
 
     backend_start(&argc, &argv); /* MPI: ranks other than 0 evaluate, and end there */
@@ -2067,6 +2086,11 @@ int main(int argc, char **argv)
         init_search(&o, &s);
     }
     if (env_error(stderr, "optimize", &o.env)) exit(2);
+    /* a candidate's budget that no run can reach its end with (through
+     * --horizon, if longer) */
+    if (budget_error(stderr, "optimize", &o.env, o.horizon > o.env.duration ? o.horizon : o.env.duration,
+                     "--max-calls, --env max_evals"))
+        exit(2);
     gait_spec_default(&o.spec);
     if (o.model_file) { /* the model (--model; re-read on --resume) */
         size_t len;
@@ -2141,6 +2165,19 @@ int main(int argc, char **argv)
         outcome out0;
         st = eval_horizon(s.start, &o.env, &o.spec, o.horizon, NULL, NULL, &s.best_res, &out0);
         s.best_walked = out0.walked;
+        if ((st == GAIT_EMAXEVALS && o.env.max_evals > 0) || (st == GAIT_EMAXSTEPS && o.env.max_steps > 0)) {
+            /* the candidates' budget stops the start: it would stop every
+             * candidate near it, and score each as a fall there */
+            fprintf(stderr, "optimize: the budget of each run (%s %ld) stopped the start vector at t "
+                    "= %.3f s, before the end of its %g s run (%ld derivative calls, %ld steps): "
+                    "every candidate near it would be stopped too and scored as a fall there; "
+                    "raise it, or give 0 (scaled with the duration)\n",
+                    st == GAIT_EMAXEVALS ? "--max-calls / --env max_evals" : "--env max_steps",
+                    st == GAIT_EMAXEVALS ? o.env.max_evals : o.env.max_steps, s.best_res.t_end,
+                    o.horizon > o.env.duration ? o.horizon : o.env.duration, s.best_res.evals,
+                    s.best_res.steps + s.best_res.rejected);
+            exit(2);
+        }
         if (budget_stop(st))
             fprintf(stderr, "optimize: warning: the start vector was stopped by a budget: %s (scored "
                             "as a fall at %.3f s)\n", gait_status_string(st), s.best_res.t_end);
@@ -2209,6 +2246,17 @@ int main(int argc, char **argv)
                 why = stopbuf;
             }
             stop = why;
+            break;
+        }
+        /* the session's wall-clock limit, between generations: the state
+         * (and the checkpoint written after the last generation) is that
+         * of a generation's end */
+        if (o.max_time > 0 && now_s() - t_start >= o.max_time) {
+            snprintf(stopbuf, sizeof stopbuf, "wall-clock limit reached (--max-time %g s: %.1f s in this "
+                     "session)%s", o.max_time, now_s() - t_start,
+                     o.checkpoint ? "; --resume continues the search from its checkpoint, bit for bit"
+                                  : "; no --checkpoint, so the search cannot be continued");
+            stop = stopbuf;
             break;
         }
 

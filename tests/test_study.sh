@@ -90,5 +90,54 @@ check "walk: a 90 kg body" 0 "$build/walk" --model "$tmp/heavy.txt" --duration 1
     --svg "$tmp/h.svg"
 expect "walk: its figure says the 90 kg body" "grep -q 'per kg of the 90 kg body' '$tmp/h.svg'"
 
+# ---- budgets, each named for what it limits
+# a run's derivative calls: --max-calls (--max-evals is its old name, noted)
+check "eval --max-calls below what any run needs to reach the duration" 2 "$gait" eval --max-calls 5000
+expect "the refusal says why, with the least it takes" \
+    "grep -q 'a budget of 5000 derivative calls per run (--max-calls, --env max_evals) cannot reach the 10 s duration: steps of at most 0.005 s take at least 2000 of them and 12001 calls' '$tmp/err'"
+check "eval --env max_steps below the steps the duration takes" 2 "$gait" eval --env max_steps=100 --duration 1
+expect "max_steps refused with the least it takes" "grep -q 'max_steps) cannot reach the 1 s duration: .* at least 200' '$tmp/err'"
+check "RKC: its 1 ms step cap counts" 2 "$gait" eval --integrator rkc --max-calls 15000
+expect "RKC's floor" "grep -q 'at most 0.001 s take at least 10000 of them and 20001 calls (RKC' '$tmp/err'"
+check "eval --max-calls at the floor runs (and a budget stop is exit 4)" 4 "$gait" eval --duration 1 --max-calls 1201
+expect "the budget stop names --max-calls" "grep -q 'out of derivative calls (raise --max-calls)' '$tmp/out'"
+check "eval --max-evals, the old name, still works" 4 "$gait" eval --duration 1 --max-evals 20000
+expect "the old name is noted" "grep -q 'note: --max-evals is the old name of --max-calls' '$tmp/err'"
+check "eval --max-calls 0 (scaled)" 0 "$gait" eval --duration 1 --max-calls 0
+expect "no note for the new name" "! grep -q 'old name' '$tmp/err'"
+# gait optimize --max-evals is the search's evaluations (it was passed on as
+# each run's derivative calls, so that every candidate stopped at 0.15 s)
+check "optimize --max-evals: the search's evaluations" 0 "$gait" optimize --max-evals 9 --pop 4 \
+    --duration 1 --gens 3 --threads 1
+expect "the search stopped by its evaluation budget" \
+    "grep -q '^stop: evaluation budget used (9 >= --max-evals 9) (generation 2' '$tmp/out'"
+expect "no candidate stopped by a run's budget" "! grep -q 'stopped by a budget' '$tmp/out'"
+check "optimize --max-calls that stops the start vector: refused" 2 "$gait" optimize --max-calls 3000 \
+    --pop 4 --duration 1 --gens 3 --threads 1
+expect "the refusal says where the start stopped" \
+    "grep -q 'stopped the start vector at t = 0.1.* s, before the end of its 1 s run' '$tmp/err'"
+check "optimize --max-calls below any run's need: refused" 2 "$gait" optimize --max-calls 1000 \
+    --pop 4 --duration 1 --gens 3 --threads 1
+expect "... before the search starts" "grep -q 'cannot reach the 1 s duration' '$tmp/err' && ! grep -q '^gen' '$tmp/out'"
+check "optimize --horizon: the floor is of the continued run" 2 "$build/optimize" --env max_evals=5000 \
+    --pop 4 --duration 1 --horizon 5 --gens 1 --threads 1
+expect "... 5 s" "grep -q 'cannot reach the 5 s duration' '$tmp/err'"
+# --max-time: stops between generations, its checkpoint that of a
+# generation's end, so that --resume is the uninterrupted search to the bit
+check "an uninterrupted search" 0 "$gait" optimize --pop 4 --duration 1 --gens 3 --threads 1 \
+    --checkpoint "$tmp/a.ckpt" --out "$tmp/a.txt"
+check "the same with --max-time" 0 "$gait" optimize --pop 4 --duration 1 --gens 3 --threads 1 \
+    --checkpoint "$tmp/b.ckpt" --out "$tmp/b.txt" --max-time 1e-9
+expect "the stop reason is the time limit" \
+    "grep -q '^stop: wall-clock limit reached (--max-time 1e-09 s: .*--resume continues' '$tmp/out'"
+expect "it stopped before generation 1" "! grep -q '^gen    1' '$tmp/out'"
+check "--resume" 0 "$gait" optimize --resume "$tmp/b.ckpt" --threads 2
+expect "the resumed search ran to its end" "grep -q '^stop: maximum generation reached (generation 3' '$tmp/out'"
+grep -v '^elapsed \|^out_file ' "$tmp/a.ckpt" >"$tmp/a.state"
+grep -v '^elapsed \|^out_file ' "$tmp/b.ckpt" >"$tmp/b.state"
+expect "interrupted by --max-time and resumed = uninterrupted (the checkpoints' states)" \
+    "cmp -s '$tmp/a.state' '$tmp/b.state' && cmp -s '$tmp/a.txt' '$tmp/b.txt'"
+check "a bad --max-time" 2 "$build/optimize" --max-time -1
+
 echo "test_study: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
