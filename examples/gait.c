@@ -34,6 +34,7 @@
 #include "env_error.h"
 #include "budget.h"
 #include "gait_export.h"
+#include "measures.h"
 
 #define EXIT_FELL 1
 #define EXIT_USAGE 2
@@ -554,11 +555,41 @@ typedef struct strides {
     double length, time;   /* means: m, s */
 } strides;
 
+/* The measures of a run that papers report (examples/measures.h): each
+ * muscle's metabolic power at the library's own 100 Hz objective samples
+ * (so that they sum to gait_result.metabolic), the muscles' metabolic power
+ * over the analysed strides, and the joints' work per analysed stride. */
+typedef struct measures {
+    double met[GAIT_NMUSCLE];  /* W, per muscle, summed over the samples */
+    long nsample;              /* 100 Hz samples taken (k / 100 s, k = 0, 1, ...) */
+    double stride_met, strides_met; /* W summed: the open stride's samples, the analysed */
+    long stride_n, strides_n;  /* their samples */
+    gm_joints joints;          /* joint work per stride */
+} measures;
+
+/* Takes the 100 Hz samples inside the step just taken (up to its end), as
+ * the library takes its objective samples, into m. */
+static void measure_samples(const gait_sim *sim, measures *m)
+{
+    for (;;) {
+        double ts = (double)m->nsample / 100.0, met[GAIT_NMUSCLE];
+        gait_frame f;
+        int i;
+        if (ts > sim->ode.t || gait_sim_frame_at(sim, ts, &f) != GAIT_OK) break;
+        gm_muscle_metabolic(&sim->model.spec, &f, met);
+        for (i = 0; i < GAIT_NMUSCLE; i++) m->met[i] += met[i];
+        m->stride_met += f.metabolic;
+        m->stride_n++;
+        m->nsample++;
+    }
+}
+
 /* Runs a gait through the step API (the same result as gait_eval) and
- * measures its strides; progress on a terminal if show_progress. Returns
- * GAIT_OK, gait_sim_init's status, or -1 for out of memory. */
+ * measures its strides and, if m is not NULL, the measures; progress on a
+ * terminal if show_progress. Returns GAIT_OK, gait_sim_init's status, or -1
+ * for out of memory. */
 static int run_gait(const double *p, const gait_env *env, const gait_spec *spec, gait_result *r,
-                    strides *sd, double *wall, int show_progress)
+                    strides *sd, measures *m, double *wall, int show_progress)
 {
     gait_sim *sim = malloc(sizeof *sim);
     double t_prev = 0.0, x_prev = 0.0, t0 = now_s();
@@ -566,11 +597,29 @@ static int run_gait(const double *p, const gait_env *env, const gait_spec *spec,
     progress pg;
     if (!sim) return -1;
     memset(sd, 0, sizeof *sd);
+    if (m) memset(m, 0, sizeof *m);
     progress_start(&pg, show_progress);
     st = gait_sim_init_spec(sim, p, env, spec);
     while (st == GAIT_OK && gait_sim_step(sim) == GAIT_OK) {
         progress_update(&pg, sim->ode.t, env->duration);
+        if (m) {
+            gait_frame f;
+            double pw[GM_NJOINT];
+            measure_samples(sim, m);
+            gait_sim_frame(sim, &f);
+            gm_joint_power(&f, pw);
+            gm_joints_add(&m->joints, f.t, pw);
+        }
         if (sim->heel_strikes[0] != seen) {
+            if (m) { /* the stride that ends here, analysed as sd's */
+                gm_joints_stride(&m->joints, n_hs > SKIP_STRIDES);
+                if (n_hs > SKIP_STRIDES) {
+                    m->strides_met += m->stride_met;
+                    m->strides_n += m->stride_n;
+                }
+                m->stride_met = 0.0;
+                m->stride_n = 0;
+            }
             /* right heel strike n_hs: the stride from the previous one is
              * counted once SKIP_STRIDES strides are past (running sums: no
              * limit on the number of strides of a long run) */
@@ -588,6 +637,9 @@ static int run_gait(const double *p, const gait_env *env, const gait_spec *spec,
         }
         seen = sim->heel_strikes[0];
     }
+    /* the step that ended the run: its samples (the library takes them
+     * before it ends a run) */
+    if (m && st == GAIT_OK) measure_samples(sim, m);
     progress_end(&pg);
     gait_sim_result(sim, r);
     free(sim);
@@ -623,8 +675,78 @@ static double body_mass(const gait_spec *sp)
     return m;
 }
 
+/* A JSON number, or null where it is not defined (not finite). */
+static void json_num(FILE *f, double v)
+{
+    if (isfinite(v)) fprintf(f, "%.17g", v);
+    else fputs("null", f);
+}
+
+/* Cost of transport (J/(kg m)): power W over body mass kg and speed m/s;
+ * NAN where the speed is not positive. */
+static double cot(double power, double body, double speed)
+{
+    return speed > 0.0 && body > 0.0 ? power / (body * speed) : NAN;
+}
+
+/* The speed over the analysed strides (m/s; NAN without one). */
+static double strides_speed(const strides *sd)
+{
+    return sd->n > 0 && sd->time > 0.0 ? sd->length / sd->time : NAN;
+}
+
+/* The muscles' mean metabolic power over the analysed strides (W; NAN
+ * without a sample in one). */
+static double strides_metabolic(const measures *m)
+{
+    return m->strides_n > 0 ? m->strides_met / (double)m->strides_n : NAN;
+}
+
+/* The measures of eval --json (docs/cli.md, "gait eval"), after the
+ * object's other keys. */
+static void print_measures_json(FILE *f, const gait_result *r, const strides *sd, const measures *m,
+                                double body)
+{
+    double basal = BASAL_W_PER_KG * body, v = strides_speed(sd), ms = strides_metabolic(m);
+    int i, j;
+    fprintf(f, " \"basal_w\": %.17g, \"cot_j_per_kg_m\": ", basal);
+    json_num(f, cot(r->metabolic, body, r->speed));
+    fprintf(f, ", \"cot_basal_j_per_kg_m\": ");
+    json_num(f, cot(r->metabolic + basal, body, r->speed));
+    fprintf(f, ",\n \"strides_speed\": ");
+    json_num(f, v);
+    fprintf(f, ", \"strides_metabolic_w\": ");
+    json_num(f, ms);
+    fprintf(f, ", \"cot_strides_j_per_kg_m\": ");
+    json_num(f, cot(ms, body, v));
+    fprintf(f, ", \"cot_basal_strides_j_per_kg_m\": ");
+    json_num(f, cot(ms + basal, body, v));
+    fprintf(f, ",\n \"muscle_samples\": %ld, \"muscle_metabolic_w\": {", m->nsample);
+    for (i = 0; i < GAIT_NMUSCLE; i++) {
+        fprintf(f, "%s\"%s\": ", i ? ", " : "", gm_muscle_name[i]);
+        json_num(f, m->nsample > 0 ? m->met[i] / (double)m->nsample : NAN);
+    }
+    fprintf(f, "},\n \"joint_strides\": %d, \"joints\": {", m->joints.n);
+    for (j = 0; j < GM_NJOINT; j++) {
+        const gm_joints *g = &m->joints;
+        double n = g->n > 0 ? (double)g->n : NAN;
+        fprintf(f, "%s\n  \"%s\": {\"work_pos_j\": ", j ? "," : "", gm_joint_name[j]);
+        json_num(f, g->sum_pos[j] / n);
+        fprintf(f, ", \"work_neg_j\": ");
+        json_num(f, g->sum_neg[j] / n);
+        fprintf(f, ", \"work_net_j\": ");
+        json_num(f, (g->sum_pos[j] + g->sum_neg[j]) / n);
+        fprintf(f, ", \"power_max_w\": ");
+        json_num(f, g->sum_max[j] / n);
+        fprintf(f, ", \"power_min_w\": ");
+        json_num(f, g->sum_min[j] / n);
+        fputc('}', f);
+    }
+    fprintf(f, "}");
+}
+
 static void print_result_json(FILE *f, const char *source, const gait_env *env, const gait_result *r,
-                              const strides *sd, double body)
+                              const strides *sd, const measures *m, double body)
 {
     fprintf(f, "{\"source\": ");
     json_str(f, source);
@@ -639,13 +761,17 @@ static void print_result_json(FILE *f, const char *source, const gait_env *env, 
                "\"stride_length\": %.17g, \"stride_time\": %.17g,\n", r->heel_strikes_leg[0],
             r->heel_strikes_leg[1], sd->n, sd->length, sd->time);
     fprintf(f, " \"metabolic_w\": %.17g, \"metabolic_w_per_kg\": %.17g, \"steps\": %ld, "
-               "\"rejected\": %ld, \"evals\": %ld,\n \"body_mass_kg\": %.17g}\n", r->metabolic,
+               "\"rejected\": %ld, \"evals\": %ld,\n \"body_mass_kg\": %.17g,", r->metabolic,
             r->metabolic / body, r->steps, r->rejected, r->evals, body);
+    print_measures_json(f, r, sd, m, body);
+    fprintf(f, "}\n");
 }
 
 static void print_result_text(FILE *f, const gait_env *env, const gait_result *r, const strides *sd,
-                              double wall, double body)
+                              const measures *m, double wall, double body)
 {
+    double basal = BASAL_W_PER_KG * body, v = strides_speed(sd), ms = strides_metabolic(m);
+    int i, j;
     double mass = body + env->load;
     fprintf(f, "end               %s at t = %.4f s\n", end_text(r), r->t_end);
     fprintf(f, "objective         %.17g = 500000 J_fail + 50 J_vel + 25 J_head + J_effort\n",
@@ -664,6 +790,27 @@ static void print_result_text(FILE *f, const gait_env *env, const gait_result *r
     fprintf(f, "metabolic         %.3f W/kg muscles, %.3f W/kg with basal %.2f (per kg of the %g kg "
                "body, not the load; whole run)\n",
             r->metabolic / body, r->metabolic / body + BASAL_W_PER_KG, BASAL_W_PER_KG, body);
+    if (m->nsample > 0) {
+        fprintf(f, "  per muscle      W, right + left:");
+        for (i = 0; i < 8; i++)
+            fprintf(f, " %.*s %.1f", (int)strlen(gm_muscle_name[i]) - 2, gm_muscle_name[i],
+                    (m->met[i] + m->met[i + 8]) / (double)m->nsample);
+        fputc('\n', f);
+    }
+    if (r->speed > 0.0)
+        fprintf(f, "cost of transport %.3f J/(kg m) muscles, %.3f with basal (whole run)", r->metabolic /
+                (body * r->speed), (r->metabolic + basal) / (body * r->speed));
+    if (r->speed > 0.0 && isfinite(v) && isfinite(ms) && v > 0.0)
+        fprintf(f, "; strides: %.3f, %.3f", ms / (body * v), (ms + basal) / (body * v));
+    if (r->speed > 0.0) fputc('\n', f);
+    if (m->joints.n > 0) {
+        fprintf(f, "joint work        J per stride, + / - (mean of %d strides; peak power W):\n",
+                m->joints.n);
+        for (j = 0; j < GM_NJOINT; j++)
+            fprintf(f, "  %-7s         %+8.2f %+8.2f  (%+.0f)\n", gm_joint_name[j],
+                    m->joints.sum_pos[j] / m->joints.n, m->joints.sum_neg[j] / m->joints.n,
+                    m->joints.sum_max[j] / m->joints.n);
+    }
     fprintf(f, "integrator        %ld steps (+%ld rejected), %ld derivative calls\n", r->steps,
             r->rejected, r->evals);
     fprintf(f, "wall time         %.3f s (%.3g x real time: simulated s per wall s)\n", wall,
@@ -674,7 +821,9 @@ static const char eval_help[] =
 "usage: gait eval [options]\n"
 "  Simulates one gait and prints its objective R = 500000 J_fail + 50 J_vel +\n"
 "  25 J_head + J_effort (to 17 digits, the same bits as gait_eval), its terms,\n"
-"  speed, heel strikes, stride length and cadence, and metabolic power.\n"
+"  speed, heel strikes, stride length and cadence, metabolic power (per muscle\n"
+"  too), the cost of transport with and without basal, and each joint's\n"
+"  positive and negative work per stride (docs/cli.md: the JSON keys, units).\n"
 "  --json             print one JSON object instead of text\n"
 "%s"
 "  On a terminal, a run of over a second shows its progress on stderr.\n"
@@ -689,6 +838,7 @@ static int cmd_eval(int argc, char **argv)
     gait_env env;
     gait_result r;
     strides sd;
+    measures ms;
     char source[512];
     int i, json = 0, st;
     memset(&g, 0, sizeof g);
@@ -709,7 +859,7 @@ static int cmd_eval(int argc, char **argv)
         }
     }
     if ((st = make_gait("eval", &g, p, &env, source, sizeof source)) != 0) return st;
-    st = run_gait(p, &env, g.has_model ? &g.spec : NULL, &r, &sd, &wall, 1);
+    st = run_gait(p, &env, g.has_model ? &g.spec : NULL, &r, &sd, &ms, &wall, 1);
     if (st < 0) {
         errmsg("eval", "%s", "out of memory");
         return EXIT_NOMEM;
@@ -718,7 +868,7 @@ static int cmd_eval(int argc, char **argv)
         errmsg("eval", "the simulation could not start: %s", gait_status_string(st));
         return EXIT_USAGE;
     }
-    if (json) print_result_json(stdout, source, &env, &r, &sd, body_mass(&g.spec));
+    if (json) print_result_json(stdout, source, &env, &r, &sd, &ms, body_mass(&g.spec));
     else {
         printf("gait %s eval: %s; ", gait_version(), source);
         print_env(stdout, &env);
@@ -726,7 +876,7 @@ static int cmd_eval(int argc, char **argv)
             printf("; model %s%s%s", g.preset_model ? "of the preset" : "",
                    g.preset_model && g.model_file ? " + " : "", g.model_file ? g.model_file : "");
         printf("\n");
-        print_result_text(stdout, &env, &r, &sd, wall, body_mass(&g.spec));
+        print_result_text(stdout, &env, &r, &sd, &ms, wall, body_mass(&g.spec));
     }
     return run_exit(&r);
 }

@@ -247,7 +247,7 @@ static const char *const gx_side[2] = {"r", "l"};
 /* ==================================================================== CSV */
 
 /* Number of CSV columns (time included). */
-#define GX_CSV_NCOL (1 + 2 * GAIT_NQ + 5 * GAIT_NMUSCLE + 2 * 8 + 6 + 4 + 1 + 2)
+#define GX_CSV_NCOL (1 + 2 * GAIT_NQ + 5 * GAIT_NMUSCLE + 2 * 8 + 6 + 4 + 1 + 2 + 6)
 
 static void gx_csv_col(FILE *f, int *first, const char *a, const char *b, const char *c)
 {
@@ -293,6 +293,7 @@ static void gx_csv_header(FILE *f, int degrees)
         gx_csv_col(f, &first, row ? "W" : "metabolic", "", "");
         gx_csv_col(f, &first, row ? "m/s" : "head_vx", "", "");
         gx_csv_col(f, &first, row ? "m/s" : "head_vy", "", "");
+        for (i = 0; i < 6; i++) gx_csv_col(f, &first, row ? "W" : "power_", row ? "" : gx_joint[i], "");
         fputc('\n', f);
     }
 }
@@ -329,6 +330,9 @@ static void gx_csv_row(FILE *f, const gx_sample *s, int degrees)
     gx_csv_num(f, fr->metabolic);
     gx_csv_num(f, fr->head_vel[0]);
     gx_csv_num(f, fr->head_vel[1]);
+    /* joint power: the moment times the joint's rate in its sense (extension,
+     * plantarflexion +: -qd), + when the joint does work (examples/measures.h) */
+    for (i = 0; i < 6; i++) gx_csv_num(f, fr->moment[i] * -fr->qd[GAIT_Q_HIP_R + i]);
     fputc('\n', f);
 }
 

@@ -120,7 +120,7 @@ static void check_csv(const gx_track *tr, int degrees)
     char *name[GX_CSV_NCOL + 1], *unit[GX_CSV_NCOL + 1], *val[GX_CSV_NCOL + 1];
     static char names[LINE_CAP], unitrow[LINE_CAP];
     FILE *f = tmpfile();
-    int n, nu, i, j, c_hip, c_sol, c_grf, c_t, c_mom, c_m;
+    int n, nu, i, j, c_hip, c_sol, c_grf, c_t, c_mom, c_m, c_pw;
     long rows = 0;
     double a = degrees ? 180.0 / 3.14159265358979323846 : 1.0;
     CHECK(f != NULL);
@@ -148,8 +148,10 @@ static void check_csv(const gx_track *tr, int degrees)
     c_grf = column(name, n, "grf_normal_r");
     c_mom = column(name, n, "moment_knee_l");
     c_m = column(name, n, "metabolic");
-    CHECK(c_hip > 0 && c_sol > 0 && c_grf > 0 && c_mom > 0 && c_m > 0);
-    if (c_hip < 0 || c_sol < 0 || c_grf < 0 || c_mom < 0 || c_m < 0) return;
+    c_pw = column(name, n, "power_ankle_r");
+    CHECK(c_hip > 0 && c_sol > 0 && c_grf > 0 && c_mom > 0 && c_m > 0 && c_pw > 0);
+    if (c_hip < 0 || c_sol < 0 || c_grf < 0 || c_mom < 0 || c_m < 0 || c_pw < 0) return;
+    CHECK(!strcmp(unit[c_pw], "W"));
     CHECK(!strcmp(unit[c_hip], degrees ? "deg" : "rad"));
     CHECK(!strcmp(unit[c_sol], "N") && !strcmp(unit[c_mom], "N m") && !strcmp(unit[c_m], "W"));
     CHECK(!strcmp(unit[column(name, n, "qd_knee_r")], degrees ? "deg/s" : "rad/s"));
@@ -166,6 +168,8 @@ static void check_csv(const gx_track *tr, int degrees)
         CHECK_REL(num(val[c_sol]), s->f.muscle_force[GAIT_MUSCLE_LEFT + GAIT_M_SOL], 1e-9, 1e-9);
         CHECK_REL(num(val[c_grf]), s->f.grf[0][1], 1e-9, 1e-9);
         CHECK_REL(num(val[c_mom]), s->f.moment[4], 1e-9, 1e-9);
+        /* the ankle's power: its plantarflexor moment times its plantarflexion rate */
+        CHECK_REL(num(val[c_pw]), s->f.moment[2] * -s->f.qd[GAIT_Q_ANKLE_R], 1e-9, 1e-9);
         rows++;
     }
     CHECK(rows == tr->n);

@@ -316,6 +316,59 @@ try:
 except gait.GaitError as err:
     check("duration = 5000" in str(err), "evaluate_many names the invalid environment: %s" % err)
 
+# the measures papers report (issue 34): gait.measures() is `gait eval --json`'s,
+# computed again here in Python from the frames (the same bits: two
+# implementations of examples/measures.h's rules that must agree)
+e4 = gait.env(duration=4.0)
+ms = gait.measures(p, e4)
+j4 = json.loads(tool("eval", "--duration", "4", "--json").stdout)
+keys = ("body_mass_kg", "basal_w", "cot_j_per_kg_m", "cot_basal_j_per_kg_m", "strides_speed",
+        "strides_metabolic_w", "cot_strides_j_per_kg_m", "cot_basal_strides_j_per_kg_m", "muscle_samples",
+        "joint_strides")
+check(all(ms[k] == j4[k] for k in keys), "measures() = gait eval --json: %s"
+      % [(k, ms[k], j4[k]) for k in keys if ms[k] != j4[k]])
+check(ms["muscle_metabolic_w"] == j4["muscle_metabolic_w"] and ms["joints"] == j4["joints"],
+      "measures(): per-muscle power and joint work = gait eval --json")
+check(ms["result"]["objective"].hex() == float(j4["objective"]).hex(), "measures() runs the same gait")
+tot = sum(ms["muscle_metabolic_w"].values())
+check(abs(tot - ms["result"]["metabolic"]) < 1e-9 * ms["result"]["metabolic"],
+      "per-muscle power sums to the library's metabolic mean: %r vs %r" % (tot, ms["result"]["metabolic"]))
+fr = frames[len(frames) // 2]
+mm = gait.muscle_metabolic(fr)
+check(len(mm) == 16 and abs(sum(mm) - fr["metabolic"]) < 1e-9 * fr["metabolic"],
+      "muscle_metabolic(frame) sums to frame['metabolic']: %r vs %r" % (sum(mm), fr["metabolic"]))
+weak_m = gait.preset_model("weak60")
+mw = gait.muscle_metabolic(fr, weak_m)
+check(mw[gait.MUSCLES.index("SOL_r")] != mm[gait.MUSCLES.index("SOL_r")] and
+      mw[gait.MUSCLES.index("VAS_r")] == mm[gait.MUSCLES.index("VAS_r")],
+      "muscle_metabolic uses the model's muscles (a weaker SOL, the same VAS)")
+check(gait.joint_power(fr)[2] == fr["moment"][2] * -fr["qd"][gait.COORDS.index("ankle_r")],
+      "joint_power: the ankle's plantarflexor moment times its plantarflexion rate")
+# an independent path: the joint work integrated from `gait simulate --csv`'s
+# power columns at 2 kHz over the same strides (heel strikes from mode_r)
+csvp = os.path.join(build, "tmp", "test_python_power.csv")
+tool("simulate", "--duration", "4", "--rate", "2000", "--csv", csvp, "--quiet")
+with open(csvp) as fh:
+    rows = [ln.rstrip("\n").split(",") for ln in fh if not ln.startswith("#")]
+os.remove(csvp)
+col = {n: i for i, n in enumerate(rows[0])}
+data = [[float(x) for x in r] for r in rows[2:]]
+t_c, mode_c = col["time"], col["mode_r"]
+hs = [k for k in range(1, len(data)) if data[k][mode_c] == 0 and data[k - 1][mode_c] != 0]
+ok = len(hs) >= 5
+for jn, name in enumerate(gait.JOINTS):
+    c = col["power_" + name]
+    pos = neg = 0.0
+    for k in range(hs[2] + 1, hs[4] + 1) if ok else []:
+        dt = data[k][t_c] - data[k - 1][t_c]
+        a, b = data[k - 1][c], data[k][c]
+        pos += 0.5 * dt * (max(a, 0) + max(b, 0))
+        neg += 0.5 * dt * (min(a, 0) + min(b, 0))
+    want = ms["joints"][name]
+    ok = ok and abs(pos / 2 - want["work_pos_j"]) < 0.01 * abs(want["work_pos_j"]) + 0.05 and \
+        abs(neg / 2 - want["work_neg_j"]) < 0.01 * abs(want["work_neg_j"]) + 0.05
+check(ok and ms["joint_strides"] == 2, "joint work per stride = the CSV's power integrated over strides 3-4")
+
 # every key of a result and a frame is documented with its unit
 check(set(r) == set(gait.RESULT_KEYS) and all(len(v) == 2 and v[0] for v in gait.RESULT_KEYS.values()),
       "RESULT_KEYS documents every result key: %s" % sorted(set(r) ^ set(gait.RESULT_KEYS)))

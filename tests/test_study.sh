@@ -139,5 +139,48 @@ expect "interrupted by --max-time and resumed = uninterrupted (the checkpoints' 
     "cmp -s '$tmp/a.state' '$tmp/b.state' && cmp -s '$tmp/a.txt' '$tmp/b.txt'"
 check "a bad --max-time" 2 "$build/optimize" --max-time -1
 
+# ---- the measures papers report, in eval --json (examples/measures.h)
+check "eval --json with the measures" 0 "$gait" eval --duration 4 --json
+cp "$tmp/out" "$tmp/m.json"
+jnum() { sed -n "s/.*\"$1\": \([-0-9.eE+]*\)[,}].*/\1/p" "$tmp/m.json" | head -1; }
+met=$(jnum metabolic_w)
+body=$(jnum body_mass_kg)
+speed=$(jnum speed)
+expect "the muscles' metabolic powers sum to metabolic_w (the same 100 Hz samples)" \
+    "sed -n 's/.*\"muscle_metabolic_w\": {\([^}]*\)}.*/\1/p' '$tmp/m.json' | tr ',' '\n' |
+     awk -F': ' -v m='$met' '{ s += \$2; n++ } END { d = s - m; exit !(n == 16 && d < 1e-9 * m && -d < 1e-9 * m) }'"
+expect "every muscle's power is positive" \
+    "sed -n 's/.*\"muscle_metabolic_w\": {\([^}]*\)}.*/\1/p' '$tmp/m.json' | tr ',' '\n' |
+     awk -F': ' '\$2 + 0 <= 0 { bad = 1 } END { exit bad }'"
+expect "cost of transport = metabolic_w / (body mass x speed), and with basal 1.51 W/kg" \
+    "awk -v m='$met' -v b='$body' -v v='$speed' -v c='$(jnum cot_j_per_kg_m)' -v cb='$(jnum cot_basal_j_per_kg_m)' \
+     -v bw='$(jnum basal_w)' 'BEGIN { exit !(c == m / (b * v) && bw == 1.51 * b && cb == (m + bw) / (b * v)) }'"
+expect "the strides' cost of transport: strides_metabolic_w over the strides' speed" \
+    "awk -v m='$(jnum strides_metabolic_w)' -v b='$body' -v v='$(jnum strides_speed)' \
+     -v c='$(jnum cot_strides_j_per_kg_m)' -v l='$(jnum stride_length)' -v t='$(jnum stride_time)' \
+     'BEGIN { d = v - l / t; exit !(c == m / (b * v) && d < 1e-12 && -d < 1e-12) }'"
+expect "joint work over the analysed strides" "grep -q '\"joint_strides\": 2, ' '$tmp/m.json' && grep -q '\"strides\": 2, ' '$tmp/m.json'"
+for j in hip_r knee_r ankle_r hip_l knee_l ankle_l; do
+    expect "$j: work_pos >= 0 >= work_neg, net = pos + neg, power_max >= power_min" \
+        "sed -n 's/.*\"$j\": {\"work_pos_j\": \([^,]*\), \"work_neg_j\": \([^,]*\), \"work_net_j\": \([^,]*\), \"power_max_w\": \([^,]*\), \"power_min_w\": \([^}]*\)}.*/\1 \2 \3 \4 \5/p' '$tmp/m.json' |
+         awk 'NF == 5 { ok = \$1 >= 0 && \$2 <= 0 && \$3 == \$1 + \$2 && \$4 >= \$5 } END { exit !ok }'"
+done
+# push-off: the ankle does positive work at a peak of a few W/kg; the knee absorbs more than it gives
+expect "ankle push-off: peak power 2-6 W/kg, positive work" \
+    "sed -n 's/.*\"ankle_r\": {\"work_pos_j\": \([^,]*\),.*\"power_max_w\": \([^,]*\),.*/\1 \2/p' '$tmp/m.json' |
+     awk -v b='$body' 'NF == 2 { ok = \$1 > 5 && \$2 > 2 * b && \$2 < 6 * b } END { exit !ok }'"
+expect "knee: net negative work" \
+    "sed -n 's/.*\"knee_r\": {[^}]*\"work_net_j\": \([^,]*\),.*/\1/p' '$tmp/m.json' | awk '{ ok = \$1 < 0 } END { exit !ok }'"
+check "eval --json of a run with no analysed stride" 0 "$gait" eval --duration 1 --json
+expect "... its stride measures are null" "grep -q '\"joint_strides\": 0, ' '$tmp/out' &&
+    grep -q '\"ankle_r\": {\"work_pos_j\": null' '$tmp/out' && grep -q '\"cot_strides_j_per_kg_m\": null' '$tmp/out'"
+check "eval text with the measures" 0 "$gait" eval --duration 4
+expect "the text has the cost of transport, per-muscle power and joint work" \
+    "grep -q '^cost of transport .* J/(kg m) muscles' '$tmp/out' && grep -q '^  per muscle      W, right + left: ILPSO' '$tmp/out' &&
+     grep -q '^  ankle_r ' '$tmp/out'"
+check "simulate --csv with the joint powers" 0 "$gait" simulate --duration 1 --csv "$tmp/p.csv" --quiet
+expect "the CSV has power_ankle_r in W" "sed -n 2p '$tmp/p.csv' | tr ',' '\n' | grep -n . | grep -q ':power_ankle_r$' &&
+    sed -n 3p '$tmp/p.csv' | tr ',' '\n' | tail -1 | grep -qx W"
+
 echo "test_study: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -706,6 +706,179 @@ class Sim:
                 yield self.frame()
 
 
+# ------------------------------------------------------------------ measures
+# The measures papers report (issue 34), computed from frames as `gait eval
+# --json` computes them (examples/measures.h; docs/cli.md, "gait eval"):
+# units W, J, J/(kg m).
+
+BASAL_W_PER_KG = 1.51  # model.md sec. 10, per kg of the body
+JOINTS = ["hip_r", "knee_r", "ankle_r", "hip_l", "knee_l", "ankle_l"]  # frame["moment"] order
+
+
+def _met_constants(model):
+    """Per muscle: (F_max, l_opt, mass, slow fraction), and the model's
+    metabolic constants, for muscle_metabolic."""
+    fl = model.fields()
+    per = []
+    for m in MUSCLES:
+        n = "mtu.%s." % m[:-2]
+        fmax, lopt = fl[n + "fmax"], fl[n + "lopt"]
+        per.append((fmax, lopt, fl["muscle_density"] * fmax * lopt / fl["specific_tension"],
+                    fl[n + "slow"]))
+    return per, tuple(fl[k] for k in ("met_act_slow", "met_act_fast", "met_maint_slow",
+                                      "met_maint_fast", "met_shorten"))
+
+
+def muscle_metabolic(frame, model=None, constants=None):
+    """Metabolic power (W) of each MTU at a frame (MUSCLES order) of a run with
+    model (None: model.md's): the library's model (model.md sec. 10) term
+    for term, the contractile force recovered from the frame; the sum is
+    frame["metabolic"] to rounding. constants: _met_constants(model), to
+    skip reading the model at every frame."""
+    per, (act_s, act_f, maint_s, maint_f, short) = constants or _met_constants(model or Model())
+    hp, ln_005 = 0.5 * math.pi, math.log(0.05)
+    out = []
+    for i, (fmax, lopt, mass, lam) in enumerate(per):
+        a, u, ln = frame["muscle_act"][i], frame["muscle_exc"][i], frame["muscle_len"][i]
+        vce, force = frame["muscle_vel"][i], frame["muscle_force"][i]
+        x = abs((ln - 1.0) / 0.56)
+        fl = math.exp(ln_005 * x * x * x)
+        fpe = ((ln - 1.0) / 0.56) * ((ln - 1.0) / 0.56) if ln > 1.0 else 0.0
+        fbe = ((ln - 0.44) / 0.28) * ((ln - 0.44) / 0.28) if ln < 0.44 else 0.0
+        den = a * fl + fpe
+        if not den > 1e-12:
+            den = 1e-12
+        fce = fmax * a * fl * ((force / fmax + fbe) / den)
+        g = 0.5 if ln < 0.5 else ln if ln < 1.0 else 3.0 - 2.0 * ln if ln < 1.5 else 0.0
+        heat = mass * (act_s * lam * math.sin(hp * u) + act_f * (1.0 - lam) * (1.0 - math.cos(hp * u)))
+        heat += mass * g * (maint_s * lam * math.sin(hp * a) + maint_f * (1.0 - lam) * (1.0 - math.cos(hp * a)))
+        if vce < 0.0:
+            heat += short * force * -vce + fce * -vce
+        out.append(heat)
+    return out
+
+
+def joint_power(frame):
+    """Mechanical power (W) of each joint at a frame (JOINTS order): the net
+    internal moment of muscles and limits times the joint's rate in the
+    moment's sense (extension, plantarflexion +: -qd); + when the joint
+    does work on the body (ankle push-off), - when it absorbs it."""
+    return [frame["moment"][j] * -frame["qd"][3 + j] for j in range(6)]
+
+
+def measures(params=None, env=None, model=None):
+    """Runs a gait (as evaluate: measures(*preset(name)) too) and returns the
+    measures of `gait eval --json` (docs/cli.md): "result" (evaluate's
+    dict), "body_mass_kg", "basal_w", "cot_j_per_kg_m" and
+    "cot_basal_j_per_kg_m" (whole run, per kg of body), "strides",
+    "strides_speed", "strides_metabolic_w", "cot_strides_j_per_kg_m",
+    "cot_basal_strides_j_per_kg_m" (the analysed strides: right heel strike
+    to right heel strike from the 3rd), "muscle_samples" and
+    "muscle_metabolic_w" ({muscle: W} at the library's 100 Hz samples; they
+    sum to result["metabolic"]), "joint_strides" and "joints" ({joint:
+    {"work_pos_j", "work_neg_j", "work_net_j", "power_max_w",
+    "power_min_w"}}, means per analysed stride). Steps the run from Python:
+    about a second for 4 simulated seconds."""
+    model_used = model if model is not None else Model()
+    sim = Sim(params, env, model)
+    consts = _met_constants(model_used)
+    body = model_used.body_mass()
+    incline = env.incline if env is not None else 0.0
+    ct, st = math.cos(incline), math.sin(incline)
+    skip = 2
+    met = [0.0] * NMUSCLE
+    nsample = stride_n = strides_n = 0
+    stride_met = strides_met = 0.0
+    jopen, jn = False, 0
+    jpos, jneg, jmax, jmin = [0.0] * 6, [0.0] * 6, [0.0] * 6, [0.0] * 6
+    spos, sneg, smax, smin = [0.0] * 6, [0.0] * 6, [0.0] * 6, [0.0] * 6
+    t_prev = None
+    p_prev = [0.0] * 6
+    n_hs = seen = nstr = 0
+    slen = stime = 0.0
+    x_prev = t_hs = 0.0
+    r = Result()
+
+    def samples():
+        nonlocal nsample, stride_met, stride_n
+        while True:
+            ts = nsample / 100.0
+            if ts > sim.time:
+                return
+            f = Frame()
+            if lib.gait_sim_frame_at(sim._buf, ts, ctypes.byref(f)) != 0:
+                return
+            fd = _dict(f)
+            for i, w in enumerate(muscle_metabolic(fd, constants=consts)):
+                met[i] += w
+            stride_met += f.metabolic
+            stride_n += 1
+            nsample += 1
+
+    while sim.step():
+        samples()
+        f = sim.frame()
+        pw = joint_power(f)
+        if jopen and t_prev is not None and f["t"] > t_prev:
+            dt = f["t"] - t_prev
+            for j in range(6):
+                a, b = p_prev[j], pw[j]
+                jpos[j] += 0.5 * dt * (max(a, 0.0) + max(b, 0.0))
+                jneg[j] += 0.5 * dt * (min(a, 0.0) + min(b, 0.0))
+        if jopen:
+            for j in range(6):
+                jmax[j] = max(jmax[j], pw[j])
+                jmin[j] = min(jmin[j], pw[j])
+        p_prev, t_prev = pw, f["t"]
+        lib.gait_sim_result(sim._buf, ctypes.byref(r))
+        if r.heel_strikes_leg[0] != seen:
+            analysed = n_hs > skip
+            if jopen and analysed:
+                for j in range(6):
+                    spos[j] += jpos[j]
+                    sneg[j] += jneg[j]
+                    smax[j] += jmax[j]
+                    smin[j] += jmin[j]
+                jn += 1
+            jopen = True
+            jpos, jneg = [0.0] * 6, [0.0] * 6
+            jmax, jmin = list(pw), list(pw)
+            if analysed:
+                strides_met += stride_met
+                strides_n += stride_n
+            stride_met, stride_n = 0.0, 0
+            x = f["com"][0] * ct + f["com"][1] * st
+            if analysed:
+                slen += x - x_prev
+                stime += f["t"] - t_hs
+                nstr += 1
+            x_prev, t_hs = x, f["t"]
+            n_hs += 1
+        seen = r.heel_strikes_leg[0]
+    samples()
+    res = sim.result()
+    basal = BASAL_W_PER_KG * body
+
+    def cot(power, speed):
+        return power / (body * speed) if speed is not None and speed > 0.0 and body > 0.0 else None
+    v = slen / stime if nstr > 0 and stime > 0.0 else None
+    ms = strides_met / strides_n if strides_n > 0 else None
+    return {
+        "result": res, "body_mass_kg": body, "basal_w": basal,
+        "cot_j_per_kg_m": cot(res["metabolic"], res["speed"]),
+        "cot_basal_j_per_kg_m": cot(res["metabolic"] + basal, res["speed"]),
+        "strides": nstr, "strides_speed": v, "strides_metabolic_w": ms,
+        "cot_strides_j_per_kg_m": cot(ms, v) if ms is not None else None,
+        "cot_basal_strides_j_per_kg_m": cot(ms + basal, v) if ms is not None else None,
+        "muscle_samples": nsample,
+        "muscle_metabolic_w": {m: (met[i] / nsample if nsample else None) for i, m in enumerate(MUSCLES)},
+        "joint_strides": jn,
+        "joints": {JOINTS[j]: ({"work_pos_j": spos[j] / jn, "work_neg_j": sneg[j] / jn,
+                                "work_net_j": (spos[j] + sneg[j]) / jn, "power_max_w": smax[j] / jn,
+                                "power_min_w": smin[j] / jn} if jn else None) for j in range(6)},
+    }
+
+
 def frames_to_arrays(frames):
     """{field: array} from a list of frame dicts: NumPy arrays if NumPy is
     installed, else lists (one entry per frame)."""
