@@ -514,6 +514,20 @@ static int make_gait(const char *verb, gaitspec *g, double *p, gait_env *env,
     }
     g->has_model = g->preset_model || g->model_file;
     if ((st = load_model_over(verb, g->model_file, &g->spec)) != 0) return st;
+    if (g->preset_model && g->model_file) {
+        /* layered: FILE over the preset's model, not over model.md's */
+        const char *t = gait_preset_model(gait_preset_index(g->preset));
+        fprintf(stderr, "%s %s: note: preset %s has a model of its own (it sets", prog, verb, g->preset);
+        while (t && *t) { /* the field names of its "name value" lines */
+            size_t n = strcspn(t, " \t\n");
+            if (n > 0 && *t != '#') fprintf(stderr, " %.*s", (int)n, t);
+            t += strcspn(t, "\n");
+            if (*t) t++;
+        }
+        fprintf(stderr, "); --model %s is read over it, not over model.md's, so the fields it does not "
+                "set keep the preset's values (gait model --show --preset %s --model %s prints the "
+                "result)\n", g->model_file, g->preset, g->model_file);
+    }
     if (g->params_file) {
         if ((st = load_params(verb, g->params_file, p)) != 0) return st;
         snprintf(source, cap, "%s", g->params_file);
@@ -1484,10 +1498,15 @@ static int cmd_simulate(int argc, char **argv)
 /* ================================================================ presets */
 
 static const char presets_help[] =
-"usage: gait presets [--eval [NAME...]] [--show NAME] [--json]\n"
+"usage: gait presets [--eval [NAME...]] [--model FILE] [--show NAME] [--json]\n"
 "  Lists the shipped gaits (gait_preset_*): name, incline, load, description.\n"
 "  --eval [NAME...]   evaluate every preset (or the named ones) in its own\n"
-"                     environment: objective, speed, heel strikes, end\n"
+"                     environment and with its own model: objective, speed,\n"
+"                     heel strikes, end\n"
+"  --model FILE       with --eval: every preset's gait under this model\n"
+"                     instead (FILE over model.md's, not over the presets'\n"
+"                     own models), ranked by how long it walks, then by R:\n"
+"                     where to start a search for a new model; - = stdin\n"
 "  --show NAME        print the preset's design vector as a parameter file\n"
 "                     (\"name value\" lines, 17 digits: the same bits back)\n"
 "  --duration S       simulated time of --eval (default 10)\n"
@@ -1496,10 +1515,27 @@ static const char presets_help[] =
 "      environment out of range (--duration; named with its range), 4 a\n"
 "      budget stopped one (and none fell)\n";
 
+/* One evaluated preset of a ranking (presets --eval --model). */
+typedef struct ranked {
+    int k;          /* preset index */
+    gait_env env;
+    gait_result r;
+} ranked;
+
+/* Longest walk first, then the lowest objective, then the preset order. */
+static int ranked_cmp(const void *a, const void *b)
+{
+    const ranked *x = a, *y = b;
+    if (x->r.t_fall != y->r.t_fall) return x->r.t_fall > y->r.t_fall ? -1 : 1;
+    if (x->r.objective != y->r.objective) return x->r.objective < y->r.objective ? -1 : 1;
+    return x->k - y->k;
+}
+
 static int cmd_presets(int argc, char **argv)
 {
-    const char *show = NULL, *names[64], *duration = NULL;
+    const char *show = NULL, *names[64], *duration = NULL, *model_file = NULL;
     int i, k, n = gait_preset_count(), eval = 0, json = 0, nnames = 0, fell = 0;
+    gait_spec user;
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (is_help(a)) {
@@ -1507,8 +1543,10 @@ static int cmd_presets(int argc, char **argv)
             return 0;
         } else if (!strcmp(a, "--eval")) eval = 1;
         else if (!strcmp(a, "--json")) json = 1;
-        else if ((!strcmp(a, "--show") || !strcmp(a, "--duration")) && i + 1 < argc) {
+        else if ((!strcmp(a, "--show") || !strcmp(a, "--duration") || !strcmp(a, "--model")) &&
+                 i + 1 < argc) {
             if (a[2] == 's') show = argv[++i];
+            else if (a[2] == 'm') model_file = argv[++i];
             else duration = argv[++i];
         } else if (eval && a[0] != '-' && nnames < 64) names[nnames++] = a;
         else {
@@ -1521,6 +1559,11 @@ static int cmd_presets(int argc, char **argv)
             errmsg("presets", "no preset '%s'", names[k]);
             return EXIT_USAGE;
         }
+    if (model_file && (!eval || show)) {
+        errmsg("presets", "%s", "--model ranks the presets' gaits under a model: it goes with --eval "
+               "(and not --show; gait model --show --preset NAME prints a preset's model)");
+        return EXIT_USAGE;
+    }
     /* every environment is checked before anything runs, as every verb
      * checks its own: an invalid one is exit 2 with its field and range,
      * not a run scored as a fall */
@@ -1557,6 +1600,54 @@ static int cmd_presets(int argc, char **argv)
         fputs(buf, stdout);
         free(buf);
         return 0;
+    }
+    if (model_file) {
+        /* the presets' gaits under the user's model, ranked */
+        ranked *rk = malloc((size_t)n * sizeof *rk);
+        int m = 0, st;
+        if (!rk) {
+            errmsg("presets", "%s", "out of memory");
+            return EXIT_NOMEM;
+        }
+        if ((st = load_model("presets", model_file, &user)) != 0) {
+            free(rk);
+            return st;
+        }
+        for (k = 0; k < n; k++) {
+            double p[GAIT_NPARAM];
+            int j, want = nnames == 0;
+            for (j = 0; j < nnames; j++)
+                if (gait_preset_index(names[j]) == k) want = 1;
+            if (!want) continue;
+            rk[m].k = k;
+            gait_preset(k, p, &rk[m].env);
+            if (duration) gait_env_set(&rk[m].env, "duration", duration); /* checked above */
+            gait_eval_spec(p, &rk[m].env, &user, &rk[m].r);
+            if (!walked(&rk[m].r)) fell = fell == EXIT_FELL ? EXIT_FELL : run_exit(&rk[m].r);
+            m++;
+        }
+        qsort(rk, (size_t)m, sizeof *rk, ranked_cmp);
+        if (!json)
+            printf("# the presets' gaits under %s (over model.md's; not their own models), in their "
+                   "environments, ranked by how long they walk, then by R\n%4s %-12s %9s %8s %10s "
+                   "%14s %9s  %s\n", model_file, "rank", "name", "incline", "load", "walks (s)",
+                   "objective", "speed", "end");
+        for (i = 0; i < m; i++) {
+            const ranked *q = &rk[i];
+            if (json) {
+                printf("{\"rank\": %d, \"name\": \"%s\", \"model\": ", i + 1, gait_preset_name(q->k));
+                json_str(stdout, model_file);
+                printf(", \"incline_deg\": %.17g, \"load_kg\": %.17g, \"walks_s\": %.17g, "
+                       "\"objective\": %.17g, \"speed\": %.17g, \"end\": \"%s\", \"t_end\": %.17g}\n",
+                       q->env.incline * GX_DEG, q->env.load, q->r.t_fall, q->r.objective, q->r.speed,
+                       end_name(q->r.end_reason), q->r.t_end);
+            } else
+                printf("%4d %-12s %5.1f deg %5.1f kg %10.2f %14.10g %5.3f m/s  %s\n", i + 1,
+                       gait_preset_name(q->k), q->env.incline * GX_DEG, q->env.load, q->r.t_fall,
+                       q->r.objective, q->r.speed, end_text(&q->r));
+        }
+        free(rk);
+        return fell;
     }
     if (!json && !eval) printf("%-12s %9s %8s  %s\n", "name", "incline", "load", "description");
     if (!json && eval)

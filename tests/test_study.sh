@@ -182,5 +182,29 @@ check "simulate --csv with the joint powers" 0 "$gait" simulate --duration 1 --c
 expect "the CSV has power_ankle_r in W" "sed -n 2p '$tmp/p.csv' | tr ',' '\n' | grep -n . | grep -q ':power_ankle_r$' &&
     sed -n 3p '$tmp/p.csv' | tr ',' '\n' | tail -1 | grep -qx W"
 
+# ---- starting a new model: the presets' gaits ranked under it
+printf '%s\n' "$v1" >"$tmp/v1.txt"
+check "presets --eval --model: ranked (some fall: exit 1)" 1 "$gait" presets --eval --model "$tmp/v1.txt" \
+    --duration 2 --json
+cp "$tmp/out" "$tmp/rank.json"
+expect "every preset ranked once" "[ \$(grep -c '\"rank\": ' '$tmp/rank.json') -eq \$('$gait' presets | tail -n +2 | wc -l) ]"
+expect "ranked by walk time, then by R" "sed 's/.*\"rank\": \([0-9]*\),.*\"walks_s\": \([^,]*\), \"objective\": \([^,]*\),.*/\1 \2 \3/' '$tmp/rank.json' |
+    awk 'NR > 1 && (\$1 != r + 1 || \$2 > w || (\$2 == w && \$3 < o)) { bad = 1 } { r = \$1; w = \$2; o = \$3 } END { exit bad || NR < 2 }'"
+expect "the version-1 presets walk under the version-1 model, level (a version-2 gait) does not" \
+    "grep -q '\"name\": \"load8\", .*\"end\": \"time\"' '$tmp/rank.json' && grep -Eq '\"name\": \"level\", .*\"end\": \"(fall|range)\"' '$tmp/rank.json'"
+"$gait" presets --show load8 >"$tmp/load8.txt"
+check "load8's vector under the model, by gait eval" 0 "$gait" eval --params "$tmp/load8.txt" --load 8 \
+    --model "$tmp/v1.txt" --duration 2 --json
+expect "the ranked figure is that run's objective, to the bit" \
+    "grep -q \"\\\"name\\\": \\\"load8\\\", .*\\\"objective\\\": \$(sed -n 's/.*\"objective\": \([^,]*\),.*/\1/p' '$tmp/out'), \" '$tmp/rank.json'"
+check "presets --eval NAME... --model: the named ones" 0 "$gait" presets --eval load8 load16 --model "$tmp/v1.txt" --duration 1
+expect "two ranked rows and the header" "[ \$(grep -c '^ *[12] load' '$tmp/out') -eq 2 ] && grep -q '^# the presets. gaits under ' '$tmp/out'"
+check "presets --model without --eval" 2 "$gait" presets --model "$tmp/v1.txt"
+# --model over a preset that has a model of its own: said, with what the preset's model sets
+check "eval --preset weak60 --model F" 0 "$gait" eval --preset weak60 --model "$tmp/sol50.txt" --duration 1
+expect "the layering is noted" "grep -q 'note: preset weak60 has a model of its own (it sets sphere_radius heel_x heel_y ball_x ball_y mtu.SOL.fmax mtu.GAS.fmax); --model .* is read over it, not over model.md' '$tmp/err'"
+check "eval --preset level --model F" 0 "$gait" eval --preset level --model "$tmp/v1.txt" --duration 1
+expect "no note for a preset with model.md's" "! grep -q 'note:' '$tmp/err'"
+
 echo "test_study: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
