@@ -531,6 +531,24 @@ static int make_gait(const char *verb, gaitspec *g, double *p, gait_env *env,
     if (g->params_file) {
         if ((st = load_params(verb, g->params_file, p)) != 0) return st;
         snprintf(source, cap, "%s", g->params_file);
+        if (!g->model_file && !g->preset_model) {
+            /* a preset's vector without the model it was optimised with
+             * (gait presets --show NAME > FILE): another gait under
+             * model.md's (Python refuses it: PresetModelError) */
+            int k;
+            for (k = 0; k < gait_preset_count(); k++) {
+                double q[GAIT_NPARAM];
+                gait_preset(k, q, NULL);
+                if (gait_preset_model(k) && !memcmp(q, p, sizeof q)) {
+                    fprintf(stderr, "%s %s: note: %s is preset %s's design vector, optimised with a "
+                            "model of its own; without --model it runs under model.md's, another "
+                            "gait: give --preset %s, or --model FILE (gait model --show --preset %s "
+                            "> FILE)\n", prog, verb, g->params_file, gait_preset_name(k),
+                            gait_preset_name(k), gait_preset_name(k));
+                    break;
+                }
+            }
+        }
     }
     for (k = 0; k < g->nenv; k++)
         if ((st = apply_env(verb, g->env_args[k][0], g->env_args[k][1], env)) != 0) return st;

@@ -205,6 +205,12 @@ check "eval --preset weak60 --model F" 0 "$gait" eval --preset weak60 --model "$
 expect "the layering is noted" "grep -q 'note: preset weak60 has a model of its own (it sets sphere_radius heel_x heel_y ball_x ball_y mtu.SOL.fmax mtu.GAS.fmax); --model .* is read over it, not over model.md' '$tmp/err'"
 check "eval --preset level --model F" 0 "$gait" eval --preset level --model "$tmp/v1.txt" --duration 1
 expect "no note for a preset with model.md's" "! grep -q 'note:' '$tmp/err'"
+# a preset's vector as a file without its model: noted (Python refuses it)
+check "eval --params weak60's vector, no --model" 0 "$gait" eval --params "$tmp/weak60.txt" --duration 1
+expect "the missing model is noted" "grep -q \"note: .*weak60.txt is preset weak60's design vector, optimised with a model of its own; without --model\" '$tmp/err'"
+check "eval --params weak60's vector --model its model" 0 "$gait" eval --params "$tmp/weak60.txt" \
+    --model "$tmp/weak60_model.txt" --duration 1
+expect "no note with a model" "! grep -q 'note:' '$tmp/err'"
 
 echo "test_study: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
