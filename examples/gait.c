@@ -14,7 +14,7 @@
  * every verb, docs/cli.md): 0 walked the whole duration, 1 the walker fell
  * (or stopped at a joint range or the integrator gave up), 2 bad command
  * line or environment, 3 a file could not be read, parsed or written, 4 a
- * budget (--max-evals, max_steps, h_min) stopped the run before its end, 5
+ * budget (--max-calls, max_steps, h_min) stopped the run before its end, 5
  * out of memory, 127 a helper program was not found; `optimize` and `report`
  * otherwise pass on the helper's own exit code.
  */
@@ -32,7 +32,9 @@
 
 #include "gait.h"
 #include "env_error.h"
+#include "budget.h"
 #include "gait_export.h"
+#include "measures.h"
 
 #define EXIT_FELL 1
 #define EXIT_USAGE 2
@@ -246,7 +248,7 @@ static const char *end_text(const gait_result *r)
     case GAIT_END_INTEGRATOR: return "FELL: the integrator gave up";
     case GAIT_END_BUDGET:
         switch (r->end_status) {
-        case GAIT_EMAXEVALS: return "STOPPED, not a fall: out of derivative calls (raise --max-evals)";
+        case GAIT_EMAXEVALS: return "STOPPED, not a fall: out of derivative calls (raise --max-calls)";
         case GAIT_EMAXSTEPS: return "STOPPED, not a fall: out of steps (raise --env max_steps)";
         default: return "STOPPED, not a fall: the step fell below h_min (lower --env h_min)";
         }
@@ -294,8 +296,9 @@ static const char common_help[] =
 "  --h-max S          largest integrator step in s (<= 0.005); below h_init\n"
 "                     (the first step, 1e-4 s) it lowers h_init to S too,\n"
 "                     unless --env h_init=... is given (a reference run)\n"
-"  --max-evals N      budget of derivative calls (default 0: 400000 per\n"
-"                     simulated second)\n"
+"  --max-calls N      the run's budget of derivative calls (default 0: 400000\n"
+"                     per simulated second; one too small to reach the\n"
+"                     duration is refused); --max-evals N is its old name\n"
 "  --integrator NAME  dopri5 (default) or rkc (docs/integrator.md)\n"
 "  --model FILE       the model's constants: \"name value\" lines over model.md's\n"
 "                     (gait model --show writes them all; docs/spec.md); - = stdin\n"
@@ -308,8 +311,8 @@ static const char common_help[] =
 static int common_option(const char *verb, int argc, char **argv, int *i, gaitspec *g)
 {
     static const char *const envopt[] = {"--incline", "--load", "--speed", "--duration", "--rtol",
-                                         "--atol", "--h-max", "--max-evals", "--integrator", "--env",
-                                         "--push"};
+                                         "--atol", "--h-max", "--max-evals", "--max-calls",
+                                         "--integrator", "--env", "--push"};
     const char *a = argv[*i];
     size_t k;
     int is_env = 0;
@@ -365,7 +368,8 @@ static int apply_env(const char *verb, const char *opt, const char *val, gait_en
 {
     static const char *const key[][2] = {{"--speed", "target_speed"}, {"--duration", "duration"},
                                          {"--rtol", "rtol"}, {"--atol", "atol"},
-                                         {"--h-max", "h_max"}, {"--max-evals", "max_evals"},
+                                         {"--h-max", "h_max"}, {"--max-calls", "max_evals"},
+                                         {"--max-evals", "max_evals"},
                                          {"--integrator", "integrator"}, {"--load", "load"},
                                          {"--incline", "incline"}};
     char what[256];
@@ -396,6 +400,15 @@ static int apply_env(const char *verb, const char *opt, const char *val, gait_en
         env->push_start = t;
         env->push_duration = dur;
         return 0;
+    }
+    if (!strcmp(opt, "--max-evals")) {
+        /* the old name: it limits the run's derivative calls, which gait
+         * optimize's --max-evals (the search's evaluations) does not */
+        static int noted;
+        if (!noted++)
+            fprintf(stderr, "%s %s: note: --max-evals is the old name of --max-calls (the run's "
+                    "budget of derivative calls; in gait optimize, --max-evals is the search's "
+                    "budget of evaluations)\n", prog, verb);
     }
     snprintf(what, sizeof what, "%s %s", opt, val);
     for (k = 0; k < sizeof key / sizeof key[0]; k++)
@@ -501,9 +514,41 @@ static int make_gait(const char *verb, gaitspec *g, double *p, gait_env *env,
     }
     g->has_model = g->preset_model || g->model_file;
     if ((st = load_model_over(verb, g->model_file, &g->spec)) != 0) return st;
+    if (g->preset_model && g->model_file) {
+        /* layered: FILE over the preset's model, not over model.md's */
+        const char *t = gait_preset_model(gait_preset_index(g->preset));
+        fprintf(stderr, "%s %s: note: preset %s has a model of its own (it sets", prog, verb, g->preset);
+        while (t && *t) { /* the field names of its "name value" lines */
+            size_t n = strcspn(t, " \t\n");
+            if (n > 0 && *t != '#') fprintf(stderr, " %.*s", (int)n, t);
+            t += strcspn(t, "\n");
+            if (*t) t++;
+        }
+        fprintf(stderr, "); --model %s is read over it, not over model.md's, so the fields it does not "
+                "set keep the preset's values (gait model --show --preset %s --model %s prints the "
+                "result)\n", g->model_file, g->preset, g->model_file);
+    }
     if (g->params_file) {
         if ((st = load_params(verb, g->params_file, p)) != 0) return st;
         snprintf(source, cap, "%s", g->params_file);
+        if (!g->model_file && !g->preset_model) {
+            /* a preset's vector without the model it was optimised with
+             * (gait presets --show NAME > FILE): another gait under
+             * model.md's (Python refuses it: PresetModelError) */
+            int k;
+            for (k = 0; k < gait_preset_count(); k++) {
+                double q[GAIT_NPARAM];
+                gait_preset(k, q, NULL);
+                if (gait_preset_model(k) && !memcmp(q, p, sizeof q)) {
+                    fprintf(stderr, "%s %s: note: %s is preset %s's design vector, optimised with a "
+                            "model of its own; without --model it runs under model.md's, another "
+                            "gait: give --preset %s, or --model FILE (gait model --show --preset %s "
+                            "> FILE)\n", prog, verb, g->params_file, gait_preset_name(k),
+                            gait_preset_name(k), gait_preset_name(k));
+                    break;
+                }
+            }
+        }
     }
     for (k = 0; k < g->nenv; k++)
         if ((st = apply_env(verb, g->env_args[k][0], g->env_args[k][1], env)) != 0) return st;
@@ -513,7 +558,15 @@ static int make_gait(const char *verb, gaitspec *g, double *p, gait_env *env,
     if (env->h_max > 0.0 && env->h_max <= 0.005 && env->h_init > env->h_max &&
         !env_given(g, "h_init"))
         env->h_init = env->h_max;
-    return check_env(verb, env);
+    if ((st = check_env(verb, env)) != 0) return st;
+    {   /* a per-run budget that cannot reach the duration: refused, not a
+         * run that stops (exit 4) however the gait walks */
+        char prefix[64];
+        snprintf(prefix, sizeof prefix, "%s %s", prog, verb);
+        if (budget_error(stderr, prefix, env, env->duration, "--max-calls, --env max_evals"))
+            return EXIT_USAGE;
+    }
+    return 0;
 }
 
 static void print_env(FILE *f, const gait_env *env)
@@ -534,11 +587,41 @@ typedef struct strides {
     double length, time;   /* means: m, s */
 } strides;
 
+/* The measures of a run that papers report (examples/measures.h): each
+ * muscle's metabolic power at the library's own 100 Hz objective samples
+ * (so that they sum to gait_result.metabolic), the muscles' metabolic power
+ * over the analysed strides, and the joints' work per analysed stride. */
+typedef struct measures {
+    double met[GAIT_NMUSCLE];  /* W, per muscle, summed over the samples */
+    long nsample;              /* 100 Hz samples taken (k / 100 s, k = 0, 1, ...) */
+    double stride_met, strides_met; /* W summed: the open stride's samples, the analysed */
+    long stride_n, strides_n;  /* their samples */
+    gm_joints joints;          /* joint work per stride */
+} measures;
+
+/* Takes the 100 Hz samples inside the step just taken (up to its end), as
+ * the library takes its objective samples, into m. */
+static void measure_samples(const gait_sim *sim, measures *m)
+{
+    for (;;) {
+        double ts = (double)m->nsample / 100.0, met[GAIT_NMUSCLE];
+        gait_frame f;
+        int i;
+        if (ts > sim->ode.t || gait_sim_frame_at(sim, ts, &f) != GAIT_OK) break;
+        gm_muscle_metabolic(&sim->model.spec, &f, met);
+        for (i = 0; i < GAIT_NMUSCLE; i++) m->met[i] += met[i];
+        m->stride_met += f.metabolic;
+        m->stride_n++;
+        m->nsample++;
+    }
+}
+
 /* Runs a gait through the step API (the same result as gait_eval) and
- * measures its strides; progress on a terminal if show_progress. Returns
- * GAIT_OK, gait_sim_init's status, or -1 for out of memory. */
+ * measures its strides and, if m is not NULL, the measures; progress on a
+ * terminal if show_progress. Returns GAIT_OK, gait_sim_init's status, or -1
+ * for out of memory. */
 static int run_gait(const double *p, const gait_env *env, const gait_spec *spec, gait_result *r,
-                    strides *sd, double *wall, int show_progress)
+                    strides *sd, measures *m, double *wall, int show_progress)
 {
     gait_sim *sim = malloc(sizeof *sim);
     double t_prev = 0.0, x_prev = 0.0, t0 = now_s();
@@ -546,11 +629,29 @@ static int run_gait(const double *p, const gait_env *env, const gait_spec *spec,
     progress pg;
     if (!sim) return -1;
     memset(sd, 0, sizeof *sd);
+    if (m) memset(m, 0, sizeof *m);
     progress_start(&pg, show_progress);
     st = gait_sim_init_spec(sim, p, env, spec);
     while (st == GAIT_OK && gait_sim_step(sim) == GAIT_OK) {
         progress_update(&pg, sim->ode.t, env->duration);
+        if (m) {
+            gait_frame f;
+            double pw[GM_NJOINT];
+            measure_samples(sim, m);
+            gait_sim_frame(sim, &f);
+            gm_joint_power(&f, pw);
+            gm_joints_add(&m->joints, f.t, pw);
+        }
         if (sim->heel_strikes[0] != seen) {
+            if (m) { /* the stride that ends here, analysed as sd's */
+                gm_joints_stride(&m->joints, n_hs > SKIP_STRIDES);
+                if (n_hs > SKIP_STRIDES) {
+                    m->strides_met += m->stride_met;
+                    m->strides_n += m->stride_n;
+                }
+                m->stride_met = 0.0;
+                m->stride_n = 0;
+            }
             /* right heel strike n_hs: the stride from the previous one is
              * counted once SKIP_STRIDES strides are past (running sums: no
              * limit on the number of strides of a long run) */
@@ -568,6 +669,9 @@ static int run_gait(const double *p, const gait_env *env, const gait_spec *spec,
         }
         seen = sim->heel_strikes[0];
     }
+    /* the step that ended the run: its samples (the library takes them
+     * before it ends a run) */
+    if (m && st == GAIT_OK) measure_samples(sim, m);
     progress_end(&pg);
     gait_sim_result(sim, r);
     free(sim);
@@ -592,8 +696,89 @@ static void json_str(FILE *f, const char *s)
     fputc('"', f);
 }
 
+/* The body mass (kg, no load) of a model: the sum of its bodies' masses, in
+ * the library's order (80 kg for model.md's). What "per kg of the body" and
+ * the basal power divide and multiply by. */
+static double body_mass(const gait_spec *sp)
+{
+    double m = 0.0;
+    int b;
+    for (b = 0; b < GAIT_NBODY; b++) m += sp->body_mass[b];
+    return m;
+}
+
+/* A JSON number, or null where it is not defined (not finite). */
+static void json_num(FILE *f, double v)
+{
+    if (isfinite(v)) fprintf(f, "%.17g", v);
+    else fputs("null", f);
+}
+
+/* Cost of transport (J/(kg m)): power W over body mass kg and speed m/s;
+ * NAN where the speed is not positive. */
+static double cot(double power, double body, double speed)
+{
+    return speed > 0.0 && body > 0.0 ? power / (body * speed) : NAN;
+}
+
+/* The speed over the analysed strides (m/s; NAN without one). */
+static double strides_speed(const strides *sd)
+{
+    return sd->n > 0 && sd->time > 0.0 ? sd->length / sd->time : NAN;
+}
+
+/* The muscles' mean metabolic power over the analysed strides (W; NAN
+ * without a sample in one). */
+static double strides_metabolic(const measures *m)
+{
+    return m->strides_n > 0 ? m->strides_met / (double)m->strides_n : NAN;
+}
+
+/* The measures of eval --json (docs/cli.md, "gait eval"), after the
+ * object's other keys. */
+static void print_measures_json(FILE *f, const gait_result *r, const strides *sd, const measures *m,
+                                double body)
+{
+    double basal = BASAL_W_PER_KG * body, v = strides_speed(sd), ms = strides_metabolic(m);
+    int i, j;
+    fprintf(f, " \"basal_w\": %.17g, \"cot_j_per_kg_m\": ", basal);
+    json_num(f, cot(r->metabolic, body, r->speed));
+    fprintf(f, ", \"cot_basal_j_per_kg_m\": ");
+    json_num(f, cot(r->metabolic + basal, body, r->speed));
+    fprintf(f, ",\n \"strides_speed\": ");
+    json_num(f, v);
+    fprintf(f, ", \"strides_metabolic_w\": ");
+    json_num(f, ms);
+    fprintf(f, ", \"cot_strides_j_per_kg_m\": ");
+    json_num(f, cot(ms, body, v));
+    fprintf(f, ", \"cot_basal_strides_j_per_kg_m\": ");
+    json_num(f, cot(ms + basal, body, v));
+    fprintf(f, ",\n \"muscle_samples\": %ld, \"muscle_metabolic_w\": {", m->nsample);
+    for (i = 0; i < GAIT_NMUSCLE; i++) {
+        fprintf(f, "%s\"%s\": ", i ? ", " : "", gm_muscle_name[i]);
+        json_num(f, m->nsample > 0 ? m->met[i] / (double)m->nsample : NAN);
+    }
+    fprintf(f, "},\n \"joint_strides\": %d, \"joints\": {", m->joints.n);
+    for (j = 0; j < GM_NJOINT; j++) {
+        const gm_joints *g = &m->joints;
+        double n = g->n > 0 ? (double)g->n : NAN;
+        fprintf(f, "%s\n  \"%s\": {\"work_pos_j\": ", j ? "," : "", gm_joint_name[j]);
+        json_num(f, g->sum_pos[j] / n);
+        fprintf(f, ", \"work_neg_j\": ");
+        json_num(f, g->sum_neg[j] / n);
+        fprintf(f, ", \"work_net_j\": ");
+        json_num(f, (g->sum_pos[j] + g->sum_neg[j]) / n);
+        fprintf(f, ", \"power_max_w\": ");
+        json_num(f, g->sum_max[j] / n);
+        fprintf(f, ", \"power_min_w\": ");
+        json_num(f, g->sum_min[j] / n);
+        fputc('}', f);
+    }
+    fprintf(f, "}");
+}
+
 static void print_result_json(FILE *f, const char *source, const gait_env *env, const gait_result *r,
-                              const strides *sd)
+                              const strides *sd, const measures *m, double body)
 {
     fprintf(f, "{\"source\": ");
     json_str(f, source);
@@ -608,14 +793,18 @@ static void print_result_json(FILE *f, const char *source, const gait_env *env, 
                "\"stride_length\": %.17g, \"stride_time\": %.17g,\n", r->heel_strikes_leg[0],
             r->heel_strikes_leg[1], sd->n, sd->length, sd->time);
     fprintf(f, " \"metabolic_w\": %.17g, \"metabolic_w_per_kg\": %.17g, \"steps\": %ld, "
-               "\"rejected\": %ld, \"evals\": %ld}\n", r->metabolic, r->metabolic / 80.0, r->steps,
-            r->rejected, r->evals);
+               "\"rejected\": %ld, \"evals\": %ld,\n \"body_mass_kg\": %.17g,", r->metabolic,
+            r->metabolic / body, r->steps, r->rejected, r->evals, body);
+    print_measures_json(f, r, sd, m, body);
+    fprintf(f, "}\n");
 }
 
 static void print_result_text(FILE *f, const gait_env *env, const gait_result *r, const strides *sd,
-                              double wall)
+                              const measures *m, double wall, double body)
 {
-    double mass = 80.0 + env->load;
+    double basal = BASAL_W_PER_KG * body, v = strides_speed(sd), ms = strides_metabolic(m);
+    int i, j;
+    double mass = body + env->load;
     fprintf(f, "end               %s at t = %.4f s\n", end_text(r), r->t_end);
     fprintf(f, "objective         %.17g = 500000 J_fail + 50 J_vel + 25 J_head + J_effort\n",
             r->objective);
@@ -630,9 +819,30 @@ static void print_result_text(FILE *f, const gait_env *env, const gait_result *r
         fprintf(f, "strides           %d (from stride %d): length %.3f m, time %.3f s, cadence %.1f steps/min\n",
                 sd->n, SKIP_STRIDES + 1, sd->length, sd->time, 120.0 / sd->time);
     else fprintf(f, "strides           none past the first %d\n", SKIP_STRIDES);
-    fprintf(f, "metabolic         %.3f W/kg muscles, %.3f W/kg with basal %.2f (per kg of the 80 kg "
+    fprintf(f, "metabolic         %.3f W/kg muscles, %.3f W/kg with basal %.2f (per kg of the %g kg "
                "body, not the load; whole run)\n",
-            r->metabolic / 80.0, r->metabolic / 80.0 + BASAL_W_PER_KG, BASAL_W_PER_KG);
+            r->metabolic / body, r->metabolic / body + BASAL_W_PER_KG, BASAL_W_PER_KG, body);
+    if (m->nsample > 0) {
+        fprintf(f, "  per muscle      W, right + left:");
+        for (i = 0; i < 8; i++)
+            fprintf(f, " %.*s %.1f", (int)strlen(gm_muscle_name[i]) - 2, gm_muscle_name[i],
+                    (m->met[i] + m->met[i + 8]) / (double)m->nsample);
+        fputc('\n', f);
+    }
+    if (r->speed > 0.0)
+        fprintf(f, "cost of transport %.3f J/(kg m) muscles, %.3f with basal (whole run)", r->metabolic /
+                (body * r->speed), (r->metabolic + basal) / (body * r->speed));
+    if (r->speed > 0.0 && isfinite(v) && isfinite(ms) && v > 0.0)
+        fprintf(f, "; strides: %.3f, %.3f", ms / (body * v), (ms + basal) / (body * v));
+    if (r->speed > 0.0) fputc('\n', f);
+    if (m->joints.n > 0) {
+        fprintf(f, "joint work        J per stride, + / - (mean of %d strides; peak power W):\n",
+                m->joints.n);
+        for (j = 0; j < GM_NJOINT; j++)
+            fprintf(f, "  %-7s         %+8.2f %+8.2f  (%+.0f)\n", gm_joint_name[j],
+                    m->joints.sum_pos[j] / m->joints.n, m->joints.sum_neg[j] / m->joints.n,
+                    m->joints.sum_max[j] / m->joints.n);
+    }
     fprintf(f, "integrator        %ld steps (+%ld rejected), %ld derivative calls\n", r->steps,
             r->rejected, r->evals);
     fprintf(f, "wall time         %.3f s (%.3g x real time: simulated s per wall s)\n", wall,
@@ -643,7 +853,9 @@ static const char eval_help[] =
 "usage: gait eval [options]\n"
 "  Simulates one gait and prints its objective R = 500000 J_fail + 50 J_vel +\n"
 "  25 J_head + J_effort (to 17 digits, the same bits as gait_eval), its terms,\n"
-"  speed, heel strikes, stride length and cadence, and metabolic power.\n"
+"  speed, heel strikes, stride length and cadence, metabolic power (per muscle\n"
+"  too), the cost of transport with and without basal, and each joint's\n"
+"  positive and negative work per stride (docs/cli.md: the JSON keys, units).\n"
 "  --json             print one JSON object instead of text\n"
 "%s"
 "  On a terminal, a run of over a second shows its progress on stderr.\n"
@@ -658,6 +870,7 @@ static int cmd_eval(int argc, char **argv)
     gait_env env;
     gait_result r;
     strides sd;
+    measures ms;
     char source[512];
     int i, json = 0, st;
     memset(&g, 0, sizeof g);
@@ -678,7 +891,7 @@ static int cmd_eval(int argc, char **argv)
         }
     }
     if ((st = make_gait("eval", &g, p, &env, source, sizeof source)) != 0) return st;
-    st = run_gait(p, &env, g.has_model ? &g.spec : NULL, &r, &sd, &wall, 1);
+    st = run_gait(p, &env, g.has_model ? &g.spec : NULL, &r, &sd, &ms, &wall, 1);
     if (st < 0) {
         errmsg("eval", "%s", "out of memory");
         return EXIT_NOMEM;
@@ -687,7 +900,7 @@ static int cmd_eval(int argc, char **argv)
         errmsg("eval", "the simulation could not start: %s", gait_status_string(st));
         return EXIT_USAGE;
     }
-    if (json) print_result_json(stdout, source, &env, &r, &sd);
+    if (json) print_result_json(stdout, source, &env, &r, &sd, &ms, body_mass(&g.spec));
     else {
         printf("gait %s eval: %s; ", gait_version(), source);
         print_env(stdout, &env);
@@ -695,7 +908,7 @@ static int cmd_eval(int argc, char **argv)
             printf("; model %s%s%s", g.preset_model ? "of the preset" : "",
                    g.preset_model && g.model_file ? " + " : "", g.model_file ? g.model_file : "");
         printf("\n");
-        print_result_text(stdout, &env, &r, &sd, wall);
+        print_result_text(stdout, &env, &r, &sd, &ms, wall, body_mass(&g.spec));
     }
     return run_exit(&r);
 }
@@ -1303,10 +1516,15 @@ static int cmd_simulate(int argc, char **argv)
 /* ================================================================ presets */
 
 static const char presets_help[] =
-"usage: gait presets [--eval [NAME...]] [--show NAME] [--json]\n"
+"usage: gait presets [--eval [NAME...]] [--model FILE] [--show NAME] [--json]\n"
 "  Lists the shipped gaits (gait_preset_*): name, incline, load, description.\n"
 "  --eval [NAME...]   evaluate every preset (or the named ones) in its own\n"
-"                     environment: objective, speed, heel strikes, end\n"
+"                     environment and with its own model: objective, speed,\n"
+"                     heel strikes, end\n"
+"  --model FILE       with --eval: every preset's gait under this model\n"
+"                     instead (FILE over model.md's, not over the presets'\n"
+"                     own models), ranked by how long it walks, then by R:\n"
+"                     where to start a search for a new model; - = stdin\n"
 "  --show NAME        print the preset's design vector as a parameter file\n"
 "                     (\"name value\" lines, 17 digits: the same bits back)\n"
 "  --duration S       simulated time of --eval (default 10)\n"
@@ -1315,10 +1533,27 @@ static const char presets_help[] =
 "      environment out of range (--duration; named with its range), 4 a\n"
 "      budget stopped one (and none fell)\n";
 
+/* One evaluated preset of a ranking (presets --eval --model). */
+typedef struct ranked {
+    int k;          /* preset index */
+    gait_env env;
+    gait_result r;
+} ranked;
+
+/* Longest walk first, then the lowest objective, then the preset order. */
+static int ranked_cmp(const void *a, const void *b)
+{
+    const ranked *x = a, *y = b;
+    if (x->r.t_fall != y->r.t_fall) return x->r.t_fall > y->r.t_fall ? -1 : 1;
+    if (x->r.objective != y->r.objective) return x->r.objective < y->r.objective ? -1 : 1;
+    return x->k - y->k;
+}
+
 static int cmd_presets(int argc, char **argv)
 {
-    const char *show = NULL, *names[64], *duration = NULL;
+    const char *show = NULL, *names[64], *duration = NULL, *model_file = NULL;
     int i, k, n = gait_preset_count(), eval = 0, json = 0, nnames = 0, fell = 0;
+    gait_spec user;
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (is_help(a)) {
@@ -1326,8 +1561,10 @@ static int cmd_presets(int argc, char **argv)
             return 0;
         } else if (!strcmp(a, "--eval")) eval = 1;
         else if (!strcmp(a, "--json")) json = 1;
-        else if ((!strcmp(a, "--show") || !strcmp(a, "--duration")) && i + 1 < argc) {
+        else if ((!strcmp(a, "--show") || !strcmp(a, "--duration") || !strcmp(a, "--model")) &&
+                 i + 1 < argc) {
             if (a[2] == 's') show = argv[++i];
+            else if (a[2] == 'm') model_file = argv[++i];
             else duration = argv[++i];
         } else if (eval && a[0] != '-' && nnames < 64) names[nnames++] = a;
         else {
@@ -1340,6 +1577,11 @@ static int cmd_presets(int argc, char **argv)
             errmsg("presets", "no preset '%s'", names[k]);
             return EXIT_USAGE;
         }
+    if (model_file && (!eval || show)) {
+        errmsg("presets", "%s", "--model ranks the presets' gaits under a model: it goes with --eval "
+               "(and not --show; gait model --show --preset NAME prints a preset's model)");
+        return EXIT_USAGE;
+    }
     /* every environment is checked before anything runs, as every verb
      * checks its own: an invalid one is exit 2 with its field and range,
      * not a run scored as a fall */
@@ -1376,6 +1618,54 @@ static int cmd_presets(int argc, char **argv)
         fputs(buf, stdout);
         free(buf);
         return 0;
+    }
+    if (model_file) {
+        /* the presets' gaits under the user's model, ranked */
+        ranked *rk = malloc((size_t)n * sizeof *rk);
+        int m = 0, st;
+        if (!rk) {
+            errmsg("presets", "%s", "out of memory");
+            return EXIT_NOMEM;
+        }
+        if ((st = load_model("presets", model_file, &user)) != 0) {
+            free(rk);
+            return st;
+        }
+        for (k = 0; k < n; k++) {
+            double p[GAIT_NPARAM];
+            int j, want = nnames == 0;
+            for (j = 0; j < nnames; j++)
+                if (gait_preset_index(names[j]) == k) want = 1;
+            if (!want) continue;
+            rk[m].k = k;
+            gait_preset(k, p, &rk[m].env);
+            if (duration) gait_env_set(&rk[m].env, "duration", duration); /* checked above */
+            gait_eval_spec(p, &rk[m].env, &user, &rk[m].r);
+            if (!walked(&rk[m].r)) fell = fell == EXIT_FELL ? EXIT_FELL : run_exit(&rk[m].r);
+            m++;
+        }
+        qsort(rk, (size_t)m, sizeof *rk, ranked_cmp);
+        if (!json)
+            printf("# the presets' gaits under %s (over model.md's; not their own models), in their "
+                   "environments, ranked by how long they walk, then by R\n%4s %-12s %9s %8s %10s "
+                   "%14s %9s  %s\n", model_file, "rank", "name", "incline", "load", "walks (s)",
+                   "objective", "speed", "end");
+        for (i = 0; i < m; i++) {
+            const ranked *q = &rk[i];
+            if (json) {
+                printf("{\"rank\": %d, \"name\": \"%s\", \"model\": ", i + 1, gait_preset_name(q->k));
+                json_str(stdout, model_file);
+                printf(", \"incline_deg\": %.17g, \"load_kg\": %.17g, \"walks_s\": %.17g, "
+                       "\"objective\": %.17g, \"speed\": %.17g, \"end\": \"%s\", \"t_end\": %.17g}\n",
+                       q->env.incline * GX_DEG, q->env.load, q->r.t_fall, q->r.objective, q->r.speed,
+                       end_name(q->r.end_reason), q->r.t_end);
+            } else
+                printf("%4d %-12s %5.1f deg %5.1f kg %10.2f %14.10g %5.3f m/s  %s\n", i + 1,
+                       gait_preset_name(q->k), q->env.incline * GX_DEG, q->env.load, q->r.t_fall,
+                       q->r.objective, q->r.speed, end_text(&q->r));
+        }
+        free(rk);
+        return fell;
     }
     if (!json && !eval) printf("%-12s %9s %8s  %s\n", "name", "incline", "load", "description");
     if (!json && eval)
@@ -1603,9 +1893,13 @@ static int translate(const char *verb, int argc, char **argv, int to_optimize, c
             out[n++] = "--from", out[n++] = "default", out[n++] = "--start", out[n++] = argv[++i];
         } else if (to_optimize && i + 1 < argc &&
                    (!strcmp(a, "--rtol") || !strcmp(a, "--atol") || !strcmp(a, "--h-max") ||
-                    !strcmp(a, "--max-evals") || !strcmp(a, "--integrator"))) {
+                    !strcmp(a, "--integrator"))) {
+            /* (--max-evals, the search's evaluation budget, and --max-calls,
+             * each run's derivative calls, are gait-optimize's own names:
+             * passed on unchanged; --max-evals was once turned into each
+             * run's budget here, so that every candidate stopped early) */
             const char *key = a[2] == 'r' ? "rtol" : a[2] == 'a' ? "atol" : a[2] == 'h' ? "h_max"
-                              : a[2] == 'i' ? "integrator" : "max_evals";
+                              : "integrator";
             if (a[2] == 'h') h_max = strtod(argv[i + 1], NULL);
             snprintf(store[ns], 128, "%s=%s", key, argv[++i]);
             out[n++] = "--env", out[n++] = store[ns++];
@@ -1643,9 +1937,19 @@ static const char optimize_help[] =
 "                     (gait model --show --preset NAME > FILE)\n"
 "  --params FILE      start from the default gait with FILE over it\n"
 "                     (--from default --start FILE)\n"
-"  --rtol, --atol, --h-max, --max-evals, --integrator X   become\n"
-"                     --env rtol=X, ... (--env integrator=X); an h_max below\n"
-"                     h_init (1e-4 s) adds --env h_init=h_max, unless given\n"
+"  --rtol, --atol, --h-max, --integrator X   become --env rtol=X, ...\n"
+"                     (--env integrator=X); an h_max below h_init (1e-4 s)\n"
+"                     adds --env h_init=h_max, unless given\n"
+"  budgets, each named for what it limits (passed on):\n"
+"  --gens G           generations of each run of the search (default 1000;\n"
+"                     with --restarts, of each restart)\n"
+"  --max-evals N      evaluations of the search (candidate runs; 0: none)\n"
+"  --max-time S       wall-clock seconds of this session of the search,\n"
+"                     checked between generations (--resume continues it)\n"
+"  --max-calls N      derivative calls of each candidate's run (0, the\n"
+"                     default: 400000 per simulated second); one too small\n"
+"                     to reach the duration is refused, and so is one that\n"
+"                     stops the start vector before the duration\n"
 "  --incline DEG, --load KG, --speed M/S, --duration S are passed on; so is\n"
 "  every other option (--pop, --seed, --gens, --threads, --out, --checkpoint,\n"
 "  --resume, --log, ...: gait-optimize --help lists them). Without --gens a\n"
@@ -1740,7 +2044,7 @@ static const char main_help[] =
 "  2    bad command line: unknown option, missing or non-numeric value,\n"
 "       unknown preset, environment out of range (the field is named)\n"
 "  3    a file could not be read, parsed or written\n"
-"  4    a budget (--max-evals, max_steps, h_min) stopped the run: not a fall\n"
+"  4    a budget (--max-calls, max_steps, h_min) stopped the run: not a fall\n"
 "  5    out of memory\n"
 "  127  optimize / report: the helper program was not found\n";
 
