@@ -19,10 +19,11 @@ GUESS1="--model docs/models/v1.txt --from guess --sigma-rel 0.03"
 E="sh examples/ensemble.sh -j 2 -o $OPT"
 # shellcheck disable=SC2086
 {
+# the pairs in this order, so that each model and start has two seeds early
 $E $D level_v2_cont 2901,2902 -- $CONT2 $REC
 $E $D level_v2_guess 2911,2912 -- $GUESS $REC
-$E $D level_v2_cont 2903,2904 -- $CONT2 $REC
-$E $D level_v2_guess 2913,2914 -- $GUESS $REC
 $E $D level_v1_cont 2901,2902 -- $CONT1 $REC
 $E $D level_v1_guess 2911,2912 -- $GUESS1 $REC
+$E $D level_v2_cont 2903,2904 -- $CONT2 $REC
+$E $D level_v2_guess 2913,2914 -- $GUESS $REC
 }
