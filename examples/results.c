@@ -228,8 +228,8 @@ static void set_model_class(condition *c)
 }
 
 /* The foot of the series and comparisons: that of the first condition off
- * level or loaded without another model (the experiment chains), else the
- * default's; set once in main after the conditions are read. */
+ * level or loaded without another model (the experiment chains), else of the
+ * first deficit, else the default's; set once after the conditions are read. */
 static int basis_foot;
 
 /* c belongs with the chains' conditions: no model beyond the basis foot */
@@ -2277,12 +2277,13 @@ static int parse_args(int argc, char **argv, options *o, condition *c, int *n)
                 fprintf(stderr, "results: condition name '%s' given twice\n", c[i].name);
                 return -1;
             }
-    basis_foot = 0;
-    for (i = 0; i < *n; i++)
-        if (!c[i].other_model && (fabs(c[i].incline_deg) > 1e-9 || fabs(c[i].load) > 1e-9)) {
-            basis_foot = c[i].foot;
-            break;
-        }
+    /* the chains' foot; without chains, that of the first deficit; else the default's */
+    basis_foot = -1;
+    for (i = 0; i < *n && basis_foot < 0; i++)
+        if (!c[i].other_model && (fabs(c[i].incline_deg) > 1e-9 || fabs(c[i].load) > 1e-9)) basis_foot = c[i].foot;
+    for (i = 0; i < *n && basis_foot < 0; i++)
+        if (c[i].weak_pct != 0.0 || c[i].contract_pct != 0.0) basis_foot = c[i].foot;
+    if (basis_foot < 0) basis_foot = 0;
     return 0;
 }
 
