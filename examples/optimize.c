@@ -60,6 +60,8 @@
 #include "env_error.h"
 #include "budget.h"
 #include "cmaes.h" /* the CMA-ES engine: ask, tell, stop tests, the RNG */
+#include "gaitcycle.h"       /* --track: the mean gait cycle of a candidate */
+#include "bovi2011_medium.h" /* --track: the experimental means and SDs it tracks */
 
 #ifdef GAIT_MPI
 #include <mpi.h>
@@ -76,11 +78,13 @@
 #define QD0_FIRST 65
 #define QD0_LAST 73
 #define CKPT_MAGIC "gait-optimize-checkpoint"
-#define CKPT_VERSION 9 /* 9: early rejection; 8: --verify-horizon by fresh runs; 7: --model; 6: --horizon; 3: the integrator;
-                          4: restarts (IPOP), the speed band; 5: --verify; 1-8 are still read */
+#define CKPT_VERSION 10 /* 10: --track; 9: early rejection; 8: --verify-horizon by fresh runs; 7: --model; 6: --horizon; 3: the integrator;
+                          4: restarts (IPOP), the speed band; 5: --verify; 1-9 are still read */
 #define COND_MAX 1e14  /* stop a run when the condition number of C exceeds this */
 
 /* ================================================================== options */
+
+enum { TRACK_ANGLES = 1, TRACK_ALL = 2 }; /* --track */
 
 typedef struct options {
     /* the search (fixed for a run; taken from the checkpoint on --resume) */
@@ -106,6 +110,7 @@ typedef struct options {
     double verify_mult;          /* --verify-multiplier: the estimates must be below it (0: off) */
     int verify_each;             /* --verify-each: verify generation bests too (not stored) */
     int no_reject;               /* --no-reject: no early rejection (stored in the checkpoint) */
+    int track;                   /* --track: 0 off, TRACK_ANGLES, TRACK_ALL (checkpointed) */
     double patience_tol;         /* relative improvement that counts */
     int tol_flat;                /* end a run after this many flat generations in a row (0: off) */
     int restarts;                /* IPOP restarts after the first run */
@@ -192,6 +197,12 @@ static void usage(FILE *f)
 "                        value; give it again on --resume)\n"
 "  --verify-multiplier X and then multiplier estimates below X (10 and 20 N\n"
 "                        at rtol 1e-5, 10 N at 1e-7, within 0.1 of each other)\n"
+"  --track angles|all    a tracking pre-search (docs/optimize.md, \"Tracking\"):\n"
+"                        rank by the squared distance of the mean cycle's hip,\n"
+"                        knee and ankle angles (all: and moments, GRF) from\n"
+"                        Bovi 2011's medium-speed means in SDs, plus the\n"
+"                        paper's fall and speed terms; only a start for a\n"
+"                        search of the paper's objective\n"
 "  --no-reject           evaluate every candidate to its end (default: stop a\n"
 "                        candidate once a proven lower bound of its rank key\n"
 "                        exceeds the mu-th best key of the previous\n"
@@ -312,7 +323,7 @@ static void parse_args(int argc, char **argv, options *o)
                 "--model", "--out", "--patience",
                 "--patience-tol", "--pop", "--restart-from", "--restarts", "--resume", "--seed",
                 "--sigma-rel", "--speed", "--speed-band", "--start", "--target-objective", "--threads",
-                "--tol-flat", "--tol-x", "--verify", "--verify-horizon", "--verify-multiplier"};
+                "--tol-flat", "--tol-x", "--track", "--verify", "--verify-horizon", "--verify-multiplier"};
             size_t kk;
             for (kk = 0; kk < sizeof known / sizeof known[0]; kk++)
                 if (!strcmp(name, known[kk])) break;
@@ -445,6 +456,11 @@ static void parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(name, "--threads")) {
             if (parse_long(val, &l) || l < 1 || l > 1024) die("bad --threads '%s' (need 1..1024)", val);
             o->threads = (int)l;
+        } else if (!strcmp(name, "--track")) {
+            if (!strcmp(val, "angles")) o->track = TRACK_ANGLES;
+            else if (!strcmp(val, "all")) o->track = TRACK_ALL;
+            else die("--track must be 'angles' or 'all', not '%s'", val);
+            o->search_given = 1;
         } else if (!strcmp(name, "--out")) {
             o->out = val;
         } else if (!strcmp(name, "--checkpoint")) {
@@ -702,6 +718,7 @@ static void write_checkpoint(const state *s, const options *o)
     put_result(f, "verified_result", &s->ver_res);
     put_vec(f, "verified_x", s->ver_x, GAIT_NPARAM);
     fprintf(f, "verified_walked %a\n", s->ver_walked);
+    fprintf(f, "track %d\n", o->track);
     fprintf(f, "reject %d %a %ld %ld %ld %ld %a %a %a\n", o->no_reject, s->rej_thr, s->rej_stopped,
             s->rej_gens, s->rej_inexact, s->rej_completed, s->sim_spent, s->sim_saved, s->calls_spent);
     fprintf(f, "end\n");
@@ -1065,6 +1082,12 @@ static int load_checkpoint(const char *path, options *o, state *s)
         s->ver_recheck = version < 8 && s->ver_have;
     } else
         s->ver_have = 0; /* no verification before version 5 */
+    o->track = 0;
+    if (version >= 10) {
+        rd_key(&r, "track");
+        o->track = (int)rd_l(&r);
+        if (!r.bad && (o->track < 0 || o->track > TRACK_ALL)) rd_fail(&r, "track");
+    }
     if (version >= 9) {
         rd_key(&r, "reject");
         o->no_reject = (int)rd_l(&r);
@@ -1108,6 +1131,7 @@ typedef struct outcome {
     double sim_t;           /* s simulated (the duration's run and its continuation) */
     double calls;           /* derivative calls made */
     int kept;               /* its sim is kept in this process (a stopped one can be run on) */
+    double track;           /* --track: the tracking objective (0 otherwise) */
 } outcome;
 
 static double band_key_lh(double lo, double hi, const gait_result *r, double f);
@@ -1121,6 +1145,7 @@ typedef struct pool {
     gait_sim *sims;         /* per candidate, kept for completing a stopped one (NULL: none) */
     const int *idx;         /* the candidates to run (NULL: 0 .. count-1) */
     int complete;           /* 1: run stopped candidates on to their ends */
+    int track;              /* --track's mode (0: the paper's objective) */
     gait_result *res;
     outcome *out;
     int *status;
@@ -1205,6 +1230,66 @@ static int eval_horizon(const double *x, const gait_env *env, const gait_spec *s
     return run_on(sim, env, horizon, rj, r, out);
 }
 
+/* --track (docs/optimize.md, "Tracking"): the tracking objective of a mean
+ * gait cycle against Bovi 2011's medium speed, the mean over the tracked
+ * variables and the 101 points of ((simulated mean - experimental mean) /
+ * SD)^2, with the SD floored at a quarter of the variable's mean SD over the
+ * cycle (the GRF's SD is 0 in swing, where both are 0); the ankle data +20
+ * deg as everywhere (docs/validation.md). TRACK_ANGLES: hip, knee, ankle;
+ * TRACK_ALL: and the three moments and the two GRF components. A run with no
+ * analysed stride scores TRACK_NO_STRIDE. */
+#define TRACK_NO_STRIDE 100.0
+static double track_score(const gc_recorder *rec, int mode)
+{
+    int v, i, nv = mode == TRACK_ALL ? 8 : 3;
+    double sum = 0.0;
+    if (rec->cyc[0][0].n < 1) return TRACK_NO_STRIDE;
+    for (v = 0; v < nv; v++) {
+        double sdmean = 0.0, off = v == BOVI_ANKLE_DORSI_DEG ? BOVI_ANKLE_OFFSET_DEG : 0.0;
+        for (i = 0; i < BOVI_NPOINT; i++) sdmean += bovi2011_medium[i][2 * v + 1];
+        sdmean /= BOVI_NPOINT;
+        for (i = 0; i < BOVI_NPOINT; i++) {
+            double sd = bovi2011_medium[i][2 * v + 1], d;
+            if (sd < 0.25 * sdmean) sd = 0.25 * sdmean;
+            d = (rec->cyc[v][i].mean - (bovi2011_medium[i][2 * v] + off)) / sd;
+            sum += d * d;
+        }
+    }
+    return sum / (double)(nv * BOVI_NPOINT);
+}
+
+/* A candidate of a tracking search: its run (gaitcycle.h's, the same bits as
+ * gait_eval's), with r->objective replaced by the tracking key: the tracking
+ * objective plus the paper's fall and speed terms (500000 J_fail + 50 J_vel),
+ * so that the pre-search walks at the target speed; r's terms stay the run's.
+ * No rejection and no horizon (refused with --track). */
+static int eval_track(const double *x, const gait_env *env, const gait_spec *spec, int mode,
+                      gait_result *r, outcome *out)
+{
+    gc_recorder *rec = calloc(1, sizeof *rec);
+    int st = GAIT_OK;
+    (void)gc_stat_sd; /* gaitcycle.h's, not needed here */
+    (void)gc_body_mass;
+    memset(out, 0, sizeof *out);
+    if (!rec) die("%s", "out of memory");
+    gc_init(rec, env->incline);
+    if (gc_simulate(x, env, spec, rec, r, &st) != 0 || rec->out_of_memory) {
+        if (st == 0) die("%s", "out of memory");
+        free(rec->buf);
+        free(rec);
+        return st;
+    }
+    st = r->end_reason == GAIT_END_BUDGET ? r->end_status : GAIT_OK;
+    out->walked = r->t_fall;
+    out->sim_t = r->t_end;
+    out->calls = (double)r->evals;
+    out->track = track_score(rec, mode);
+    r->objective = 500000.0 * r->j_fail + 50.0 * r->j_vel + out->track;
+    free(rec->buf);
+    free(rec);
+    return st;
+}
+
 /* How long x walks in a fresh run of env with its duration set to horizon
  * (s, at most horizon; 0 if the run cannot be set up). */
 static double walk_fresh(const double *x, const gait_env *env, const gait_spec *spec,
@@ -1227,7 +1312,9 @@ static void eval_one(pool *p, int j)
 {
     int i = p->idx ? p->idx[j] : j, st;
     gait_sim *sim = p->sims ? &p->sims[i] : NULL;
-    if (p->complete && sim)
+    if (p->track)
+        st = eval_track(p->X + (size_t)i * GAIT_NPARAM, p->env, p->spec, p->track, &p->res[i], &p->out[i]);
+    else if (p->complete && sim)
         st = run_on(sim, p->env, p->horizon, NULL, &p->res[i], &p->out[i]);
     else
         st = eval_horizon(p->X + (size_t)i * GAIT_NPARAM, p->env, p->spec, p->horizon,
@@ -1287,11 +1374,12 @@ static void run_pool(pool *pp, int nthreads)
 /* Evaluates the count candidates X (sims: storage to keep each one's sim
  * in, or NULL) on up to nthreads threads; see run_pool. */
 static void eval_all(const double *X, int count, const gait_env *env, const gait_spec *spec,
-                     double horizon, const reject *rj, gait_sim *sims, gait_result *res, outcome *out,
-                     int *status, int nthreads)
+                     double horizon, int track, const reject *rj, gait_sim *sims, gait_result *res,
+                     outcome *out, int *status, int nthreads)
 {
     pool p;
     memset(&p, 0, sizeof p);
+    p.track = track;
     p.X = X;
     p.env = env;
     p.spec = spec;
@@ -1359,6 +1447,7 @@ typedef struct mpi_job {
     gait_env env;
     gait_spec spec; /* --model */
     double horizon; /* --horizon */
+    int track;      /* --track */
     int have_rj;    /* early rejection with rj */
     reject rj;
 } mpi_job;
@@ -1455,15 +1544,15 @@ static int mpi_take_results(mpi_item *items, int batch, int src, gait_result *re
 /* Rank 0: evaluates the count candidates X on all ranks, nthreads threads
  * each; the same contract as eval_all(). */
 static void mpi_eval_all(const double *X, int count, const gait_env *env, const gait_spec *spec,
-                         double horizon, const reject *rj, gait_sim *sims, gait_result *res, outcome *out,
-                         int *status, int nthreads)
+                         double horizon, int track, const reject *rj, gait_sim *sims, gait_result *res,
+                         outcome *out, int *status, int nthreads)
 {
     mpi_job job;
     mpi_dispatch d;
     mpi_item *items;
     int w, k, done = 0, flag, nbatch = (count + nthreads - 1) / nthreads;
     if (mpi_size <= 1) {
-        eval_all(X, count, env, spec, horizon, rj, sims, res, out, status, nthreads);
+        eval_all(X, count, env, spec, horizon, track, rj, sims, res, out, status, nthreads);
         return;
     }
     memset(&job, 0, sizeof job);
@@ -1471,6 +1560,7 @@ static void mpi_eval_all(const double *X, int count, const gait_env *env, const 
     job.batch = nthreads;
     job.env = *env;
     job.horizon = horizon;
+    job.track = track;
     job.have_rj = rj != NULL;
     if (rj) job.rj = *rj;
     job.spec = *spec;
@@ -1490,7 +1580,7 @@ static void mpi_eval_all(const double *X, int count, const gait_env *env, const 
         if (d.next < d.count) { /* a batch of rank 0's own, then serve who has finished */
             int first = d.next, len = d.count - d.next < d.batch ? d.count - d.next : d.batch;
             d.next += len;
-            eval_all(X + (size_t)first * GAIT_NPARAM, len, env, spec, horizon, rj, sims ? sims + first : NULL,
+            eval_all(X + (size_t)first * GAIT_NPARAM, len, env, spec, horizon, track, rj, sims ? sims + first : NULL,
                      res + first, out + first, status + first, nthreads);
             done += len;
             for (;;) {
@@ -1540,7 +1630,7 @@ static void mpi_worker(void)
             mpi_wait(&req, NULL);
             if (msg[1] <= 0) break;
             if (msg[0] < 0 || msg[1] > job.count - msg[0]) MPI_Abort(MPI_COMM_WORLD, 2);
-            eval_all(X + (size_t)msg[0] * GAIT_NPARAM, msg[1], &job.env, &job.spec, job.horizon,
+            eval_all(X + (size_t)msg[0] * GAIT_NPARAM, msg[1], &job.env, &job.spec, job.horizon, job.track,
                      job.have_rj ? &job.rj : NULL, NULL, res + msg[0], out + msg[0], status + msg[0], job.batch);
             for (k = 0; k < msg[1]; k++) {
                 memset(&items[k], 0, sizeof items[k]);
@@ -1706,7 +1796,8 @@ static void print_command(FILE *f, const char *argv0, const options *o, const st
         fprintf(f, " --verify-multiplier %s", fmt_exact(b1, sizeof b1, o->verify_mult));
     if (o->have_target) fprintf(f, " --target-objective %s", fmt_exact(b1, sizeof b1, o->target));
     if (o->tolx != 1e-9) fprintf(f, " --tol-x %s", fmt_exact(b1, sizeof b1, o->tolx));
-    if (o->no_reject) fputs(" --no-reject", f);
+    if (o->no_reject && !o->track) fputs(" --no-reject", f);
+    if (o->track) fprintf(f, " --track %s", o->track == TRACK_ALL ? "all" : "angles");
     fprintf(f, " --threads %d", o->threads);
     fputc('\n', f);
 }
@@ -2086,6 +2177,12 @@ int main(int argc, char **argv)
         init_search(&o, &s);
     }
     if (env_error(stderr, "optimize", &o.env)) exit(2);
+    if (o.track) { /* a pre-search: its key is not the objective (docs/optimize.md, "Tracking") */
+        if (o.horizon > 0 || o.verify || o.verify_horizon > 0 || o.verify_mult > 0)
+            die("%s", "--track takes no --horizon, --verify, --verify-horizon or --verify-multiplier: its "
+                      "result is a start for a search of the paper's objective, which verifies");
+        o.no_reject = 1; /* the bound is the paper's objective's */
+    }
     /* a candidate's budget that no run can reach its end with (through
      * --horizon, if longer) */
     if (budget_error(stderr, "optimize", &o.env, o.horizon > o.env.duration ? o.horizon : o.env.duration,
@@ -2124,6 +2221,10 @@ int main(int argc, char **argv)
     printf("start: %s%s%s, sigma-rel %g\n", o.from_default ? "default" : "guess",
            o.start_file ? " + " : "", o.start_file ? o.start_file : "", o.sigma_rel);
     if (o.model_file) printf("model: %s (gait_spec over model.md's)\n", o.model_file);
+    if (o.track)
+        printf("track: %s of Bovi 2011 medium: the objective below is the tracking objective + 500000 J_fail "
+               "+ 50 J_vel (a start, not a prediction)\n", o.track == TRACK_ALL ? "angles, moments and GRF"
+                                                                                 : "the joint angles");
     if (o.restarts > 0)
         printf("restarts: up to %d (IPOP: population lambda0 %d x %g per restart, each from the %s)%s\n",
                o.restarts, s.lambda0, o.ipop_factor, o.restart_from_best ? "best so far" : "start",
@@ -2163,7 +2264,8 @@ int main(int argc, char **argv)
         int st;
         double t0 = now_s();
         outcome out0;
-        st = eval_horizon(s.start, &o.env, &o.spec, o.horizon, NULL, NULL, &s.best_res, &out0);
+        st = o.track ? eval_track(s.start, &o.env, &o.spec, o.track, &s.best_res, &out0)
+                     : eval_horizon(s.start, &o.env, &o.spec, o.horizon, NULL, NULL, &s.best_res, &out0);
         s.best_walked = out0.walked;
         if ((st == GAIT_EMAXEVALS && o.env.max_evals > 0) || (st == GAIT_EMAXSTEPS && o.env.max_steps > 0)) {
             /* the candidates' budget stops the start: it would stop every
@@ -2277,7 +2379,7 @@ int main(int argc, char **argv)
             rj.thr = rej_used;
             rj.speed_lo = o.speed_lo;
             rj.speed_hi = o.speed_hi;
-            eval_population(X, lambda, &o.env, &o.spec, o.horizon, rj.thr < HUGE_VAL ? &rj : NULL, b.sims,
+            eval_population(X, lambda, &o.env, &o.spec, o.horizon, o.track, rj.thr < HUGE_VAL ? &rj : NULL, b.sims,
                             res, out, status, o.threads);
         }
         for (k = 0, nstop = 0; k < lambda; k++) nstop += out[k].stopped != REJ_NONE;
