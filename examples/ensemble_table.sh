@@ -140,11 +140,17 @@ echo "| recipe | seed | simulated (s) | derivative calls | stopped early | run o
 echo "|---|---|---|---|---|---|---|---|"
 while IFS="$(printf '\t')" read -r name seed model start params; do
     csv=$runs/${name}_s$seed.csv
+    # the last '#' line of a finished session (the logs of the optimiser
+    # before version 10 of its checkpoints), else the last generation's
+    # cumulative columns (stopped and inexact per generation summed)
     line=$(grep '^# simulated_s' "$csv" 2>/dev/null | tail -n 1 || true)
     if [ -n "$line" ]; then
         echo "$line" | awk -v n="$name" -v s="$seed" '{ for (i = 2; i < NF; i += 2) f[$i] = $(i + 1)
             printf "| %s | %s | %.0f | %.3g | %s | %s | %s | %.0f |\n", n, s, f["simulated_s"], f["calls"], f["stopped"],
                 f["completed"], f["inexact"], f["saved_s_at_most"] }'
+    elif [ -f "$csv" ] && head -n 1 "$csv" | grep -q ',saved_s$'; then
+        grep -v '^#' "$csv" | awk -F, -v n="$name" -v s="$seed" 'NR > 1 { st += $19; ix += $20; sim = $21; c = $22; sv = $23 }
+            END { printf "| %s | %s | %.0f | %.3g | %d | (not logged) | %d | %.0f |\n", n, s, sim, c, st, ix, sv }'
     else
         echo "| $name | $seed | (search not finished) | | | | | |"
     fi

@@ -2240,7 +2240,7 @@ int main(int argc, char **argv)
         if (pos <= 0)
             fprintf(logf, "generation,evaluations,best,gen_best,gen_median,sigma,axis_ratio,"
                           "j_fail,j_vel,j_head,j_effort,speed,t_fall,invalid,elapsed_s,evals_per_s,"
-                          "run,lambda,stopped,inexact,sim_s,calls\n");
+                          "run,lambda,stopped,inexact,sim_s,calls,saved_s\n");
         fflush(logf);
     }
 
@@ -2557,10 +2557,10 @@ int main(int argc, char **argv)
             if (logf) {
                 const gait_result *r = &res[gbest];
                 fprintf(logf, "%ld,%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.3f,%.3f,%d,%d,"
-                              "%d,%d,%.6f,%.0f\n",
+                              "%d,%d,%.6f,%.0f,%.6f\n",
                         s.gen, s.nevals, s.best_f, gbest_f, med, s.es.sigma, dmax / dmin, r->j_fail, r->j_vel,
                         r->j_head, r->j_effort, r->speed, r->t_fall, ninv, s.elapsed, rate, s.restart, lambda,
-                        nstop, inexact, s.sim_spent, s.calls_spent);
+                        nstop, inexact, s.sim_spent, s.calls_spent, s.sim_saved);
                 fflush(logf);
             }
         }
@@ -2594,11 +2594,6 @@ int main(int argc, char **argv)
                "per simulated second)\n",
                s.sim_spent, s.calls_spent, o.no_reject ? "off" : "on", s.rej_stopped, s.rej_gens, s.rej_completed,
                s.rej_inexact, s.sim_saved, s.sim_saved * per_s, per_s);
-        if (logf)
-            fprintf(logf, "# simulated_s %.6f calls %.0f stopped %ld gens_with_stops %ld completed %ld inexact %ld "
-                          "saved_s_at_most %.6f saved_calls_estimate %.0f reject %s\n",
-                    s.sim_spent, s.calls_spent, s.rej_stopped, s.rej_gens, s.rej_completed, s.rej_inexact, s.sim_saved,
-                    s.sim_saved * per_s, o.no_reject ? "off" : "on");
     }
     if (o.verify) {
         if (s.ver_have)
