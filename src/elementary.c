@@ -72,6 +72,22 @@ static double expm1_kernel(double r)
     return r + r2 * p;
 }
 
+/* floor(v) for |v| < 2^31, also as an int in *ki: the conversion truncates
+ * toward zero (exact), and one is taken off below a negative v. Equal to
+ * floor(v) for every such v; callers never pass -0 (an x c + 0.5 is +0, not
+ * -0, when it is 0), where floor would keep the sign. */
+static double floor_small(double v, int *ki)
+{
+    long i = (long)v;
+    double t = (double)i;
+    if (t > v) {
+        t -= 1.0;
+        i--;
+    }
+    *ki = (int)i;
+    return t;
+}
+
 double gaitF_exp(double x)
 {
     double k, r, y;
@@ -79,11 +95,10 @@ double gaitF_exp(double x)
     if (x != x) return x + x;
     if (x > EXP_OVER) return HUGE_VAL;
     if (x < EXP_UNDER) return 0.0;
-    /* x = k ln2 + r, |r| <= ln2 / 2 (plus rounding) */
-    k = floor(x * INV_LN2 + 0.5);
+    /* x = k ln2 + r, |r| <= ln2 / 2 (plus rounding); |k| <= 1075 */
+    k = floor_small(x * INV_LN2 + 0.5, &ki);
     r = (x - k * LN2_HI) - k * LN2_LO;
     y = 1.0 + expm1_kernel(r);
-    ki = (int)k;
     /* scale by 2^k in steps that stay normal until the last (one rounding
      * at most, in the final product, for a subnormal result) */
     if (ki > 1023) return y * 2.0 * pow2i(ki - 1);
@@ -188,10 +203,26 @@ static void sincos_kernel(double r, double lo, double *s, double *c)
     *c = 1.0 - (0.5 * z - ((z * z) * pc - r * lo));
 }
 
+/* sincos_kernel(r, 0, s, c), shorter: with lo = +0 the tail terms are
+ * lo (1 - z/2) = +0 and r lo = +-0, and for r != 0 leaving them out changes
+ * no bit (r + (A + 0) = r + A when A = -0 as well; 1 - (z/2 - (B - 0)) = 1 -
+ * (z/2 - B) when B is a zero of either sign). */
+static void sincos_kernel0(double r, double *s, double *c)
+{
+    double z = r * r, z2 = z * z, z4 = z2 * z2, ps, pc;
+    ps = ((-1.0 / 6.0 + z * (1.0 / 120.0)) + z2 * (-1.0 / 5040.0 + z * (1.0 / 362880.0))) +
+         z4 * ((-1.0 / 39916800.0 + z * (1.0 / 6227020800.0)) +
+               z2 * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0)));
+    *s = r + (z * r) * ps;
+    pc = ((1.0 / 24.0 + z * (-1.0 / 720.0)) + z2 * (1.0 / 40320.0 + z * (-1.0 / 3628800.0))) +
+         z4 * ((1.0 / 479001600.0 + z * (-1.0 / 87178291200.0)) + z2 * (1.0 / 20922789888000.0));
+    *c = 1.0 - (0.5 * z - (z * z) * pc);
+}
+
 void gaitF_sincos(double x, double *sinx, double *cosx)
 {
-    double n = 0.0, r = x, lo = 0.0, s, c;
-    int q;
+    double n, r = x, lo, s, c, t, r1, e1;
+    int ni;
     if (!(fabs(x) <= 1.7976931348623157e308)) {  /* Inf or NaN */
         *sinx = *cosx = x - x;
         return;
@@ -201,20 +232,21 @@ void gaitF_sincos(double x, double *sinx, double *cosx)
         *cosx = 1.0;
         return;
     }
-    if (fabs(x) > PIO4) {
-        double t, r1, e1;
-        if (fabs(x) > REDUCE_MAX) r = fmod(x, TWO_PI);
-        /* r + lo = x - n pi/2, |r| <= pi/4 (plus rounding): t is exact, then
-         * the next two pieces are subtracted with their rounding errors kept
-         * (two_sum), so cancellation near a multiple of pi/2 loses nothing */
-        n = floor(r * INV_PIO2 + 0.5);
-        t = r - n * PIO2_1;
-        two_sum(t, -(n * PIO2_2), &r1, &e1);
-        two_sum(r1, e1 - n * PIO2_3, &r, &lo);
+    if (!(fabs(x) > PIO4)) {                       /* no reduction: n = 0 */
+        sincos_kernel0(x, sinx, cosx);
+        return;
     }
+    if (fabs(x) > REDUCE_MAX) r = fmod(x, TWO_PI);
+    /* r + lo = x - n pi/2, |r| <= pi/4 (plus rounding): t is exact, then
+     * the next two pieces are subtracted with their rounding errors kept
+     * (two_sum), so cancellation near a multiple of pi/2 loses nothing;
+     * |n| <= 2^19 + 1 */
+    n = floor_small(r * INV_PIO2 + 0.5, &ni);
+    t = r - n * PIO2_1;
+    two_sum(t, -(n * PIO2_2), &r1, &e1);
+    two_sum(r1, e1 - n * PIO2_3, &r, &lo);
     sincos_kernel(r, lo, &s, &c);
-    q = (int)(n - 4.0 * floor(n * 0.25));   /* n mod 4, in 0..3 */
-    switch (q) {
+    switch ((unsigned)ni & 3u) {   /* n mod 4, in 0..3 (as n - 4 floor(n / 4)) */
     case 0: *sinx = s; *cosx = c; break;
     case 1: *sinx = c; *cosx = -s; break;
     case 2: *sinx = -s; *cosx = -c; break;
