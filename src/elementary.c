@@ -32,6 +32,7 @@
  *
  * Units: none (pure functions of doubles). Reads and writes nothing else.
  */
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -104,6 +105,61 @@ double gaitF_exp(double x)
     if (ki > 1023) return y * 2.0 * pow2i(ki - 1);
     if (ki < -1021) return (y * pow2i(ki + 1000)) * pow2i(-1000);
     return y * pow2i(ki);
+}
+
+/* The bits of a double and back (exact; memcpy is the C99 way to pun). */
+static uint64_t bits_of(double x)
+{
+    uint64_t b;
+    memcpy(&b, &x, sizeof b);
+    return b;
+}
+
+static double of_bits(uint64_t b)
+{
+    double x;
+    memcpy(&x, &b, sizeof x);
+    return x;
+}
+
+#define EXPN_MAX_BITS UINT64_C(0x4085e00000000000) /* 700.0: |k| <= 1010 below */
+#define ROUND_SHIFT 6755399441055744.0             /* 1.5 2^52 */
+#define POW2_SHIFT 4503599627371519.0              /* 2^52 + 1023 */
+#define ABS_MASK UINT64_C(0x7fffffffffffffff)
+
+/* y[i] = gaitF_exp(x[i]), i < n, to the bit, as one loop without branches
+ * that a compiler can vectorise (a batch, such as the 16 force-length
+ * curves, costs less than n calls). For |x| <= 700 it is gaitF_exp's
+ * arithmetic with k = floor(v) found without a conversion: t = (v + 1.5
+ * 2^52) - 1.5 2^52 rounds v to an integer (exact for |v| < 2^51), and 1 is
+ * taken off where t > v, read from the sign of v - t (exact, |v - t| <=
+ * 1/2; +0 for t = v); 2^k is built from the bits of k + 2^52 + 1023, whose
+ * low bits are k + 1023. Other arguments (larger, Inf, NaN) enter the loop
+ * as 0, so that it raises no exception, and are redone by gaitF_exp. Where
+ * double expressions carry excess precision (x87), the rounding shift does
+ * not round, and every element is gaitF_exp's. */
+void gaitF_exp_n(const double *restrict x, double *restrict y, int n)
+{
+    uint64_t any_out = 0;
+    int i;
+#if FLT_EVAL_METHOD == 0
+    for (i = 0; i < n; i++) {
+        uint64_t b = bits_of(x[i]);
+        uint64_t out = ((b & ABS_MASK) + (ABS_MASK - EXPN_MAX_BITS)) >> 63; /* |x| > 700 */
+        double xi = of_bits(b & (out - 1)), v, t, k, r;
+        v = xi * INV_LN2 + 0.5;
+        t = (v + ROUND_SHIFT) - ROUND_SHIFT;
+        k = t - of_bits(bits_of(1.0) & (UINT64_C(0) - (bits_of(v - t) >> 63)));
+        r = (xi - k * LN2_HI) - k * LN2_LO;
+        y[i] = (1.0 + expm1_kernel(r)) * of_bits(bits_of(k + POW2_SHIFT) << 52);
+        any_out |= out;
+    }
+#else
+    for (i = 0; i < n; i++) y[i] = gaitF_exp(x[i]);
+#endif
+    if (any_out)
+        for (i = 0; i < n; i++)
+            if (!(fabs(x[i]) <= 700.0)) y[i] = gaitF_exp(x[i]);
 }
 
 /* ------------------------------------------------------------------ log */

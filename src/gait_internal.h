@@ -59,6 +59,9 @@ double gaitF_sin(double x);
 double gaitF_cos(double x);
 double gaitF_tan(double x);
 void gaitF_sincos(double x, double *sinx, double *cosx);
+/* y[i] = gaitF_exp(x[i]) for i < n (the same bits), cheaper than n calls;
+ * x and y must not overlap. */
+void gaitF_exp_n(const double *x, double *y, int n);
 /* a * b + c as written; a test calls it to see that this translation unit
  * was compiled without contraction (a fused result differs). */
 double gaitF_contract_probe(double a, double b, double c);

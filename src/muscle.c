@@ -148,41 +148,120 @@ double gaitM_fse(const gait_model *m, int i, double lmtu, double lce)
  * keeps f_V finite there and never acts in a physiological state. */
 static const double fv_den_min = 1e-12;
 
+/* The constants of one MTU type's levers as gaitM_eval uses them, gathered
+ * once for both legs: k = s rho r0 and phi_ref in rad are the products that
+ * lever_eval forms, with the same operations. */
+typedef struct lever_c {
+    const double *trig;
+    double r0, k, ref, sign;
+    int joint, variable;
+} lever_c;
+
+static int levers_of(const gait_model *m, int type, lever_c lc[2])
+{
+    const gait_mtu_spec *d = &m->spec.mtu[type];
+    int n, nl = nlev(d);
+    for (n = 0; n < nl; n++) {
+        const gait_lever *lv = &d->lever[n];
+        lc[n].trig = m->lever_trig[type][n];
+        lc[n].r0 = lv->r0;
+        lc[n].k = lv->s * lv->rho * lv->r0;
+        lc[n].ref = lv->phi_ref * GAIT_DEG;
+        lc[n].sign = lv->sign;
+        lc[n].joint = lv->joint;
+        lc[n].variable = lv->variable;
+    }
+    return nl;
+}
+
+/* Moment arm r and length change dl of a lever of leg L (lever_eval). */
+static void lever_c_eval(const lever_c *lc, const gaitM_joints *j, int L, double *r, double *dl)
+{
+    if (lc->variable) {
+        double c = j->cphi[L][lc->joint], s = j->sphi[L][lc->joint];
+        double cd = c * lc->trig[0] + s * lc->trig[1]; /* cos(phi - phi_max) */
+        double sd = s * lc->trig[0] - c * lc->trig[1]; /* sin(phi - phi_max) */
+        *r = lc->r0 * cd;
+        *dl = lc->k * (sd - lc->trig[2]);
+    } else {
+        *r = lc->r0;
+        *dl = lc->k * (j->phi[L][lc->joint] - lc->ref);
+    }
+}
+
+/* Per-MTU terms of gaitM_eval carried from its first pass to its last. */
+typedef struct mtu_terms {
+    double r[GAIT_NMUSCLE][2];   /* moment arms of the levers */
+    double fpe[GAIT_NMUSCLE];    /* parallel elasticity */
+    double fsb[GAIT_NMUSCLE];    /* f_SE + f_BE, the force balance's numerator */
+    double arg[GAIT_NMUSCLE];    /* ln(0.05) x^3, the force-length exponent */
+} mtu_terms;
+
+/* First pass, MTU i of type d: length and moment arms, series elasticity,
+ * normalised CE length and the terms of the force-length, parallel and
+ * buffer curves, each as gaitM_lengths, gaitM_fse and gaitM_force_length
+ * compute them. */
+static void mtu_pass1(const gait_mtu_spec *d, const lever_c *lc, int nl, int i,
+                      const gaitM_joints *j, double lce, gaitM_out *o, mtu_terms *w)
+{
+    double dl, l = d->lopt + d->lslack, e, fse, ln, t, x, fbe = 0.0;
+    int n;
+    for (n = 0; n < nl; n++) {
+        lever_c_eval(&lc[n], j, i / 8, &w->r[i][n], &dl);
+        l += dl;
+    }
+    e = (l - lce - d->lslack) / d->lslack;
+    fse = e > 0.0 ? (e / 0.04) * (e / 0.04) : 0.0;
+    ln = lce / d->lopt;
+    t = (ln - 1.0) / 0.56;
+    x = fabs(t);
+    w->arg[i] = ln_005 * x * x * x;
+    w->fpe[i] = ln > 1.0 ? t * t : 0.0; /* t t = x x, the bits of fl's x */
+    if (ln < 0.44) fbe = ((ln - 0.44) / 0.28) * ((ln - 0.44) / 0.28);
+    w->fsb[i] = fse + fbe;
+    o->lmtu[i] = l;
+    o->fse[i] = fse;
+    o->lnorm[i] = ln;
+}
+
+/* Last pass, MTU i of type d: force balance with the PE scaled by f_V
+ * (GH2010's code), CE velocity, force and its torques. */
+static void mtu_pass3(const gait_mtu_spec *d, const lever_c *lc, int nl, int i, double act,
+                      const mtu_terms *w, gaitM_out *o)
+{
+    double den = act * o->fl[i] + w->fpe[i], fv;
+    int n;
+    if (!(den > fv_den_min)) den = fv_den_min;
+    fv = w->fsb[i] / den;
+    o->fv[i] = fv;
+    o->vce[i] = gaitM_fv_inverse(fv) * d->vmax * d->lopt;
+    o->force[i] = d->fmax * o->fse[i];
+    for (n = 0; n < nl; n++)
+        o->torque[i / 8][lc[n].joint] += lc[n].sign * w->r[i][n] * o->force[i];
+}
+
+/* The 16 MTUs in three passes, so that the force-length exponentials are
+ * one batch (gaitF_exp_n), each pass by MTU type and leg, so that a type's
+ * constants serve both legs. Every value is computed by the same operations
+ * as one MTU at a time, and each leg's torques are summed in MTU order. */
 void gaitM_eval(const gait_model *m, const gaitM_joints *j, const double *act,
                 const double *lce, gaitM_out *o)
 {
-    int i, n, L, a;
+    lever_c lc[8][2];
+    int nl[8];
+    mtu_terms w;
+    int i, k, L, a;
     for (L = 0; L < 2; L++)
         for (a = 0; a < GAIT_NJ; a++) o->torque[L][a] = 0.0;
-    for (i = 0; i < GAIT_NMUSCLE; i++) {
-        const gait_mtu_spec *d = MTU(m, i);
-        double r[2], dl, l = d->lopt + d->lslack, fse, ln, fl, fpe = 0.0, fbe = 0.0, den, fv;
-        int nl = nlev(d);
-        L = i / 8;
-        for (n = 0; n < nl; n++) {
-            lever_eval(&d->lever[n], m->lever_trig[i % 8][n], j, L, &r[n], &dl);
-            l += dl;
-        }
-        /* series elasticity, force-length, parallel and buffer elasticity */
-        fse = gaitM_fse(m, i, l, lce[i]);
-        ln = lce[i] / d->lopt;
-        fl = gaitM_force_length(ln);
-        if (ln > 1.0) fpe = ((ln - 1.0) / 0.56) * ((ln - 1.0) / 0.56);
-        if (ln < 0.44) fbe = ((ln - 0.44) / 0.28) * ((ln - 0.44) / 0.28);
-        /* force balance with the PE scaled by f_V (GH2010's code) */
-        den = act[i] * fl + fpe;
-        if (!(den > fv_den_min)) den = fv_den_min;
-        fv = (fse + fbe) / den;
-        o->lmtu[i] = l;
-        o->fse[i] = fse;
-        o->lnorm[i] = ln;
-        o->fl[i] = fl;
-        o->fv[i] = fv;
-        o->vce[i] = gaitM_fv_inverse(fv) * d->vmax * d->lopt;
-        o->force[i] = d->fmax * fse;
-        for (n = 0; n < nl; n++)
-            o->torque[L][d->lever[n].joint] += d->lever[n].sign * r[n] * o->force[i];
+    for (k = 0; k < 8; k++) {
+        nl[k] = levers_of(m, k, lc[k]);
+        for (i = k; i < GAIT_NMUSCLE; i += 8)
+            mtu_pass1(&m->spec.mtu[k], lc[k], nl[k], i, j, lce[i], o, &w);
     }
+    gaitF_exp_n(w.arg, o->fl, GAIT_NMUSCLE);
+    for (k = 0; k < 8; k++)
+        for (i = k; i < GAIT_NMUSCLE; i += 8)
+            mtu_pass3(&m->spec.mtu[k], lc[k], nl[k], i, act[i], &w, o);
 }
 
 /* Activation derivative (model.md sec. 6). */
