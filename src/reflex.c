@@ -70,18 +70,19 @@ static inline void delay_locate(const gait_sim *s, double t, delay_loc *d)
     }
     if (t >= t_last) {
         /* between the last grid sample and the last accepted state */
-        d->r0 = s->hist[last % GAIT_DELAY_CAP];
+        d->r0 = s->hist[(unsigned long)last % GAIT_DELAY_CAP];
         d->r1 = s->head_sig;
         if (t >= s->head_t) d->w = 1.0;
         else if (s->head_t > t_last) d->w = (t - t_last) / (s->head_t - t_last);
         return;
     }
-    k = (long)floor(t / GAIT_DELAY_DT);
+    /* 0 < t / dt < last here, so the conversion's truncation is the floor */
+    k = (long)(t / GAIT_DELAY_DT);
     if (k > last - 1) k = last - 1;
     if (k < last - (GAIT_DELAY_CAP - 1)) k = last - (GAIT_DELAY_CAP - 1); /* never in use */
     if (k < 0) k = 0;
-    d->r0 = s->hist[k % GAIT_DELAY_CAP];
-    d->r1 = s->hist[(k + 1) % GAIT_DELAY_CAP];
+    d->r0 = s->hist[(unsigned long)k % GAIT_DELAY_CAP];
+    d->r1 = s->hist[(unsigned long)(k + 1) % GAIT_DELAY_CAP];
     d->w = (t - (double)k * GAIT_DELAY_DT) / GAIT_DELAY_DT;
     if (d->w > 1.0) d->w = 1.0;
 }
@@ -125,35 +126,70 @@ static void delay_set_locate(const gait_sim *s, double t, delay_set *ds)
     int n = 0, i;
     ds->trunk = delay_slot(s, t, sp->delay_trunk, ds, seen, &n);
     ds->knee = delay_slot(s, t, sp->delay_knee, ds, seen, &n);
-    for (i = 0; i < 8; i++) ds->mtu[i] = delay_slot(s, t, sp->mtu[i].delay, ds, seen, &n);
+    for (i = 0; i < 8; i++) /* neighbours often share a delay: no search then */
+        ds->mtu[i] = i > 0 && sp->mtu[i].delay == sp->mtu[i - 1].delay
+                         ? ds->mtu[i - 1]
+                         : delay_slot(s, t, sp->mtu[i].delay, ds, seen, &n);
 }
 
-static void sense_from(const delay_set *ds, int leg, gaitR_sense *in)
+/* Delayed force and length of MTU i of the leg (o = 8 leg). */
+static void sense_mtu(const delay_set *ds, int o, int i, gaitR_sense *in)
+{
+    const delay_loc *d = &ds->loc[ds->mtu[i]];
+    in->F[i] = delay_value(d, GAIT_SIG_F + o + i);
+    in->l[i] = delay_value(d, GAIT_SIG_L + o + i);
+}
+
+/* The delayed inputs of a leg: all of them (sense_all), or those the laws of
+ * one gait mode read (sense_for: stance_laws reads the SOL, GAS, VAS and TA
+ * forces and lengths, the lean, the knee and their rates; swing_laws the TA,
+ * HAMS, GMAX and ILPSO ones, and in late swing also the knee, the thigh and
+ * the COM velocity); every value the same expression in both. */
+static void sense_trunk_knee(const delay_set *ds, int leg, int thigh, gaitR_sense *in)
 {
     const delay_loc *tr = &ds->loc[ds->trunk], *kn = &ds->loc[ds->knee];
-    int o = 8 * leg, i;
-    double hip, hipd;
-    for (i = 0; i < 8; i++) {
-        const delay_loc *d = &ds->loc[ds->mtu[i]];
-        in->F[i] = delay_value(d, GAIT_SIG_F + o + i);
-        in->l[i] = delay_value(d, GAIT_SIG_L + o + i);
-    }
     in->th = delay_value(tr, GAIT_SIG_LEAN);
     in->thd = delay_value(tr, GAIT_SIG_LEAND);
     in->kn = delay_value(kn, GAIT_SIG_KNEE + leg);
     in->knd = delay_value(kn, GAIT_SIG_KNEED + leg);
-    hip = delay_value(tr, GAIT_SIG_HIP + leg);
-    hipd = delay_value(tr, GAIT_SIG_HIPD + leg);
-    in->thigh = hip - in->th;
-    in->thighd = hipd - in->thd;
-    in->v = delay_value(tr, GAIT_SIG_VCOM);
+    if (thigh) {
+        double hip = delay_value(tr, GAIT_SIG_HIP + leg);
+        double hipd = delay_value(tr, GAIT_SIG_HIPD + leg);
+        in->thigh = hip - in->th;
+        in->thighd = hipd - in->thd;
+        in->v = delay_value(tr, GAIT_SIG_VCOM);
+    }
+}
+
+static void sense_all(const delay_set *ds, int leg, gaitR_sense *in)
+{
+    int i;
+    for (i = 0; i < 8; i++) sense_mtu(ds, 8 * leg, i, in);
+    sense_trunk_knee(ds, leg, 1, in);
+}
+
+static void sense_for(const delay_set *ds, int leg, int mode, gaitR_sense *in)
+{
+    int o = 8 * leg;
+    sense_mtu(ds, o, GAIT_M_TA, in);
+    if (mode == GAIT_MODE_STANCE) {
+        sense_mtu(ds, o, GAIT_M_SOL, in);
+        sense_mtu(ds, o, GAIT_M_GAS, in);
+        sense_mtu(ds, o, GAIT_M_VAS, in);
+        sense_trunk_knee(ds, leg, 0, in);
+    } else {
+        sense_mtu(ds, o, GAIT_M_HAMS, in);
+        sense_mtu(ds, o, GAIT_M_GMAX, in);
+        sense_mtu(ds, o, GAIT_M_ILPSO, in);
+        if (mode == GAIT_MODE_LATE_SWING) sense_trunk_knee(ds, leg, 1, in);
+    }
 }
 
 void gaitR_sense_read(const gait_sim *s, int leg, double t, gaitR_sense *in)
 {
     delay_set ds;
     delay_set_locate(s, t, &ds);
-    sense_from(&ds, leg, in);
+    sense_all(&ds, leg, in);
 }
 
 static double pos(double x) { return x > 0.0 ? x : 0.0; }
@@ -234,7 +270,7 @@ void gaitR_excitations_in(const gait_sim *s, const int mode[2], const double las
     for (L = 0; L < 2; L++) {
         gaitR_sense in;
         int trailing = both && last_hs[L] < last_hs[1 - L];
-        sense_from(&ds, L, &in);
+        sense_for(&ds, L, mode[L], &in);
         gaitR_laws(s->param, mode[L], trailing, th_to[L], &in, u + 8 * L);
     }
 }
