@@ -20,15 +20,29 @@
  * link i >= 2 carries body i - 2. */
 static const int link_parent[GAIT_NQ] = {-1, 0, 1, 2, 3, 4, 2, 6, 7};
 
+/* The kinematics of model.md's tree, the one gait_model_init builds and the
+ * ABA below assumes (link_parent): body b has coordinate b + 2 and parent
+ * body link_parent[b + 2] - 2 (-1 for the trunk). */
 void gaitK_kinematics(const gait_model *m, const double *q, const double *qd, gaitK_kin *k)
 {
     int b;
+    /* absolute angles and rates, root first, then their sines and cosines */
     for (b = 0; b < GAIT_NBODY; b++) {
-        int j = m->body_coord[b], p = m->body_parent[b];
+        int j = b + 2, p = link_parent[j] - 2;
         double ax = m->coord_axis[j];
         if (p < 0) {
             k->th[b] = ax * q[j];
             k->w[b] = ax * qd[j];
+        } else {
+            k->th[b] = k->th[p] + ax * q[j];
+            k->w[b] = k->w[p] + ax * qd[j];
+        }
+    }
+    for (b = 0; b < GAIT_NBODY; b++) gaitF_sincos(k->th[b], &k->s[b], &k->c[b]);
+    /* joint positions and velocities */
+    for (b = 0; b < GAIT_NBODY; b++) {
+        int p = link_parent[b + 2] - 2;
+        if (p < 0) {
             k->org[b][0] = q[GAIT_Q_X];
             k->org[b][1] = q[GAIT_Q_Y];
             k->org_v[b][0] = qd[GAIT_Q_X];
@@ -37,14 +51,11 @@ void gaitK_kinematics(const gait_model *m, const double *q, const double *qd, ga
             const double *jl = m->body_joint[b];
             double rx = k->c[p] * jl[0] - k->s[p] * jl[1];
             double ry = k->s[p] * jl[0] + k->c[p] * jl[1];
-            k->th[b] = k->th[p] + ax * q[j];
-            k->w[b] = k->w[p] + ax * qd[j];
             k->org[b][0] = k->org[p][0] + rx;
             k->org[b][1] = k->org[p][1] + ry;
             k->org_v[b][0] = k->org_v[p][0] - k->w[p] * ry;
             k->org_v[b][1] = k->org_v[p][1] + k->w[p] * rx;
         }
-        gaitF_sincos(k->th[b], &k->s[b], &k->c[b]);
     }
 }
 
