@@ -159,6 +159,8 @@ double gaitM_fv_inverse(double fv);
 double gaitM_fv_forward(double vnorm);
 /* Activation rate da/dt (1/s) for excitation u and activation a. */
 double gaitM_activation_rate(const gait_model *m, double u, double a);
+/* The same for all 16 MTUs: dadt[i] from u[i], a[i] (dadt apart from both). */
+void gaitM_activation_rates(const gait_model *m, const double *u, const double *a, double *dadt);
 /* Joint-limit torques (increasing phi, N m) per leg joint, model.md sec. 4. */
 void gaitM_limits(const gait_spec *sp, const gaitM_joints *j, double torque[2][GAIT_NJ]);
 /* Moment arm r(phi) (m) of muscle at leg joint (0 if it does not cross). */

@@ -270,6 +270,13 @@ double gaitM_activation_rate(const gait_model *m, double u, double a)
     return (u - a) / m->spec.tau_act;
 }
 
+void gaitM_activation_rates(const gait_model *m, const double *u, const double *a, double *dadt)
+{
+    double tau = m->spec.tau_act;
+    int i;
+    for (i = 0; i < GAIT_NMUSCLE; i++) dadt[i] = (u[i] - a[i]) / tau;
+}
+
 /* Soft joint limits (model.md sec. 4): interior-angle bounds in degrees
  * (-1 = none) with stiffness and damping, from the spec (model.md: 2 N m/deg
  * and 0.2 N m s/deg). */

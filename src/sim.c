@@ -77,9 +77,11 @@ static int device_forces(const gait_sim *s, const int mode[2], const double last
     return any;
 }
 
-/* The right-hand side with the controller's gait state given. */
+/* The right-hand side with the controller's gait state given; the
+ * derivative into dy (o->dy, or the integrator's own vector). */
 static void rhs_eval(const gait_sim *s, const int mode[2], const double last_hs[2],
-                     const double th_to[2], double t, const double *y, gait_eval_out *o)
+                     const double th_to[2], double t, const double *y, gait_eval_out *o,
+                     double *dy)
 {
     const gait_model *m = &s->model;
     const double *q = y + Y_Q, *qd = y + Y_QD, *act = y + Y_ACT, *lce = y + Y_LCE;
@@ -125,29 +127,29 @@ static void rhs_eval(const gait_sim *s, const int mode[2], const double last_hs[
         fext[GAIT_BODY_TRUNK][1] += s->env.push_fy;
     }
 
-    gaitK_aba(m, &o->kin, qd, tau, (const double(*)[3])fext, 1, o->dy + Y_QD);
-    for (i = 0; i < GAIT_NQ; i++) o->dy[Y_Q + i] = qd[i];
-    for (i = 0; i < GAIT_NMUSCLE; i++) {
-        o->dy[Y_ACT + i] = gaitM_activation_rate(m, o->u[i], act[i]);
-        o->dy[Y_LCE + i] = o->mus.vce[i];
-    }
+    gaitK_aba(m, &o->kin, qd, tau, (const double(*)[3])fext, 1, dy + Y_QD);
+    for (i = 0; i < GAIT_NQ; i++) dy[Y_Q + i] = qd[i];
+    gaitM_activation_rates(m, o->u, act, dy + Y_ACT);
+    for (i = 0; i < GAIT_NMUSCLE; i++) dy[Y_LCE + i] = o->mus.vce[i];
 }
 
 void gait_rhs_eval(const gait_sim *s, double t, const double *y, gait_eval_out *o)
 {
-    rhs_eval(s, s->mode, s->last_hs, s->th_to, t, y, o);
+    rhs_eval(s, s->mode, s->last_hs, s->th_to, t, y, o, o->dy);
 }
 
 void gait_rhs_eval_step(const gait_sim *s, double t, const double *y, gait_eval_out *o)
 {
-    rhs_eval(s, s->step_mode, s->step_last_hs, s->step_th_to, t, y, o);
+    rhs_eval(s, s->step_mode, s->step_last_hs, s->step_th_to, t, y, o, o->dy);
 }
 
+/* The integrator's derivative: gait_rhs_eval's, written straight into dydt
+ * (o.dy is left unset). */
 static int rhs(double t, const double *y, double *dydt, void *user)
 {
+    const gait_sim *s = (const gait_sim *)user;
     gait_eval_out o;
-    gait_rhs_eval((const gait_sim *)user, t, y, &o);
-    memcpy(dydt, o.dy, sizeof o.dy);
+    rhs_eval(s, s->mode, s->last_hs, s->th_to, t, y, &o, dydt);
     return 0;
 }
 
