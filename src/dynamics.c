@@ -156,82 +156,155 @@ static inline double dot3(const double a[3], const double b[3])
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+/* The ABA's per-link quantities (Featherstone's names), link = coordinate. */
+typedef struct aba_links {
+    double S[GAIT_NQ][3], v[GAIT_NQ][3], c[GAIT_NQ][3], IA[GAIT_NQ][6], pA[GAIT_NQ][3];
+    double U[GAIT_NQ][3], Dinv[GAIT_NQ], u[GAIT_NQ], a[GAIT_NQ][3];
+} aba_links;
+
+/*
+ * The two sliders (links 0, x, and 1, y) have unit axes and, before their
+ * children add to them, zero inertia and bias; for finite inputs that makes
+ * much of their arithmetic known to the bit (for +-0, x + (-0) = x for every
+ * x, and x + (+0) = x for every x but -0):
+ *  - IA[1] and pA[1] are 0.0 + (link 2's terms), IA[0] and pA[0] 0.0 + (link
+ *    1's), so no entry of theirs is -0; then a product with an axis entry 0
+ *    is a zero that adds nothing: U = IA S is IA's column, D = S.U its
+ *    diagonal entry and S.pA pA's entry, exactly;
+ *  - c[0] = v[0] x vj and c[1] = v[1] x vj are zeros (v[0] = (+0, 0 + qd0,
+ *    +0), v[1] = (+0, 0 + qd0, 0 + qd1), vj along the axis), c[1][1] = +0
+ *    whatever the signs; so Ia c for link 1 is a zero added to pA[1] (not
+ *    -0), and in pass 3 the root's a = (0, 0, g) + c[0] is (+0, +0, g) and
+ *    a[0] + c[1] is a[0], for g != 0. Only for g = 0 (no gravity) do c[0][2]
+ *    and c[1][2] set the sign of a zero, and there they are formed.
+ * Every other value is computed as the general loop computes it.
+ */
+static void aba_sliders_pass1(const double *qd, double g, aba_links *w)
+{
+    int i, r;
+    for (i = 0; i < 2; i++) {
+        double vj[3];
+        w->S[i][0] = 0.0, w->S[i][1] = i == 0 ? 1.0 : 0.0, w->S[i][2] = i == 1 ? 1.0 : 0.0;
+        for (r = 0; r < 3; r++) {
+            vj[r] = w->S[i][r] * qd[i];
+            w->v[i][r] = (i == 0 ? 0.0 : w->v[0][r]) + vj[r];
+        }
+        if (g == 0.0) crm(w->v[i], vj, w->c[i]);
+        for (r = 0; r < 6; r++) w->IA[i][r] = 0.0;
+        w->pA[i][0] = w->pA[i][1] = w->pA[i][2] = 0.0;
+    }
+}
+
+/* Pass 1 of body link i (>= 2): axis, velocity, velocity-product
+ * acceleration, rigid-body inertia and bias force (with the external load). */
+static void aba_body_pass1(const gait_model *m, const gaitK_kin *k, const double *qd,
+                           const double (*fext)[3], int i, aba_links *w)
+{
+    int p = link_parent[i], b = i - 2, r;
+    double vj[3], Iv[3], cr[2];
+    link_axis(m, k, i, w->S[i]);
+    for (r = 0; r < 3; r++) {
+        vj[r] = w->S[i][r] * qd[i];
+        w->v[i][r] = w->v[p][r] + vj[r];
+    }
+    crm(w->v[i], vj, w->c[i]);
+    body_inertia(m, k, b, w->IA[i], cr);
+    sym_vec(w->IA[i], w->v[i], Iv);
+    crf(w->v[i], Iv, w->pA[i]);
+    if (fext) {
+        /* force through the COM plus couple, moved to O */
+        const double *f = fext[b];
+        w->pA[i][0] -= f[2] + cr[0] * f[1] - cr[1] * f[0];
+        w->pA[i][1] -= f[0];
+        w->pA[i][2] -= f[1];
+    }
+}
+
+/* Pass 2 of body link i (>= 2): U, 1/D, u; the articulated inertia and bias
+ * force it passes to its parent: Ia = IA - U U^T / D, pa = pA + Ia c + U u / D. */
+static void aba_body_pass2(const double *tau, int i, aba_links *w)
+{
+    int p = link_parent[i], r;
+    const double *Ui = w->U[i], *IAi = w->IA[i];
+    double Ia[6], Iac[3], ud, w0, w1, w2, Dinv;
+    sym_vec(IAi, w->S[i], w->U[i]);
+    Dinv = w->Dinv[i] = 1.0 / dot3(w->S[i], Ui);
+    w->u[i] = (tau ? tau[i] : 0.0) - dot3(w->S[i], w->pA[i]);
+    ud = w->u[i] * Dinv;
+    w0 = Ui[0] * Dinv, w1 = Ui[1] * Dinv, w2 = Ui[2] * Dinv;
+    Ia[S00] = IAi[S00] - Ui[0] * w0;
+    Ia[S01] = IAi[S01] - Ui[0] * w1;
+    Ia[S02] = IAi[S02] - Ui[0] * w2;
+    Ia[S11] = IAi[S11] - Ui[1] * w1;
+    Ia[S12] = IAi[S12] - Ui[1] * w2;
+    Ia[S22] = IAi[S22] - Ui[2] * w2;
+    sym_vec(Ia, w->c[i], Iac);
+    for (r = 0; r < 3; r++) w->pA[p][r] += w->pA[i][r] + Iac[r] + Ui[r] * ud;
+    for (r = 0; r < 6; r++) w->IA[p][r] += Ia[r];
+}
+
+/* Pass 2 of the sliders, y (link 1) then x (link 0), as the comment above. */
+static void aba_sliders_pass2(const double *tau, aba_links *w)
+{
+    const double *A = w->IA[1];
+    double Ia[6], ud, w0, w1, w2, Dinv;
+    int r;
+    /* link 1, axis (0, 0, 1): U = IA's third column */
+    w->U[1][0] = A[S02], w->U[1][1] = A[S12], w->U[1][2] = A[S22];
+    Dinv = w->Dinv[1] = 1.0 / A[S22];
+    w->u[1] = (tau ? tau[1] : 0.0) - w->pA[1][2];
+    ud = w->u[1] * Dinv;
+    w0 = A[S02] * Dinv, w1 = A[S12] * Dinv, w2 = A[S22] * Dinv;
+    Ia[S00] = A[S00] - A[S02] * w0;
+    Ia[S01] = A[S01] - A[S02] * w1;
+    Ia[S02] = A[S02] - A[S02] * w2;
+    Ia[S11] = A[S11] - A[S12] * w1;
+    Ia[S12] = A[S12] - A[S12] * w2;
+    Ia[S22] = A[S22] - A[S22] * w2;
+    for (r = 0; r < 3; r++) w->pA[0][r] += w->pA[1][r] + w->U[1][r] * ud;
+    for (r = 0; r < 6; r++) w->IA[0][r] += Ia[r];
+    /* link 0, axis (0, 1, 0): U = IA's second column */
+    A = w->IA[0];
+    w->U[0][0] = A[S01], w->U[0][1] = A[S11], w->U[0][2] = A[S12];
+    w->Dinv[0] = 1.0 / A[S11];
+    w->u[0] = (tau ? tau[0] : 0.0) - w->pA[0][1];
+}
+
+/* Pass 3 of the sliders: accelerations of links 0 and 1 (see above). */
+static void aba_sliders_pass3(double g, aba_links *w, double *qdd)
+{
+    double ap[3];
+    ap[0] = 0.0, ap[1] = 0.0, ap[2] = g != 0.0 ? g : g + w->c[0][2];
+    qdd[0] = (w->u[0] - dot3(w->U[0], ap)) * w->Dinv[0];
+    w->a[0][0] = 0.0, w->a[0][1] = ap[1] + qdd[0], w->a[0][2] = ap[2] + 0.0 * qdd[0];
+    ap[0] = 0.0, ap[1] = w->a[0][1], ap[2] = g != 0.0 ? w->a[0][2] : w->a[0][2] + w->c[1][2];
+    qdd[1] = (w->u[1] - dot3(w->U[1], ap)) * w->Dinv[1];
+    w->a[1][0] = 0.0, w->a[1][1] = ap[1], w->a[1][2] = ap[2] + qdd[1];
+}
+
+/* Pass 3 of body link i (>= 2): its acceleration from its parent's. */
+static void aba_body_pass3(int i, aba_links *w, double *qdd)
+{
+    int p = link_parent[i], r;
+    double ap[3];
+    for (r = 0; r < 3; r++) ap[r] = w->a[p][r] + w->c[i][r];
+    qdd[i] = (w->u[i] - dot3(w->U[i], ap)) * w->Dinv[i];
+    for (r = 0; r < 3; r++) w->a[i][r] = ap[r] + w->S[i][r] * qdd[i];
+}
+
 void gaitK_aba(const gait_model *m, const gaitK_kin *k, const double *qd, const double *tau,
                const double (*fext)[3], int gravity_on, double *qdd)
 {
-    double S[GAIT_NQ][3], v[GAIT_NQ][3], c[GAIT_NQ][3], IA[GAIT_NQ][6], pA[GAIT_NQ][3];
-    double U[GAIT_NQ][3], Dinv[GAIT_NQ], u[GAIT_NQ], a[GAIT_NQ][3];
-    int i, r;
-
-    /* pass 1, root to leaves: velocities, velocity-product accelerations,
-     * rigid-body inertias and bias forces */
-    for (i = 0; i < GAIT_NQ; i++) {
-        int p = link_parent[i];
-        double vj[3], Iv[3];
-        link_axis(m, k, i, S[i]);
-        for (r = 0; r < 3; r++) {
-            vj[r] = S[i][r] * qd[i];
-            v[i][r] = (p < 0 ? 0.0 : v[p][r]) + vj[r];
-        }
-        crm(v[i], vj, c[i]);
-        if (i < 2) {
-            for (r = 0; r < 6; r++) IA[i][r] = 0.0;
-            pA[i][0] = pA[i][1] = pA[i][2] = 0.0;
-        } else {
-            int b = i - 2;
-            double cr[2];
-            body_inertia(m, k, b, IA[i], cr);
-            sym_vec(IA[i], v[i], Iv);
-            crf(v[i], Iv, pA[i]);
-            if (fext) {
-                /* force through the COM plus couple, moved to O */
-                const double *f = fext[b];
-                pA[i][0] -= f[2] + cr[0] * f[1] - cr[1] * f[0];
-                pA[i][1] -= f[0];
-                pA[i][2] -= f[1];
-            }
-        }
-    }
-
-    /* pass 2, leaves to root: articulated inertias and bias forces */
-    for (i = GAIT_NQ - 1; i >= 0; i--) {
-        int p = link_parent[i];
-        const double *Ui;
-        sym_vec(IA[i], S[i], U[i]);
-        Ui = U[i];
-        Dinv[i] = 1.0 / dot3(S[i], Ui);
-        u[i] = (tau ? tau[i] : 0.0) - dot3(S[i], pA[i]);
-        if (p >= 0) {
-            /* Ia = IA - U U^T / D;  pa = pA + Ia c + U u / D */
-            double Ia[6], Iac[3], ud = u[i] * Dinv[i];
-            double w0 = Ui[0] * Dinv[i], w1 = Ui[1] * Dinv[i], w2 = Ui[2] * Dinv[i];
-            Ia[S00] = IA[i][S00] - Ui[0] * w0;
-            Ia[S01] = IA[i][S01] - Ui[0] * w1;
-            Ia[S02] = IA[i][S02] - Ui[0] * w2;
-            Ia[S11] = IA[i][S11] - Ui[1] * w1;
-            Ia[S12] = IA[i][S12] - Ui[1] * w2;
-            Ia[S22] = IA[i][S22] - Ui[2] * w2;
-            sym_vec(Ia, c[i], Iac);
-            for (r = 0; r < 3; r++) pA[p][r] += pA[i][r] + Iac[r] + Ui[r] * ud;
-            for (r = 0; r < 6; r++) IA[p][r] += Ia[r];
-        }
-    }
-
-    /* pass 3, root to leaves: accelerations */
-    for (i = 0; i < GAIT_NQ; i++) {
-        int p = link_parent[i];
-        double ap[3];
-        if (p < 0) {
-            ap[0] = 0.0;
-            ap[1] = 0.0;
-            ap[2] = gravity_on ? m->gravity : 0.0;
-        } else {
-            ap[0] = a[p][0], ap[1] = a[p][1], ap[2] = a[p][2];
-        }
-        for (r = 0; r < 3; r++) ap[r] += c[i][r];
-        qdd[i] = (u[i] - dot3(U[i], ap)) * Dinv[i];
-        for (r = 0; r < 3; r++) a[i][r] = ap[r] + S[i][r] * qdd[i];
-    }
+    aba_links w;
+    double g = gravity_on ? m->gravity : 0.0;
+    int i;
+    /* pass 1, root to leaves; pass 2, leaves to root; pass 3, root to leaves */
+    aba_sliders_pass1(qd, g, &w);
+    for (i = 2; i < GAIT_NQ; i++) aba_body_pass1(m, k, qd, fext, i, &w);
+    for (i = GAIT_NQ - 1; i >= 2; i--) aba_body_pass2(tau, i, &w);
+    aba_sliders_pass2(tau, &w);
+    aba_sliders_pass3(g, &w, qdd);
+    for (i = 2; i < GAIT_NQ; i++) aba_body_pass3(i, &w, qdd);
 }
 
 void gait_forward_dynamics(const gait_model *m, const double *q, const double *qd,
