@@ -38,7 +38,7 @@ void gaitK_kinematics(const gait_model *m, const double *q, const double *qd, ga
             k->w[b] = k->w[p] + ax * qd[j];
         }
     }
-    for (b = 0; b < GAIT_NBODY; b++) gaitF_sincos(k->th[b], &k->s[b], &k->c[b]);
+    gaitF_sincos_n(k->th, k->s, k->c, GAIT_NBODY);
     /* joint positions and velocities */
     for (b = 0; b < GAIT_NBODY; b++) {
         int p = link_parent[b + 2] - 2;

@@ -263,7 +263,7 @@ static void sincos_kernel(double r, double lo, double *s, double *c)
  * lo (1 - z/2) = +0 and r lo = +-0, and for r != 0 leaving them out changes
  * no bit (r + (A + 0) = r + A when A = -0 as well; 1 - (z/2 - (B - 0)) = 1 -
  * (z/2 - B) when B is a zero of either sign). */
-static void sincos_kernel0(double r, double *s, double *c)
+static inline void sincos_kernel0(double r, double *s, double *c)
 {
     double z = r * r, z2 = z * z, z4 = z2 * z2, ps, pc;
     ps = ((-1.0 / 6.0 + z * (1.0 / 120.0)) + z2 * (-1.0 / 5040.0 + z * (1.0 / 362880.0))) +
@@ -308,6 +308,52 @@ void gaitF_sincos(double x, double *sinx, double *cosx)
     case 2: *sinx = -s; *cosx = -c; break;
     default: *sinx = -c; *cosx = s; break;
     }
+}
+
+#define PIO4_BITS UINT64_C(0x3fe921fb54442d18) /* PIO4 */
+
+#define PIO4_BITS UINT64_C(0x3fe921fb54442d18) /* PIO4 */
+#define SINCOS_BATCH 8
+
+/* 1 if 0 < |x| <= pi/4 (gaitF_sincos's path without reduction), from the
+ * bits: |x|'s bits minus 1 wrap around for 0 and exceed PIO4's above it. */
+static int unreduced(double x)
+{
+    return (bits_of(x) & ABS_MASK) - 1u < PIO4_BITS;
+}
+
+/* sincos_kernel0 over r[0..m), as a loop a compiler can vectorise. */
+static void sincos_kernel0_n(const double *restrict r, double *restrict s, double *restrict c,
+                             int m)
+{
+    int l;
+    for (l = 0; l < m; l++) sincos_kernel0(r[l], &s[l], &c[l]);
+}
+
+/* Up to SINCOS_BATCH elements: the kernel without reduction runs over all
+ * SINCOS_BATCH lanes at once (a lane whose argument needs more takes 0.5
+ * and is dropped), the others are gaitF_sincos's. */
+static void sincos_batch(const double *x, double *sn, double *cs, int n)
+{
+    double r[SINCOS_BATCH], s[SINCOS_BATCH], c[SINCOS_BATCH];
+    int i;
+    for (i = 0; i < SINCOS_BATCH; i++) r[i] = i < n && unreduced(x[i]) ? x[i] : 0.5;
+    sincos_kernel0_n(r, s, c, SINCOS_BATCH);
+    for (i = 0; i < n; i++) {
+        if (unreduced(x[i])) {
+            sn[i] = s[i];
+            cs[i] = c[i];
+        } else {
+            gaitF_sincos(x[i], &sn[i], &cs[i]);
+        }
+    }
+}
+
+void gaitF_sincos_n(const double *x, double *sn, double *cs, int n)
+{
+    int i;
+    for (i = 0; i < n; i += SINCOS_BATCH)
+        sincos_batch(x + i, sn + i, cs + i, n - i < SINCOS_BATCH ? n - i : SINCOS_BATCH);
 }
 
 double gaitF_sin(double x)
