@@ -23,7 +23,8 @@ static double normal_force(const gait_spec *sp, double h, double hdot)
 static double friction_mu(const gait_spec *sp, double slip)
 {
     double s = fabs(slip), x = s / sp->v_transition;
-    return fmin(x, 1.0) * (sp->mu_dynamic + 2.0 * (sp->mu_static - sp->mu_dynamic) / (1.0 + x * x)) +
+    /* min(x, 1) as fmin gives it (1 for a NaN x), without the libm call */
+    return (isless(x, 1.0) ? x : 1.0) * (sp->mu_dynamic + 2.0 * (sp->mu_static - sp->mu_dynamic) / (1.0 + x * x)) +
            sp->mu_viscous * s;
 }
 
@@ -39,7 +40,7 @@ int gaitC_contact(const gait_model *m, const gaitK_kin *k, double force[GAIT_NSP
     for (i = 0; i < GAIT_NSPHERE; i++) {
         int pt = m->sphere_point[i], b = m->point_body[pt];
         double c[2], p[2], local[2], v[2], h, fn, ft, slip;
-        gaitK_point(k, b, m->point_local[pt], c, NULL);
+        gaitK_point_pos(k, b, m->point_local[pt], c);
         force[i][0] = force[i][1] = 0.0;
         fworld[i][0] = fworld[i][1] = 0.0;
         point[i][0] = c[0], point[i][1] = c[1];

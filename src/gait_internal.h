@@ -85,6 +85,14 @@ void gaitK_kinematics(const gait_model *m, const double *q, const double *qd,
 /* Point given in body frame -> world position and velocity (may be NULL). */
 void gaitK_point(const gaitK_kin *k, int body, const double local[2], double pos[2],
                  double vel[2]);
+/* Its position alone, inline for the per-derivative callers (gaitK_point's
+ * position is this). */
+static inline void gaitK_point_pos(const gaitK_kin *k, int b, const double local[2],
+                                   double pos[2])
+{
+    pos[0] = k->org[b][0] + (k->c[b] * local[0] - k->s[b] * local[1]);
+    pos[1] = k->org[b][1] + (k->s[b] * local[0] + k->c[b] * local[1]);
+}
 /* Whole-body COM and velocity from a kinematics record. */
 void gaitK_com(const gait_model *m, const gaitK_kin *k, double pos[2], double vel[2]);
 /* ABA with the kinematics already computed. fext as in gait_forward_dynamics. */

@@ -97,7 +97,7 @@ static void rhs_eval(const gait_sim *s, const int mode[2], const double last_hs[
         int b = m->point_body[m->sphere_point[i]];
         double com[2];
         if (o->cforce[i][1] <= 0.0) continue;
-        gaitK_point(&o->kin, b, m->body_com[b], com, NULL);
+        gaitK_point_pos(&o->kin, b, m->body_com[b], com);
         fext[b][0] += fworld[i][0];
         fext[b][1] += fworld[i][1];
         fext[b][2] += (o->cpoint[i][0] - com[0]) * fworld[i][1] -
