@@ -148,47 +148,6 @@ double gaitM_fse(const gait_model *m, int i, double lmtu, double lce)
  * keeps f_V finite there and never acts in a physiological state. */
 static const double fv_den_min = 1e-12;
 
-/* The constants of one MTU type's levers as gaitM_eval uses them, gathered
- * once for both legs: k = s rho r0 and phi_ref in rad are the products that
- * lever_eval forms, with the same operations. */
-typedef struct lever_c {
-    const double *trig;
-    double r0, k, ref, sign;
-    int joint, variable;
-} lever_c;
-
-static int levers_of(const gait_model *m, int type, lever_c lc[2])
-{
-    const gait_mtu_spec *d = &m->spec.mtu[type];
-    int n, nl = nlev(d);
-    for (n = 0; n < nl; n++) {
-        const gait_lever *lv = &d->lever[n];
-        lc[n].trig = m->lever_trig[type][n];
-        lc[n].r0 = lv->r0;
-        lc[n].k = lv->s * lv->rho * lv->r0;
-        lc[n].ref = lv->phi_ref * GAIT_DEG;
-        lc[n].sign = lv->sign;
-        lc[n].joint = lv->joint;
-        lc[n].variable = lv->variable;
-    }
-    return nl;
-}
-
-/* Moment arm r and length change dl of a lever of leg L (lever_eval). */
-static void lever_c_eval(const lever_c *lc, const gaitM_joints *j, int L, double *r, double *dl)
-{
-    if (lc->variable) {
-        double c = j->cphi[L][lc->joint], s = j->sphi[L][lc->joint];
-        double cd = c * lc->trig[0] + s * lc->trig[1]; /* cos(phi - phi_max) */
-        double sd = s * lc->trig[0] - c * lc->trig[1]; /* sin(phi - phi_max) */
-        *r = lc->r0 * cd;
-        *dl = lc->k * (sd - lc->trig[2]);
-    } else {
-        *r = lc->r0;
-        *dl = lc->k * (j->phi[L][lc->joint] - lc->ref);
-    }
-}
-
 /* Per-MTU terms of gaitM_eval carried from its first pass to its last. */
 typedef struct mtu_terms {
     double r[GAIT_NMUSCLE][2];   /* moment arms of the levers */
@@ -201,13 +160,13 @@ typedef struct mtu_terms {
  * normalised CE length and the terms of the force-length, parallel and
  * buffer curves, each as gaitM_lengths, gaitM_fse and gaitM_force_length
  * compute them. */
-static void mtu_pass1(const gait_mtu_spec *d, const lever_c *lc, int nl, int i,
+static void mtu_pass1(const gait_model *m, const gait_mtu_spec *d, int nl, int i,
                       const gaitM_joints *j, double lce, gaitM_out *o, mtu_terms *w)
 {
     double dl, l = d->lopt + d->lslack, e, fse, ln, t, x, fbe = 0.0;
     int n;
     for (n = 0; n < nl; n++) {
-        lever_c_eval(&lc[n], j, i / 8, &w->r[i][n], &dl);
+        lever_eval(&d->lever[n], m->lever_trig[i % 8][n], j, i / 8, &w->r[i][n], &dl);
         l += dl;
     }
     e = (l - lce - d->lslack) / d->lslack;
@@ -226,7 +185,7 @@ static void mtu_pass1(const gait_mtu_spec *d, const lever_c *lc, int nl, int i,
 
 /* Last pass, MTU i of type d: force balance with the PE scaled by f_V
  * (GH2010's code), CE velocity, force and its torques. */
-static void mtu_pass3(const gait_mtu_spec *d, const lever_c *lc, int nl, int i, double act,
+static void mtu_pass3(const gait_mtu_spec *d, int nl, int i, double act,
                       const mtu_terms *w, gaitM_out *o)
 {
     double den = act * o->fl[i] + w->fpe[i], fv;
@@ -237,31 +196,31 @@ static void mtu_pass3(const gait_mtu_spec *d, const lever_c *lc, int nl, int i, 
     o->vce[i] = gaitM_fv_inverse(fv) * d->vmax * d->lopt;
     o->force[i] = d->fmax * o->fse[i];
     for (n = 0; n < nl; n++)
-        o->torque[i / 8][lc[n].joint] += lc[n].sign * w->r[i][n] * o->force[i];
+        o->torque[i / 8][d->lever[n].joint] += d->lever[n].sign * w->r[i][n] * o->force[i];
 }
 
 /* The 16 MTUs in three passes, so that the force-length exponentials are
- * one batch (gaitF_exp_n), each pass by MTU type and leg, so that a type's
- * constants serve both legs. Every value is computed by the same operations
- * as one MTU at a time, and each leg's torques are summed in MTU order. */
+ * one batch (gaitF_exp_n), each pass by MTU type and then leg, so that a
+ * type's constants are read once for both legs. Every value is computed by
+ * the same operations as one MTU at a time, and each leg's torques are
+ * summed in MTU order. */
 void gaitM_eval(const gait_model *m, const gaitM_joints *j, const double *act,
                 const double *lce, gaitM_out *o)
 {
-    lever_c lc[8][2];
     int nl[8];
     mtu_terms w;
     int i, k, L, a;
     for (L = 0; L < 2; L++)
         for (a = 0; a < GAIT_NJ; a++) o->torque[L][a] = 0.0;
     for (k = 0; k < 8; k++) {
-        nl[k] = levers_of(m, k, lc[k]);
+        nl[k] = nlev(&m->spec.mtu[k]);
         for (i = k; i < GAIT_NMUSCLE; i += 8)
-            mtu_pass1(&m->spec.mtu[k], lc[k], nl[k], i, j, lce[i], o, &w);
+            mtu_pass1(m, &m->spec.mtu[k], nl[k], i, j, lce[i], o, &w);
     }
     gaitF_exp_n(w.arg, o->fl, GAIT_NMUSCLE);
     for (k = 0; k < 8; k++)
         for (i = k; i < GAIT_NMUSCLE; i += 8)
-            mtu_pass3(&m->spec.mtu[k], lc[k], nl[k], i, act[i], &w, o);
+            mtu_pass3(&m->spec.mtu[k], nl[k], i, act[i], &w, o);
 }
 
 /* Activation derivative (model.md sec. 6). */
