@@ -156,19 +156,29 @@ typedef struct mtu_terms {
     double arg[GAIT_NMUSCLE];    /* ln(0.05) x^3, the force-length exponent */
 } mtu_terms;
 
-/* First pass, MTU i of type d: length and moment arms, series elasticity,
- * normalised CE length and the terms of the force-length, parallel and
- * buffer curves, each as gaitM_lengths, gaitM_fse and gaitM_force_length
- * compute them. */
-static void mtu_pass1(const gait_model *m, const gait_mtu_spec *d, int nl, int i,
-                      const gaitM_joints *j, double lce, gaitM_out *o, mtu_terms *w)
+/* Moment arms and lengths l[L] of MTU type k in both legs L: each lever's
+ * terms (lever_eval) added in lever order to l_opt + l_slack. */
+static void mtu_geometry(const gait_model *m, int k, const gaitM_joints *j, double l[2],
+                         mtu_terms *w)
 {
-    double dl, l = d->lopt + d->lslack, e, fse, ln, t, x, fbe = 0.0;
-    int n;
-    for (n = 0; n < nl; n++) {
-        lever_eval(&d->lever[n], m->lever_trig[i % 8][n], j, i / 8, &w->r[i][n], &dl);
-        l += dl;
-    }
+    const gait_mtu_spec *d = &m->spec.mtu[k];
+    int n, L, nl = nlev(d);
+    double dl;
+    l[0] = l[1] = d->lopt + d->lslack;
+    for (n = 0; n < nl; n++)
+        for (L = 0; L < 2; L++) {
+            lever_eval(&d->lever[n], m->lever_trig[k][n], j, L, &w->r[8 * L + k][n], &dl);
+            l[L] += dl;
+        }
+}
+
+/* First pass, MTU i of type d and length l: series elasticity, normalised
+ * CE length and the terms of the force-length, parallel and buffer curves,
+ * each as gaitM_fse and gaitM_force_length compute them. */
+static void mtu_pass1(const gait_mtu_spec *d, int i, double l, double lce, gaitM_out *o,
+                      mtu_terms *w)
+{
+    double e, fse, ln, t, x, fbe = 0.0;
     e = (l - lce - d->lslack) / d->lslack;
     fse = e > 0.0 ? (e / 0.04) * (e / 0.04) : 0.0;
     ln = lce / d->lopt;
@@ -184,43 +194,50 @@ static void mtu_pass1(const gait_model *m, const gait_mtu_spec *d, int nl, int i
 }
 
 /* Last pass, MTU i of type d: force balance with the PE scaled by f_V
- * (GH2010's code), CE velocity, force and its torques. */
-static void mtu_pass3(const gait_mtu_spec *d, int nl, int i, double act,
-                      const mtu_terms *w, gaitM_out *o)
+ * (GH2010's code), CE velocity and force. */
+static void mtu_pass3(const gait_mtu_spec *d, int i, double act, const mtu_terms *w,
+                      gaitM_out *o)
 {
     double den = act * o->fl[i] + w->fpe[i], fv;
-    int n;
     if (!(den > fv_den_min)) den = fv_den_min;
     fv = w->fsb[i] / den;
     o->fv[i] = fv;
     o->vce[i] = gaitM_fv_inverse(fv) * d->vmax * d->lopt;
     o->force[i] = d->fmax * o->fse[i];
+}
+
+/* The torques of MTU type k's forces in both legs, lever by lever. */
+static void mtu_torques(const gait_mtu_spec *d, int k, const mtu_terms *w, gaitM_out *o)
+{
+    int n, L, nl = nlev(d);
     for (n = 0; n < nl; n++)
-        o->torque[i / 8][d->lever[n].joint] += d->lever[n].sign * w->r[i][n] * o->force[i];
+        for (L = 0; L < 2; L++)
+            o->torque[L][d->lever[n].joint] +=
+                d->lever[n].sign * w->r[8 * L + k][n] * o->force[8 * L + k];
 }
 
 /* The 16 MTUs in three passes, so that the force-length exponentials are
  * one batch (gaitF_exp_n), each pass by MTU type and then leg, so that a
  * type's constants are read once for both legs. Every value is computed by
  * the same operations as one MTU at a time, and each leg's torques are
- * summed in MTU order. */
+ * summed in the same order (by MTU, then lever). */
 void gaitM_eval(const gait_model *m, const gaitM_joints *j, const double *act,
                 const double *lce, gaitM_out *o)
 {
-    int nl[8];
     mtu_terms w;
-    int i, k, L, a;
+    int k, L, a;
     for (L = 0; L < 2; L++)
         for (a = 0; a < GAIT_NJ; a++) o->torque[L][a] = 0.0;
     for (k = 0; k < 8; k++) {
-        nl[k] = nlev(&m->spec.mtu[k]);
-        for (i = k; i < GAIT_NMUSCLE; i += 8)
-            mtu_pass1(m, &m->spec.mtu[k], nl[k], i, j, lce[i], o, &w);
+        double l[2];
+        mtu_geometry(m, k, j, l, &w);
+        for (L = 0; L < 2; L++) mtu_pass1(&m->spec.mtu[k], 8 * L + k, l[L], lce[8 * L + k], o, &w);
     }
     gaitF_exp_n(w.arg, o->fl, GAIT_NMUSCLE);
-    for (k = 0; k < 8; k++)
-        for (i = k; i < GAIT_NMUSCLE; i += 8)
-            mtu_pass3(&m->spec.mtu[k], nl[k], i, act[i], &w, o);
+    for (k = 0; k < 8; k++) {
+        for (L = 0; L < 2; L++) mtu_pass3(&m->spec.mtu[k], 8 * L + k, act[8 * L + k], &w, o);
+        mtu_torques(&m->spec.mtu[k], k, &w, o);
+    }
 }
 
 /* Activation derivative (model.md sec. 6). */

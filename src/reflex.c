@@ -133,18 +133,22 @@ static void delay_set_locate(const gait_sim *s, double t, delay_set *ds)
 }
 
 /* Delayed force and length of MTU i of the leg (o = 8 leg). */
-static void sense_mtu(const delay_set *ds, int o, int i, gaitR_sense *in)
+static void sense_F(const delay_set *ds, int o, int i, gaitR_sense *in)
 {
-    const delay_loc *d = &ds->loc[ds->mtu[i]];
-    in->F[i] = delay_value(d, GAIT_SIG_F + o + i);
-    in->l[i] = delay_value(d, GAIT_SIG_L + o + i);
+    in->F[i] = delay_value(&ds->loc[ds->mtu[i]], GAIT_SIG_F + o + i);
+}
+
+static void sense_l(const delay_set *ds, int o, int i, gaitR_sense *in)
+{
+    in->l[i] = delay_value(&ds->loc[ds->mtu[i]], GAIT_SIG_L + o + i);
 }
 
 /* The delayed inputs of a leg: all of them (sense_all), or those the laws of
- * one gait mode read (sense_for: stance_laws reads the SOL, GAS, VAS and TA
- * forces and lengths, the lean, the knee and their rates; swing_laws the TA,
- * HAMS, GMAX and ILPSO ones, and in late swing also the knee, the thigh and
- * the COM velocity); every value the same expression in both. */
+ * one gait mode read (sense_for: stance_laws reads the SOL, GAS and VAS
+ * forces, the TA length, the lean, the knee and their rates; swing_laws the
+ * TA, ILPSO and HAMS lengths and the HAMS and GMAX forces, and in late swing
+ * also the knee, the thigh and the COM velocity); every value the same
+ * expression in both. */
 static void sense_trunk_knee(const delay_set *ds, int leg, int thigh, gaitR_sense *in)
 {
     const delay_loc *tr = &ds->loc[ds->trunk], *kn = &ds->loc[ds->knee];
@@ -164,23 +168,27 @@ static void sense_trunk_knee(const delay_set *ds, int leg, int thigh, gaitR_sens
 static void sense_all(const delay_set *ds, int leg, gaitR_sense *in)
 {
     int i;
-    for (i = 0; i < 8; i++) sense_mtu(ds, 8 * leg, i, in);
+    for (i = 0; i < 8; i++) {
+        sense_F(ds, 8 * leg, i, in);
+        sense_l(ds, 8 * leg, i, in);
+    }
     sense_trunk_knee(ds, leg, 1, in);
 }
 
 static void sense_for(const delay_set *ds, int leg, int mode, gaitR_sense *in)
 {
     int o = 8 * leg;
-    sense_mtu(ds, o, GAIT_M_TA, in);
+    sense_l(ds, o, GAIT_M_TA, in);
     if (mode == GAIT_MODE_STANCE) {
-        sense_mtu(ds, o, GAIT_M_SOL, in);
-        sense_mtu(ds, o, GAIT_M_GAS, in);
-        sense_mtu(ds, o, GAIT_M_VAS, in);
+        sense_F(ds, o, GAIT_M_SOL, in);
+        sense_F(ds, o, GAIT_M_GAS, in);
+        sense_F(ds, o, GAIT_M_VAS, in);
         sense_trunk_knee(ds, leg, 0, in);
     } else {
-        sense_mtu(ds, o, GAIT_M_HAMS, in);
-        sense_mtu(ds, o, GAIT_M_GMAX, in);
-        sense_mtu(ds, o, GAIT_M_ILPSO, in);
+        sense_F(ds, o, GAIT_M_HAMS, in);
+        sense_F(ds, o, GAIT_M_GMAX, in);
+        sense_l(ds, o, GAIT_M_ILPSO, in);
+        sense_l(ds, o, GAIT_M_HAMS, in);
         if (mode == GAIT_MODE_LATE_SWING) sense_trunk_knee(ds, leg, 1, in);
     }
 }
