@@ -59,10 +59,12 @@ typedef struct delay_loc {
     double w;
 } delay_loc;
 
-static inline void delay_locate(const gait_sim *s, double t, delay_loc *d)
+/* The location of time t given the ring's last grid sample (last, at
+ * t_last), which every location at one time shares. */
+static inline void delay_locate_at(const gait_sim *s, long last, double t_last, double t,
+                                   delay_loc *d)
 {
-    long last = s->hist_count - 1, k;
-    double t_last = (double)last * GAIT_DELAY_DT;
+    long k;
     d->w = 0.0;
     if (!(t > 0.0) || last < 0) { /* before t = 0: the t = 0 value */
         d->r0 = d->r1 = s->sig0;
@@ -87,6 +89,12 @@ static inline void delay_locate(const gait_sim *s, double t, delay_loc *d)
     if (d->w > 1.0) d->w = 1.0;
 }
 
+static inline void delay_locate(const gait_sim *s, double t, delay_loc *d)
+{
+    long last = s->hist_count - 1;
+    delay_locate_at(s, last, (double)last * GAIT_DELAY_DT, t, d);
+}
+
 static inline double delay_value(const delay_loc *d, int sig)
 {
     return d->r0[sig] + d->w * (d->r1[sig] - d->r0[sig]);
@@ -108,28 +116,40 @@ typedef struct delay_set {
     int mtu[8], knee, trunk;
 } delay_set;
 
+/* The delay locations at time t under construction: the distinct delays
+ * seen so far and the ring's last sample. */
+typedef struct delay_build {
+    double t, t_last, seen[10];
+    long last;
+    int n;
+} delay_build;
+
 /* Index of delay D in ds (added if new). */
-static int delay_slot(const gait_sim *s, double t, double D, delay_set *ds, double *seen, int *n)
+static int delay_slot(const gait_sim *s, double D, delay_set *ds, delay_build *b)
 {
     int i;
-    for (i = 0; i < *n; i++)
-        if (seen[i] == D) return i;
-    seen[*n] = D;
-    delay_locate(s, t - D, &ds->loc[*n]);
-    return (*n)++;
+    for (i = 0; i < b->n; i++)
+        if (b->seen[i] == D) return i;
+    b->seen[b->n] = D;
+    delay_locate_at(s, b->last, b->t_last, b->t - D, &ds->loc[b->n]);
+    return b->n++;
 }
 
 static void delay_set_locate(const gait_sim *s, double t, delay_set *ds)
 {
     const gait_spec *sp = &s->model.spec;
-    double seen[10];
-    int n = 0, i;
-    ds->trunk = delay_slot(s, t, sp->delay_trunk, ds, seen, &n);
-    ds->knee = delay_slot(s, t, sp->delay_knee, ds, seen, &n);
+    delay_build b;
+    int i;
+    b.t = t;
+    b.last = s->hist_count - 1;
+    b.t_last = (double)b.last * GAIT_DELAY_DT;
+    b.n = 0;
+    ds->trunk = delay_slot(s, sp->delay_trunk, ds, &b);
+    ds->knee = delay_slot(s, sp->delay_knee, ds, &b);
     for (i = 0; i < 8; i++) /* neighbours often share a delay: no search then */
         ds->mtu[i] = i > 0 && sp->mtu[i].delay == sp->mtu[i - 1].delay
                          ? ds->mtu[i - 1]
-                         : delay_slot(s, t, sp->mtu[i].delay, ds, seen, &n);
+                         : delay_slot(s, sp->mtu[i].delay, ds, &b);
 }
 
 /* Delayed force and length of MTU i of the leg (o = 8 leg). */
@@ -149,7 +169,7 @@ static void sense_l(const delay_set *ds, int o, int i, gaitR_sense *in)
  * TA, ILPSO and HAMS lengths and the HAMS and GMAX forces, and in late swing
  * also the knee, the thigh and the COM velocity); every value the same
  * expression in both. */
-static void sense_trunk_knee(const delay_set *ds, int leg, int thigh, gaitR_sense *in)
+static inline void sense_trunk_knee(const delay_set *ds, int leg, int thigh, gaitR_sense *in)
 {
     const delay_loc *tr = &ds->loc[ds->trunk], *kn = &ds->loc[ds->knee];
     in->th = delay_value(tr, GAIT_SIG_LEAN);
