@@ -279,13 +279,19 @@ static void swing_laws(const double *p, int late, double th_to, const gaitR_sens
     }
 }
 
-void gaitR_laws(const double *p, int mode, int trailing, double th_to, const gaitR_sense *in,
-                double u[8])
+static inline void laws(const double *p, int mode, int trailing, double th_to,
+                        const gaitR_sense *in, double u[8])
 {
     int i;
     if (mode == GAIT_MODE_STANCE) stance_laws(p, trailing, in, u);
     else swing_laws(p, mode == GAIT_MODE_LATE_SWING, th_to, in, u);
     for (i = 0; i < 8; i++) u[i] = clamp_u(u[i]);
+}
+
+void gaitR_laws(const double *p, int mode, int trailing, double th_to, const gaitR_sense *in,
+                double u[8])
+{
+    laws(p, mode, trailing, th_to, in, u);
 }
 
 void gaitR_excitations_in(const gait_sim *s, const int mode[2], const double last_hs[2],
@@ -299,7 +305,7 @@ void gaitR_excitations_in(const gait_sim *s, const int mode[2], const double las
         gaitR_sense in;
         int trailing = both && last_hs[L] < last_hs[1 - L];
         sense_for(&ds, L, mode[L], &in);
-        gaitR_laws(s->param, mode[L], trailing, th_to[L], &in, u + 8 * L);
+        laws(s->param, mode[L], trailing, th_to[L], &in, u + 8 * L);
     }
 }
 
