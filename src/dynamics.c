@@ -229,7 +229,7 @@ static void aba_body_pass2(const double *tau, int i, aba_links *w)
     double Ia[6], Iac[3], ud, w0, w1, w2, Dinv;
     sym_vec(IAi, w->S[i], w->U[i]);
     Dinv = w->Dinv[i] = 1.0 / dot3(w->S[i], Ui);
-    w->u[i] = (tau ? tau[i] : 0.0) - dot3(w->S[i], w->pA[i]);
+    w->u[i] = tau[i] - dot3(w->S[i], w->pA[i]);
     ud = w->u[i] * Dinv;
     w0 = Ui[0] * Dinv, w1 = Ui[1] * Dinv, w2 = Ui[2] * Dinv;
     Ia[S00] = IAi[S00] - Ui[0] * w0;
@@ -252,7 +252,7 @@ static void aba_sliders_pass2(const double *tau, aba_links *w)
     /* link 1, axis (0, 0, 1): U = IA's third column */
     w->U[1][0] = A[S02], w->U[1][1] = A[S12], w->U[1][2] = A[S22];
     Dinv = w->Dinv[1] = 1.0 / A[S22];
-    w->u[1] = (tau ? tau[1] : 0.0) - w->pA[1][2];
+    w->u[1] = tau[1] - w->pA[1][2];
     ud = w->u[1] * Dinv;
     w0 = A[S02] * Dinv, w1 = A[S12] * Dinv, w2 = A[S22] * Dinv;
     Ia[S00] = A[S00] - A[S02] * w0;
@@ -267,7 +267,7 @@ static void aba_sliders_pass2(const double *tau, aba_links *w)
     A = w->IA[0];
     w->U[0][0] = A[S01], w->U[0][1] = A[S11], w->U[0][2] = A[S12];
     w->Dinv[0] = 1.0 / A[S11];
-    w->u[0] = (tau ? tau[0] : 0.0) - w->pA[0][1];
+    w->u[0] = tau[0] - w->pA[0][1];
 }
 
 /* Pass 3 of the sliders: accelerations of links 0 and 1 (see above). */
@@ -295,9 +295,11 @@ static void aba_body_pass3(int i, aba_links *w, double *qdd)
 void gaitK_aba(const gait_model *m, const gaitK_kin *k, const double *qd, const double *tau,
                const double (*fext)[3], int gravity_on, double *qdd)
 {
+    static const double no_tau[GAIT_NQ] = {0.0}; /* tau = NULL: 0.0 - S.pA, as before */
     aba_links w;
     double g = gravity_on ? m->gravity : 0.0;
     int i;
+    if (!tau) tau = no_tau;
     /* pass 1, root to leaves; pass 2, leaves to root; pass 3, root to leaves */
     aba_sliders_pass1(qd, g, &w);
     for (i = 2; i < GAIT_NQ; i++) aba_body_pass1(m, k, qd, fext, i, &w);
