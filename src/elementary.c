@@ -4,10 +4,13 @@
  * C library (docs/determinism.md).
  *
  * Every function here is a fixed sequence of +, -, *, / and exactly defined
- * operations (floor, fmod, fabs: C99 Annex F defines their results exactly),
- * so any IEEE-754 double machine that rounds each operation to double (SSE2,
- * ARM, ...; not x87 with excess precision) gives the same bits. FP contraction
- * is forbidden by gait_internal.h.
+ * operations (floor, fmod, fabs: C99 Annex F defines their results exactly;
+ * conversions of integral values in range, and operations on the bits of a
+ * double), so any IEEE-754 double machine that rounds each operation to
+ * double (SSE2, ARM, ...; not x87 with excess precision) gives the same bits.
+ * FP contraction is forbidden by gait_internal.h. The batch versions
+ * (gaitF_exp_n, gaitF_sincos_n) give each element the bits of the scalar
+ * function, by the same operations in loops a compiler can vectorise.
  *
  * Methods: Cody & Waite argument reduction (Cody & Waite, Software Manual for
  * the Elementary Functions, 1980) with constants split into pieces whose
