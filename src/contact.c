@@ -23,8 +23,8 @@ static double normal_force(const gait_spec *sp, double h, double hdot)
 static double friction_mu(const gait_spec *sp, double slip)
 {
     double s = fabs(slip), x = s / sp->v_transition;
-    /* min(x, 1) as fmin gives it (1 for a NaN x), without the libm call */
-    return (isless(x, 1.0) ? x : 1.0) * (sp->mu_dynamic + 2.0 * (sp->mu_static - sp->mu_dynamic) / (1.0 + x * x)) +
+    double xm = isless(x, 1.0) ? x : 1.0; /* fmin(x, 1.0) (1 for NaN), without the libm call */
+    return xm * (sp->mu_dynamic + 2.0 * (sp->mu_static - sp->mu_dynamic) / (1.0 + x * x)) +
            sp->mu_viscous * s;
 }
 

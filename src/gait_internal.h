@@ -62,8 +62,9 @@ void gaitF_sincos(double x, double *sinx, double *cosx);
 /* y[i] = gaitF_exp(x[i]) for i < n (the same bits), cheaper than n calls;
  * x and y must not overlap. */
 void gaitF_exp_n(const double *x, double *y, int n);
-/* sn[i], cs[i] = gaitF_sincos(x[i]) for i < n (the same bits), pairs of
- * arguments in [-pi/4, pi/4] at once; x, sn and cs must not overlap. */
+/* sn[i], cs[i] = gaitF_sincos(x[i]) for i < n (the same bits), the arguments
+ * that need no reduction (|x| <= pi/4) eight at a time in one vectorisable
+ * loop; x, sn and cs must not overlap. */
 void gaitF_sincos_n(const double *x, double *sn, double *cs, int n);
 /* a * b + c as written; a test calls it to see that this translation unit
  * was compiled without contraction (a fused result differs). */

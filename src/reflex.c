@@ -163,12 +163,8 @@ static void sense_l(const delay_set *ds, int o, int i, gaitR_sense *in)
     in->l[i] = delay_value(&ds->loc[ds->mtu[i]], GAIT_SIG_L + o + i);
 }
 
-/* The delayed inputs of a leg: all of them (sense_all), or those the laws of
- * one gait mode read (sense_for: stance_laws reads the SOL, GAS and VAS
- * forces, the TA length, the lean, the knee and their rates; swing_laws the
- * TA, ILPSO and HAMS lengths and the HAMS and GMAX forces, and in late swing
- * also the knee, the thigh and the COM velocity); every value the same
- * expression in both. */
+/* Delayed lean, knee and their rates, and with thigh also the thigh angle
+ * and rate (hip - lean) and the forward COM velocity. */
 static inline void sense_trunk_knee(const delay_set *ds, int leg, int thigh, gaitR_sense *in)
 {
     const delay_loc *tr = &ds->loc[ds->trunk], *kn = &ds->loc[ds->knee];
@@ -185,6 +181,12 @@ static inline void sense_trunk_knee(const delay_set *ds, int leg, int thigh, gai
     }
 }
 
+/* The delayed inputs of a leg: all of them (sense_all), or those the laws of
+ * one gait mode read (sense_for: stance_laws reads the SOL, GAS and VAS
+ * forces, the TA length, the lean, the knee and their rates; swing_laws the
+ * TA, ILPSO and HAMS lengths and the HAMS and GMAX forces, and in late swing
+ * also the knee, the thigh and the COM velocity); every value the same
+ * expression in both. */
 static void sense_all(const delay_set *ds, int leg, gaitR_sense *in)
 {
     int i;
