@@ -4,10 +4,13 @@
  * C library (docs/determinism.md).
  *
  * Every function here is a fixed sequence of +, -, *, / and exactly defined
- * operations (floor, fmod, fabs: C99 Annex F defines their results exactly),
- * so any IEEE-754 double machine that rounds each operation to double (SSE2,
- * ARM, ...; not x87 with excess precision) gives the same bits. FP contraction
- * is forbidden by gait_internal.h.
+ * operations (floor, fmod, fabs: C99 Annex F defines their results exactly;
+ * conversions of integral values in range, and operations on the bits of a
+ * double), so any IEEE-754 double machine that rounds each operation to
+ * double (SSE2, ARM, ...; not x87 with excess precision) gives the same bits.
+ * FP contraction is forbidden by gait_internal.h. The batch versions
+ * (gaitF_exp_n, gaitF_sincos_n) give each element the bits of the scalar
+ * function, by the same operations in loops a compiler can vectorise.
  *
  * Methods: Cody & Waite argument reduction (Cody & Waite, Software Manual for
  * the Elementary Functions, 1980) with constants split into pieces whose
@@ -32,6 +35,7 @@
  *
  * Units: none (pure functions of doubles). Reads and writes nothing else.
  */
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -72,6 +76,22 @@ static double expm1_kernel(double r)
     return r + r2 * p;
 }
 
+/* floor(v) for |v| < 2^31, also as an int in *ki: the conversion truncates
+ * toward zero (exact), and one is taken off below a negative v. Equal to
+ * floor(v) for every such v; callers never pass -0 (an x c + 0.5 is +0, not
+ * -0, when it is 0), where floor would keep the sign. */
+static double floor_small(double v, int *ki)
+{
+    long i = (long)v;
+    double t = (double)i;
+    if (t > v) {
+        t -= 1.0;
+        i--;
+    }
+    *ki = (int)i;
+    return t;
+}
+
 double gaitF_exp(double x)
 {
     double k, r, y;
@@ -79,16 +99,70 @@ double gaitF_exp(double x)
     if (x != x) return x + x;
     if (x > EXP_OVER) return HUGE_VAL;
     if (x < EXP_UNDER) return 0.0;
-    /* x = k ln2 + r, |r| <= ln2 / 2 (plus rounding) */
-    k = floor(x * INV_LN2 + 0.5);
+    /* x = k ln2 + r, |r| <= ln2 / 2 (plus rounding); |k| <= 1075 */
+    k = floor_small(x * INV_LN2 + 0.5, &ki);
     r = (x - k * LN2_HI) - k * LN2_LO;
     y = 1.0 + expm1_kernel(r);
-    ki = (int)k;
     /* scale by 2^k in steps that stay normal until the last (one rounding
      * at most, in the final product, for a subnormal result) */
     if (ki > 1023) return y * 2.0 * pow2i(ki - 1);
     if (ki < -1021) return (y * pow2i(ki + 1000)) * pow2i(-1000);
     return y * pow2i(ki);
+}
+
+/* The bits of a double and back (exact; memcpy is the C99 way to pun). */
+static uint64_t bits_of(double x)
+{
+    uint64_t b;
+    memcpy(&b, &x, sizeof b);
+    return b;
+}
+
+static double of_bits(uint64_t b)
+{
+    double x;
+    memcpy(&x, &b, sizeof x);
+    return x;
+}
+
+#define EXPN_MAX_BITS UINT64_C(0x4085e00000000000) /* 700.0: |k| <= 1010 below */
+#define ROUND_SHIFT 6755399441055744.0             /* 1.5 2^52 */
+#define POW2_SHIFT 4503599627371519.0              /* 2^52 + 1023 */
+#define ABS_MASK UINT64_C(0x7fffffffffffffff)
+
+/* y[i] = gaitF_exp(x[i]), i < n, to the bit, as one loop without branches
+ * that a compiler can vectorise (a batch, such as the 16 force-length
+ * curves, costs less than n calls). For |x| <= 700 it is gaitF_exp's
+ * arithmetic with k = floor(v) found without a conversion: t = (v + 1.5
+ * 2^52) - 1.5 2^52 rounds v to an integer (exact for |v| < 2^51), and 1 is
+ * taken off where t > v, read from the sign of v - t (exact, |v - t| <=
+ * 1/2; +0 for t = v); 2^k is built from the bits of k + 2^52 + 1023, whose
+ * low bits are k + 1023. Other arguments (larger, Inf, NaN) enter the loop
+ * as 0, so that it raises no exception, and are redone by gaitF_exp. Where
+ * double expressions carry excess precision (x87), the rounding shift does
+ * not round, and every element is gaitF_exp's. */
+void gaitF_exp_n(const double *restrict x, double *restrict y, int n)
+{
+    uint64_t any_out = 0;
+    int i;
+#if FLT_EVAL_METHOD == 0
+    for (i = 0; i < n; i++) {
+        uint64_t b = bits_of(x[i]);
+        uint64_t out = ((b & ABS_MASK) + (ABS_MASK - EXPN_MAX_BITS)) >> 63; /* |x| > 700 */
+        double xi = of_bits(b & (out - 1)), v, t, k, r;
+        v = xi * INV_LN2 + 0.5;
+        t = (v + ROUND_SHIFT) - ROUND_SHIFT;
+        k = t - of_bits(bits_of(1.0) & (UINT64_C(0) - (bits_of(v - t) >> 63)));
+        r = (xi - k * LN2_HI) - k * LN2_LO;
+        y[i] = (1.0 + expm1_kernel(r)) * of_bits(bits_of(k + POW2_SHIFT) << 52);
+        any_out |= out;
+    }
+#else
+    for (i = 0; i < n; i++) y[i] = gaitF_exp(x[i]);
+#endif
+    if (any_out)
+        for (i = 0; i < n; i++)
+            if (!(fabs(x[i]) <= 700.0)) y[i] = gaitF_exp(x[i]);
 }
 
 /* ------------------------------------------------------------------ log */
@@ -188,10 +262,26 @@ static void sincos_kernel(double r, double lo, double *s, double *c)
     *c = 1.0 - (0.5 * z - ((z * z) * pc - r * lo));
 }
 
+/* sincos_kernel(r, 0, s, c), shorter: with lo = +0 the tail terms are
+ * lo (1 - z/2) = +0 and r lo = +-0, and for r != 0 leaving them out changes
+ * no bit (r + (A + 0) = r + A when A = -0 as well; 1 - (z/2 - (B - 0)) = 1 -
+ * (z/2 - B) when B is a zero of either sign). */
+static inline void sincos_kernel0(double r, double *s, double *c)
+{
+    double z = r * r, z2 = z * z, z4 = z2 * z2, ps, pc;
+    ps = ((-1.0 / 6.0 + z * (1.0 / 120.0)) + z2 * (-1.0 / 5040.0 + z * (1.0 / 362880.0))) +
+         z4 * ((-1.0 / 39916800.0 + z * (1.0 / 6227020800.0)) +
+               z2 * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0)));
+    *s = r + (z * r) * ps;
+    pc = ((1.0 / 24.0 + z * (-1.0 / 720.0)) + z2 * (1.0 / 40320.0 + z * (-1.0 / 3628800.0))) +
+         z4 * ((1.0 / 479001600.0 + z * (-1.0 / 87178291200.0)) + z2 * (1.0 / 20922789888000.0));
+    *c = 1.0 - (0.5 * z - (z * z) * pc);
+}
+
 void gaitF_sincos(double x, double *sinx, double *cosx)
 {
-    double n = 0.0, r = x, lo = 0.0, s, c;
-    int q;
+    double n, r = x, lo, s, c, t, r1, e1;
+    int ni;
     if (!(fabs(x) <= 1.7976931348623157e308)) {  /* Inf or NaN */
         *sinx = *cosx = x - x;
         return;
@@ -201,25 +291,72 @@ void gaitF_sincos(double x, double *sinx, double *cosx)
         *cosx = 1.0;
         return;
     }
-    if (fabs(x) > PIO4) {
-        double t, r1, e1;
-        if (fabs(x) > REDUCE_MAX) r = fmod(x, TWO_PI);
-        /* r + lo = x - n pi/2, |r| <= pi/4 (plus rounding): t is exact, then
-         * the next two pieces are subtracted with their rounding errors kept
-         * (two_sum), so cancellation near a multiple of pi/2 loses nothing */
-        n = floor(r * INV_PIO2 + 0.5);
-        t = r - n * PIO2_1;
-        two_sum(t, -(n * PIO2_2), &r1, &e1);
-        two_sum(r1, e1 - n * PIO2_3, &r, &lo);
+    if (!(fabs(x) > PIO4)) {                       /* no reduction: n = 0 */
+        sincos_kernel0(x, sinx, cosx);
+        return;
     }
+    if (fabs(x) > REDUCE_MAX) r = fmod(x, TWO_PI);
+    /* r + lo = x - n pi/2, |r| <= pi/4 (plus rounding): t is exact, then
+     * the next two pieces are subtracted with their rounding errors kept
+     * (two_sum), so cancellation near a multiple of pi/2 loses nothing;
+     * |n| <= 2^19 + 1 */
+    n = floor_small(r * INV_PIO2 + 0.5, &ni);
+    t = r - n * PIO2_1;
+    two_sum(t, -(n * PIO2_2), &r1, &e1);
+    two_sum(r1, e1 - n * PIO2_3, &r, &lo);
     sincos_kernel(r, lo, &s, &c);
-    q = (int)(n - 4.0 * floor(n * 0.25));   /* n mod 4, in 0..3 */
-    switch (q) {
+    switch ((unsigned)ni & 3u) {   /* n mod 4, in 0..3 (as n - 4 floor(n / 4)) */
     case 0: *sinx = s; *cosx = c; break;
     case 1: *sinx = c; *cosx = -s; break;
     case 2: *sinx = -s; *cosx = -c; break;
     default: *sinx = -c; *cosx = s; break;
     }
+}
+
+#define PIO4_BITS UINT64_C(0x3fe921fb54442d18) /* PIO4 */
+
+#define PIO4_BITS UINT64_C(0x3fe921fb54442d18) /* PIO4 */
+#define SINCOS_BATCH 8
+
+/* 1 if 0 < |x| <= pi/4 (gaitF_sincos's path without reduction), from the
+ * bits: |x|'s bits minus 1 wrap around for 0 and exceed PIO4's above it. */
+static int unreduced(double x)
+{
+    return (bits_of(x) & ABS_MASK) - 1u < PIO4_BITS;
+}
+
+/* sincos_kernel0 over r[0..m), as a loop a compiler can vectorise. */
+static void sincos_kernel0_n(const double *restrict r, double *restrict s, double *restrict c,
+                             int m)
+{
+    int l;
+    for (l = 0; l < m; l++) sincos_kernel0(r[l], &s[l], &c[l]);
+}
+
+/* Up to SINCOS_BATCH elements: the kernel without reduction runs over all
+ * SINCOS_BATCH lanes at once (a lane whose argument needs more takes 0.5
+ * and is dropped), the others are gaitF_sincos's. */
+static void sincos_batch(const double *x, double *sn, double *cs, int n)
+{
+    double r[SINCOS_BATCH], s[SINCOS_BATCH], c[SINCOS_BATCH];
+    int i;
+    for (i = 0; i < SINCOS_BATCH; i++) r[i] = i < n && unreduced(x[i]) ? x[i] : 0.5;
+    sincos_kernel0_n(r, s, c, SINCOS_BATCH);
+    for (i = 0; i < n; i++) {
+        if (unreduced(x[i])) {
+            sn[i] = s[i];
+            cs[i] = c[i];
+        } else {
+            gaitF_sincos(x[i], &sn[i], &cs[i]);
+        }
+    }
+}
+
+void gaitF_sincos_n(const double *x, double *sn, double *cs, int n)
+{
+    int i;
+    for (i = 0; i < n; i += SINCOS_BATCH)
+        sincos_batch(x + i, sn + i, cs + i, n - i < SINCOS_BATCH ? n - i : SINCOS_BATCH);
 }
 
 double gaitF_sin(double x)

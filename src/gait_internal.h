@@ -59,6 +59,13 @@ double gaitF_sin(double x);
 double gaitF_cos(double x);
 double gaitF_tan(double x);
 void gaitF_sincos(double x, double *sinx, double *cosx);
+/* y[i] = gaitF_exp(x[i]) for i < n (the same bits), cheaper than n calls;
+ * x and y must not overlap. */
+void gaitF_exp_n(const double *x, double *y, int n);
+/* sn[i], cs[i] = gaitF_sincos(x[i]) for i < n (the same bits), the arguments
+ * that need no reduction (|x| <= pi/4) eight at a time in one vectorisable
+ * loop; x, sn and cs must not overlap. */
+void gaitF_sincos_n(const double *x, double *sn, double *cs, int n);
 /* a * b + c as written; a test calls it to see that this translation unit
  * was compiled without contraction (a fused result differs). */
 double gaitF_contract_probe(double a, double b, double c);
@@ -79,6 +86,14 @@ void gaitK_kinematics(const gait_model *m, const double *q, const double *qd,
 /* Point given in body frame -> world position and velocity (may be NULL). */
 void gaitK_point(const gaitK_kin *k, int body, const double local[2], double pos[2],
                  double vel[2]);
+/* Its position alone, inline for the per-derivative callers (gaitK_point's
+ * position is this). */
+static inline void gaitK_point_pos(const gaitK_kin *k, int b, const double local[2],
+                                   double pos[2])
+{
+    pos[0] = k->org[b][0] + (k->c[b] * local[0] - k->s[b] * local[1]);
+    pos[1] = k->org[b][1] + (k->s[b] * local[0] + k->c[b] * local[1]);
+}
 /* Whole-body COM and velocity from a kinematics record. */
 void gaitK_com(const gait_model *m, const gaitK_kin *k, double pos[2], double vel[2]);
 /* ABA with the kinematics already computed. fext as in gait_forward_dynamics. */
@@ -160,6 +175,8 @@ double gaitM_fv_inverse(double fv);
 double gaitM_fv_forward(double vnorm);
 /* Activation rate da/dt (1/s) for excitation u and activation a. */
 double gaitM_activation_rate(const gait_model *m, double u, double a);
+/* The same for all 16 MTUs: dadt[i] from u[i], a[i] (dadt apart from both). */
+void gaitM_activation_rates(const gait_model *m, const double *u, const double *a, double *dadt);
 /* Joint-limit torques (increasing phi, N m) per leg joint, model.md sec. 4. */
 void gaitM_limits(const gait_spec *sp, const gaitM_joints *j, double torque[2][GAIT_NJ]);
 /* Moment arm r(phi) (m) of muscle at leg joint (0 if it does not cross). */

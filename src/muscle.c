@@ -148,40 +148,95 @@ double gaitM_fse(const gait_model *m, int i, double lmtu, double lce)
  * keeps f_V finite there and never acts in a physiological state. */
 static const double fv_den_min = 1e-12;
 
+/* Per-MTU terms of gaitM_eval carried from its first pass to its last. */
+typedef struct mtu_terms {
+    double r[GAIT_NMUSCLE][2];   /* moment arms of the levers */
+    double fpe[GAIT_NMUSCLE];    /* parallel elasticity */
+    double fsb[GAIT_NMUSCLE];    /* f_SE + f_BE, the force balance's numerator */
+    double arg[GAIT_NMUSCLE];    /* ln(0.05) x^3, the force-length exponent */
+} mtu_terms;
+
+/* Moment arms and lengths l[L] of MTU type k in both legs L: each lever's
+ * terms (lever_eval) added in lever order to l_opt + l_slack. */
+static void mtu_geometry(const gait_model *m, int k, const gaitM_joints *j, double l[2],
+                         mtu_terms *w)
+{
+    const gait_mtu_spec *d = &m->spec.mtu[k];
+    int n, L, nl = nlev(d);
+    double dl;
+    l[0] = l[1] = d->lopt + d->lslack;
+    for (n = 0; n < nl; n++)
+        for (L = 0; L < 2; L++) {
+            lever_eval(&d->lever[n], m->lever_trig[k][n], j, L, &w->r[8 * L + k][n], &dl);
+            l[L] += dl;
+        }
+}
+
+/* First pass, MTU i of type d and length l: series elasticity, normalised
+ * CE length and the terms of the force-length, parallel and buffer curves,
+ * each as gaitM_fse and gaitM_force_length compute them. */
+static void mtu_pass1(const gait_mtu_spec *d, int i, double l, double lce, gaitM_out *o,
+                      mtu_terms *w)
+{
+    double e, fse, ln, t, x, fbe = 0.0;
+    e = (l - lce - d->lslack) / d->lslack;
+    fse = e > 0.0 ? (e / 0.04) * (e / 0.04) : 0.0;
+    ln = lce / d->lopt;
+    t = (ln - 1.0) / 0.56;
+    x = fabs(t);
+    w->arg[i] = ln_005 * x * x * x;
+    w->fpe[i] = ln > 1.0 ? t * t : 0.0; /* t t = x x, the bits of fl's x */
+    if (ln < 0.44) fbe = ((ln - 0.44) / 0.28) * ((ln - 0.44) / 0.28);
+    w->fsb[i] = fse + fbe;
+    o->lmtu[i] = l;
+    o->fse[i] = fse;
+    o->lnorm[i] = ln;
+}
+
+/* Last pass, MTU i of type d: force balance with the PE scaled by f_V
+ * (GH2010's code), CE velocity and force. */
+static void mtu_pass3(const gait_mtu_spec *d, int i, double act, const mtu_terms *w,
+                      gaitM_out *o)
+{
+    double den = act * o->fl[i] + w->fpe[i], fv;
+    if (!(den > fv_den_min)) den = fv_den_min;
+    fv = w->fsb[i] / den;
+    o->fv[i] = fv;
+    o->vce[i] = gaitM_fv_inverse(fv) * d->vmax * d->lopt;
+    o->force[i] = d->fmax * o->fse[i];
+}
+
+/* The torques of MTU type k's forces in both legs, lever by lever. */
+static void mtu_torques(const gait_mtu_spec *d, int k, const mtu_terms *w, gaitM_out *o)
+{
+    int n, L, nl = nlev(d);
+    for (n = 0; n < nl; n++)
+        for (L = 0; L < 2; L++)
+            o->torque[L][d->lever[n].joint] +=
+                d->lever[n].sign * w->r[8 * L + k][n] * o->force[8 * L + k];
+}
+
+/* The 16 MTUs in three passes, so that the force-length exponentials are
+ * one batch (gaitF_exp_n), each pass by MTU type and then leg, so that a
+ * type's constants are read once for both legs. Every value is computed by
+ * the same operations as one MTU at a time, and each leg's torques are
+ * summed in the same order (by MTU, then lever). */
 void gaitM_eval(const gait_model *m, const gaitM_joints *j, const double *act,
                 const double *lce, gaitM_out *o)
 {
-    int i, n, L, a;
+    mtu_terms w;
+    int k, L, a;
     for (L = 0; L < 2; L++)
         for (a = 0; a < GAIT_NJ; a++) o->torque[L][a] = 0.0;
-    for (i = 0; i < GAIT_NMUSCLE; i++) {
-        const gait_mtu_spec *d = MTU(m, i);
-        double r[2], dl, l = d->lopt + d->lslack, fse, ln, fl, fpe = 0.0, fbe = 0.0, den, fv;
-        int nl = nlev(d);
-        L = i / 8;
-        for (n = 0; n < nl; n++) {
-            lever_eval(&d->lever[n], m->lever_trig[i % 8][n], j, L, &r[n], &dl);
-            l += dl;
-        }
-        /* series elasticity, force-length, parallel and buffer elasticity */
-        fse = gaitM_fse(m, i, l, lce[i]);
-        ln = lce[i] / d->lopt;
-        fl = gaitM_force_length(ln);
-        if (ln > 1.0) fpe = ((ln - 1.0) / 0.56) * ((ln - 1.0) / 0.56);
-        if (ln < 0.44) fbe = ((ln - 0.44) / 0.28) * ((ln - 0.44) / 0.28);
-        /* force balance with the PE scaled by f_V (GH2010's code) */
-        den = act[i] * fl + fpe;
-        if (!(den > fv_den_min)) den = fv_den_min;
-        fv = (fse + fbe) / den;
-        o->lmtu[i] = l;
-        o->fse[i] = fse;
-        o->lnorm[i] = ln;
-        o->fl[i] = fl;
-        o->fv[i] = fv;
-        o->vce[i] = gaitM_fv_inverse(fv) * d->vmax * d->lopt;
-        o->force[i] = d->fmax * fse;
-        for (n = 0; n < nl; n++)
-            o->torque[L][d->lever[n].joint] += d->lever[n].sign * r[n] * o->force[i];
+    for (k = 0; k < 8; k++) {
+        double l[2];
+        mtu_geometry(m, k, j, l, &w);
+        for (L = 0; L < 2; L++) mtu_pass1(&m->spec.mtu[k], 8 * L + k, l[L], lce[8 * L + k], o, &w);
+    }
+    gaitF_exp_n(w.arg, o->fl, GAIT_NMUSCLE);
+    for (k = 0; k < 8; k++) {
+        for (L = 0; L < 2; L++) mtu_pass3(&m->spec.mtu[k], 8 * L + k, act[8 * L + k], &w, o);
+        mtu_torques(&m->spec.mtu[k], k, &w, o);
     }
 }
 
@@ -189,6 +244,13 @@ void gaitM_eval(const gait_model *m, const gaitM_joints *j, const double *act,
 double gaitM_activation_rate(const gait_model *m, double u, double a)
 {
     return (u - a) / m->spec.tau_act;
+}
+
+void gaitM_activation_rates(const gait_model *m, const double *u, const double *a, double *dadt)
+{
+    double tau = m->spec.tau_act;
+    int i;
+    for (i = 0; i < GAIT_NMUSCLE; i++) dadt[i] = (u[i] - a[i]) / tau;
 }
 
 /* Soft joint limits (model.md sec. 4): interior-angle bounds in degrees

@@ -59,10 +59,12 @@ typedef struct delay_loc {
     double w;
 } delay_loc;
 
-static inline void delay_locate(const gait_sim *s, double t, delay_loc *d)
+/* The location of time t given the ring's last grid sample (last, at
+ * t_last), which every location at one time shares. */
+static inline void delay_locate_at(const gait_sim *s, long last, double t_last, double t,
+                                   delay_loc *d)
 {
-    long last = s->hist_count - 1, k;
-    double t_last = (double)last * GAIT_DELAY_DT;
+    long k;
     d->w = 0.0;
     if (!(t > 0.0) || last < 0) { /* before t = 0: the t = 0 value */
         d->r0 = d->r1 = s->sig0;
@@ -70,20 +72,27 @@ static inline void delay_locate(const gait_sim *s, double t, delay_loc *d)
     }
     if (t >= t_last) {
         /* between the last grid sample and the last accepted state */
-        d->r0 = s->hist[last % GAIT_DELAY_CAP];
+        d->r0 = s->hist[(unsigned long)last % GAIT_DELAY_CAP];
         d->r1 = s->head_sig;
         if (t >= s->head_t) d->w = 1.0;
         else if (s->head_t > t_last) d->w = (t - t_last) / (s->head_t - t_last);
         return;
     }
-    k = (long)floor(t / GAIT_DELAY_DT);
+    /* 0 < t / dt < last here, so the conversion's truncation is the floor */
+    k = (long)(t / GAIT_DELAY_DT);
     if (k > last - 1) k = last - 1;
     if (k < last - (GAIT_DELAY_CAP - 1)) k = last - (GAIT_DELAY_CAP - 1); /* never in use */
     if (k < 0) k = 0;
-    d->r0 = s->hist[k % GAIT_DELAY_CAP];
-    d->r1 = s->hist[(k + 1) % GAIT_DELAY_CAP];
+    d->r0 = s->hist[(unsigned long)k % GAIT_DELAY_CAP];
+    d->r1 = s->hist[(unsigned long)(k + 1) % GAIT_DELAY_CAP];
     d->w = (t - (double)k * GAIT_DELAY_DT) / GAIT_DELAY_DT;
     if (d->w > 1.0) d->w = 1.0;
+}
+
+static inline void delay_locate(const gait_sim *s, double t, delay_loc *d)
+{
+    long last = s->hist_count - 1;
+    delay_locate_at(s, last, (double)last * GAIT_DELAY_DT, t, d);
 }
 
 static inline double delay_value(const delay_loc *d, int sig)
@@ -107,53 +116,110 @@ typedef struct delay_set {
     int mtu[8], knee, trunk;
 } delay_set;
 
+/* The delay locations at time t under construction: the distinct delays
+ * seen so far and the ring's last sample. */
+typedef struct delay_build {
+    double t, t_last, seen[10];
+    long last;
+    int n;
+} delay_build;
+
 /* Index of delay D in ds (added if new). */
-static int delay_slot(const gait_sim *s, double t, double D, delay_set *ds, double *seen, int *n)
+static int delay_slot(const gait_sim *s, double D, delay_set *ds, delay_build *b)
 {
     int i;
-    for (i = 0; i < *n; i++)
-        if (seen[i] == D) return i;
-    seen[*n] = D;
-    delay_locate(s, t - D, &ds->loc[*n]);
-    return (*n)++;
+    for (i = 0; i < b->n; i++)
+        if (b->seen[i] == D) return i;
+    b->seen[b->n] = D;
+    delay_locate_at(s, b->last, b->t_last, b->t - D, &ds->loc[b->n]);
+    return b->n++;
 }
 
 static void delay_set_locate(const gait_sim *s, double t, delay_set *ds)
 {
     const gait_spec *sp = &s->model.spec;
-    double seen[10];
-    int n = 0, i;
-    ds->trunk = delay_slot(s, t, sp->delay_trunk, ds, seen, &n);
-    ds->knee = delay_slot(s, t, sp->delay_knee, ds, seen, &n);
-    for (i = 0; i < 8; i++) ds->mtu[i] = delay_slot(s, t, sp->mtu[i].delay, ds, seen, &n);
+    delay_build b;
+    int i;
+    b.t = t;
+    b.last = s->hist_count - 1;
+    b.t_last = (double)b.last * GAIT_DELAY_DT;
+    b.n = 0;
+    ds->trunk = delay_slot(s, sp->delay_trunk, ds, &b);
+    ds->knee = delay_slot(s, sp->delay_knee, ds, &b);
+    for (i = 0; i < 8; i++) /* neighbours often share a delay: no search then */
+        ds->mtu[i] = i > 0 && sp->mtu[i].delay == sp->mtu[i - 1].delay
+                         ? ds->mtu[i - 1]
+                         : delay_slot(s, sp->mtu[i].delay, ds, &b);
 }
 
-static void sense_from(const delay_set *ds, int leg, gaitR_sense *in)
+/* Delayed force and length of MTU i of the leg (o = 8 leg). */
+static void sense_F(const delay_set *ds, int o, int i, gaitR_sense *in)
+{
+    in->F[i] = delay_value(&ds->loc[ds->mtu[i]], GAIT_SIG_F + o + i);
+}
+
+static void sense_l(const delay_set *ds, int o, int i, gaitR_sense *in)
+{
+    in->l[i] = delay_value(&ds->loc[ds->mtu[i]], GAIT_SIG_L + o + i);
+}
+
+/* Delayed lean, knee and their rates, and with thigh also the thigh angle
+ * and rate (hip - lean) and the forward COM velocity. */
+static inline void sense_trunk_knee(const delay_set *ds, int leg, int thigh, gaitR_sense *in)
 {
     const delay_loc *tr = &ds->loc[ds->trunk], *kn = &ds->loc[ds->knee];
-    int o = 8 * leg, i;
-    double hip, hipd;
-    for (i = 0; i < 8; i++) {
-        const delay_loc *d = &ds->loc[ds->mtu[i]];
-        in->F[i] = delay_value(d, GAIT_SIG_F + o + i);
-        in->l[i] = delay_value(d, GAIT_SIG_L + o + i);
-    }
     in->th = delay_value(tr, GAIT_SIG_LEAN);
     in->thd = delay_value(tr, GAIT_SIG_LEAND);
     in->kn = delay_value(kn, GAIT_SIG_KNEE + leg);
     in->knd = delay_value(kn, GAIT_SIG_KNEED + leg);
-    hip = delay_value(tr, GAIT_SIG_HIP + leg);
-    hipd = delay_value(tr, GAIT_SIG_HIPD + leg);
-    in->thigh = hip - in->th;
-    in->thighd = hipd - in->thd;
-    in->v = delay_value(tr, GAIT_SIG_VCOM);
+    if (thigh) {
+        double hip = delay_value(tr, GAIT_SIG_HIP + leg);
+        double hipd = delay_value(tr, GAIT_SIG_HIPD + leg);
+        in->thigh = hip - in->th;
+        in->thighd = hipd - in->thd;
+        in->v = delay_value(tr, GAIT_SIG_VCOM);
+    }
+}
+
+/* The delayed inputs of a leg: all of them (sense_all), or those the laws of
+ * one gait mode read (sense_for: stance_laws reads the SOL, GAS and VAS
+ * forces, the TA length, the lean, the knee and their rates; swing_laws the
+ * TA, ILPSO and HAMS lengths and the HAMS and GMAX forces, and in late swing
+ * also the knee, the thigh and the COM velocity); every value the same
+ * expression in both. */
+static void sense_all(const delay_set *ds, int leg, gaitR_sense *in)
+{
+    int i;
+    for (i = 0; i < 8; i++) {
+        sense_F(ds, 8 * leg, i, in);
+        sense_l(ds, 8 * leg, i, in);
+    }
+    sense_trunk_knee(ds, leg, 1, in);
+}
+
+static void sense_for(const delay_set *ds, int leg, int mode, gaitR_sense *in)
+{
+    int o = 8 * leg;
+    sense_l(ds, o, GAIT_M_TA, in);
+    if (mode == GAIT_MODE_STANCE) {
+        sense_F(ds, o, GAIT_M_SOL, in);
+        sense_F(ds, o, GAIT_M_GAS, in);
+        sense_F(ds, o, GAIT_M_VAS, in);
+        sense_trunk_knee(ds, leg, 0, in);
+    } else {
+        sense_F(ds, o, GAIT_M_HAMS, in);
+        sense_F(ds, o, GAIT_M_GMAX, in);
+        sense_l(ds, o, GAIT_M_ILPSO, in);
+        sense_l(ds, o, GAIT_M_HAMS, in);
+        if (mode == GAIT_MODE_LATE_SWING) sense_trunk_knee(ds, leg, 1, in);
+    }
 }
 
 void gaitR_sense_read(const gait_sim *s, int leg, double t, gaitR_sense *in)
 {
     delay_set ds;
     delay_set_locate(s, t, &ds);
-    sense_from(&ds, leg, in);
+    sense_all(&ds, leg, in);
 }
 
 static double pos(double x) { return x > 0.0 ? x : 0.0; }
@@ -215,13 +281,19 @@ static void swing_laws(const double *p, int late, double th_to, const gaitR_sens
     }
 }
 
-void gaitR_laws(const double *p, int mode, int trailing, double th_to, const gaitR_sense *in,
-                double u[8])
+static inline void laws(const double *p, int mode, int trailing, double th_to,
+                        const gaitR_sense *in, double u[8])
 {
     int i;
     if (mode == GAIT_MODE_STANCE) stance_laws(p, trailing, in, u);
     else swing_laws(p, mode == GAIT_MODE_LATE_SWING, th_to, in, u);
     for (i = 0; i < 8; i++) u[i] = clamp_u(u[i]);
+}
+
+void gaitR_laws(const double *p, int mode, int trailing, double th_to, const gaitR_sense *in,
+                double u[8])
+{
+    laws(p, mode, trailing, th_to, in, u);
 }
 
 void gaitR_excitations_in(const gait_sim *s, const int mode[2], const double last_hs[2],
@@ -234,8 +306,8 @@ void gaitR_excitations_in(const gait_sim *s, const int mode[2], const double las
     for (L = 0; L < 2; L++) {
         gaitR_sense in;
         int trailing = both && last_hs[L] < last_hs[1 - L];
-        sense_from(&ds, L, &in);
-        gaitR_laws(s->param, mode[L], trailing, th_to[L], &in, u + 8 * L);
+        sense_for(&ds, L, mode[L], &in);
+        laws(s->param, mode[L], trailing, th_to[L], &in, u + 8 * L);
     }
 }
 
