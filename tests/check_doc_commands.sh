@@ -41,6 +41,7 @@ ln -s "$abuild/optimize" "$tmp/bin/gait-optimize"
 ln -s "$abuild/walk" "$tmp/bin/gait-walk"
 ln -s "$abuild" "$tmp/run/build"
 ln -s "$top/docs/models" "$tmp/run/docs/models" # the model files the docs name
+ln -s "$top/docs/runs" "$tmp/run/docs/runs"     # the run files the docs name (version 1's default)
 have_timeout=0
 command -v timeout >/dev/null 2>&1 && have_timeout=1
 
