@@ -33,6 +33,7 @@
 #include "gait.h"
 #include "env_error.h"
 #include "gait_export.h"
+#include "outfile.h"
 
 #define EXIT_FELL 1
 #define EXIT_USAGE 2
@@ -1074,53 +1075,47 @@ static int write_one(const char *path, const char *what, int kind, const gx_trac
                      const gx_meta *meta, int degrees, const gx_svg_opts *so, int quiet,
                      const gait_result *r, double t_steady)
 {
-    FILE *f = strcmp(path, "-") ? fopen(path, "w") : stdout;
+    outfile of;
     int bad;
     const char *base;
-    if (!f) {
-        fprintf(stderr, "%s simulate: cannot write %s: %s\n", prog, path, strerror(errno));
+    if (outfile_open(&of, path, OUTFILE_DASH) != 0) {
+        fprintf(stderr, "%s simulate: cannot write %s: %s\n", prog, path, of.why);
         return EXIT_FILE;
     }
     base = strrchr(path, '/');
     base = base ? base + 1 : path;
     switch (kind) {
     case 0:
-        csv_comment(f, meta, r, t_steady);
-        bad = gx_write_csv(f, tr, degrees);
+        csv_comment(of.f, meta, r, t_steady);
+        bad = gx_write_csv(of.f, tr, degrees);
         break;
-    case 1: bad = gx_write_mot(f, tr, base); break;
-    case 2: bad = gx_write_sto(f, tr, base); break;
-    default: bad = gx_write_svg(f, tr, meta, so); break;
+    case 1: bad = gx_write_mot(of.f, tr, base); break;
+    case 2: bad = gx_write_sto(of.f, tr, base); break;
+    default: bad = gx_write_svg(of.f, tr, meta, so); break;
     }
-    if (f != stdout) bad |= fclose(f) != 0;
-    else bad |= fflush(f) != 0;
-    if (bad) {
-        fprintf(stderr, "%s simulate: writing %s failed%s\n", prog, path,
-                kind == 3 && tr->n < 2 ? " (fewer than two samples)" : "");
+    if (bad) { /* discarded: a file keeps its old text */
+        outfile_close(&of, 0);
+        fprintf(stderr, "%s simulate: writing %s failed%s%s%s\n", prog, path,
+                kind == 3 && tr->n < 2 ? " (fewer than two samples)" : "", of.why[0] ? ": " : "",
+                of.why);
+        return EXIT_FILE;
+    }
+    if (outfile_close(&of, 1) != 0) {
+        fprintf(stderr, "%s simulate: writing %s failed: %s\n", prog, path, of.why);
         return EXIT_FILE;
     }
     if (!quiet) fprintf(stderr, "wrote %s (%s, %ld samples)\n", path, what, tr->n);
     return 0;
 }
 
-/* Can path be written? Opened for appending (so an existing file keeps its
- * contents until the run is done), and removed again if it did not exist.
- * Returns 0 or EXIT_FILE (message printed). */
+/* Can path be written (examples/outfile.h)? Returns 0 or EXIT_FILE (message
+ * printed). */
 static int check_writable(const char *path)
 {
-    FILE *f;
-    int existed;
-    if (!strcmp(path, "-")) return 0;
-    existed = access(path, F_OK) == 0;
-    f = fopen(path, "a");
-    if (!f) {
-        fprintf(stderr, "%s simulate: cannot write %s: %s (nothing was simulated)\n", prog, path,
-                strerror(errno));
-        return EXIT_FILE;
-    }
-    fclose(f);
-    if (!existed) remove(path);
-    return 0;
+    char why[320];
+    if (outfile_check(path, OUTFILE_DASH, why, sizeof why) == 0) return 0;
+    fprintf(stderr, "%s simulate: cannot write %s: %s (nothing was simulated)\n", prog, path, why);
+    return EXIT_FILE;
 }
 
 /* The animation's frame count for samples from t0 to t1 (gx_write_svg). */
@@ -1655,8 +1650,11 @@ static const char optimize_help[] =
 "  checked here first (exit 3 with the reason, as in gait eval).\n"
 "  The helper is looked for in $GAIT_OPTIMIZE, next to this program (as\n"
 "  gait-optimize, then optimize), then on PATH.\n"
-"exit: the helper's exit code (0 done, 2 bad option or environment), 3 a\n"
-"      file above unreadable or invalid, 5 out of memory, 127 helper not found\n";
+"  Outputs (--out, --checkpoint, --verify, --log) are checked by the helper\n"
+"  before the search (docs/cli.md, \"Output files\").\n"
+"exit: the helper's exit code (0 done, 2 bad option or environment, 3 an\n"
+"      output not writable or its last write failed), 3 a file above\n"
+"      unreadable or invalid, 5 out of memory, 127 helper not found\n";
 
 static const char report_help[] =
 "usage: gait report [options]   (runs gait-walk, the gait-cycle report example)\n"

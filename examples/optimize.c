@@ -59,6 +59,7 @@
 #include "gait.h"
 #include "env_error.h"
 #include "cmaes.h" /* the CMA-ES engine: ask, tell, stop tests, the RNG */
+#include "outfile.h"
 
 #ifdef GAIT_MPI
 #include <mpi.h>
@@ -195,7 +196,12 @@ static void usage(FILE *f)
 "  --checkpoint FILE     state written atomically every generation\n"
 "  --resume FILE         continue a run from its checkpoint\n"
 "  --log FILE            CSV line per generation (appended on --resume)\n"
-"  --help                this text\n");
+"  --help                this text\n"
+"Outputs are checked before the search (a link, a directory or a fifo is\n"
+"refused; docs/cli.md, \"Output files\").\n"
+"exit: 0 done, 2 bad option, environment or checkpoint, 3 a --start or\n"
+"      --model file unreadable or invalid, an output that cannot be written\n"
+"      or whose last write failed\n");
 }
 
 static int parse_double(const char *s, double *v)
@@ -527,36 +533,60 @@ static char *read_file(const char *path, size_t *len)
     return buf;
 }
 
-/* Opens PATH.tmp for writing; finish_atomic() closes, syncs and renames it. */
-static FILE *open_atomic(const char *path, char **tmp)
+/* The outputs written during a search (--out, --verify, --checkpoint), each
+ * with the outcome of its last write: a search whose last write of one
+ * failed says so and exits 3, not 0 (note_write, write_failed). */
+#define MAX_WRITTEN 4
+static struct { const char *path; int failed; } written[MAX_WRITTEN];
+
+static void note_write(const char *path, int failed)
 {
-    size_t n = strlen(path);
-    FILE *f;
-    *tmp = xcalloc(n + 5, 1);
-    memcpy(*tmp, path, n);
-    memcpy(*tmp + n, ".tmp", 5);
-    f = fopen(*tmp, "w");
-    if (!f) {
-        fprintf(stderr, "optimize: cannot write %s: %s\n", *tmp, strerror(errno));
-        free(*tmp);
-        *tmp = NULL;
-    }
-    return f;
+    int k;
+    for (k = 0; k < MAX_WRITTEN && written[k].path && strcmp(written[k].path, path); k++) {}
+    if (k == MAX_WRITTEN) return;
+    written[k].path = path;
+    written[k].failed = failed;
 }
 
-static int finish_atomic(FILE *f, char *tmp, const char *path)
+static int write_failed(const char *path)
 {
-    int bad = ferror(f) != 0;
-    if (fflush(f) != 0) bad = 1;
-    if (!bad) fsync(fileno(f));
-    if (fclose(f) != 0) bad = 1;
-    if (!bad && rename(tmp, path) != 0) bad = 1;
-    if (bad) {
-        fprintf(stderr, "optimize: writing %s failed: %s\n", path, strerror(errno));
-        remove(tmp);
-    }
-    free(tmp);
+    int k;
+    for (k = 0; k < MAX_WRITTEN && written[k].path; k++)
+        if (!strcmp(written[k].path, path)) return written[k].failed;
+    return 0;
+}
+
+/* Opens an output for writing (examples/outfile.h: a temporary file in the
+ * same directory; a link, a directory or a fifo refused); finish_atomic()
+ * syncs it and renames it over the path. NULL on failure (message printed). */
+static FILE *open_atomic(const char *path, outfile *of)
+{
+    if (outfile_open(of, path, 0) == 0) return of->f;
+    fprintf(stderr, "optimize: cannot write %s: %s\n", path, of->why);
+    note_write(path, 1);
+    return NULL;
+}
+
+static int finish_atomic(outfile *of, const char *path)
+{
+    int bad = outfile_close(of, 1) != 0;
+    if (bad) fprintf(stderr, "optimize: writing %s failed: %s\n", path, of->why);
+    note_write(path, bad);
     return bad ? -1 : 0;
+}
+
+/* Every output can be written, before the search: exit 3 naming it
+ * otherwise (nothing is searched). */
+static void check_outputs(const char *const *opt, const char *const *path, int n)
+{
+    char why[320];
+    int k;
+    for (k = 0; k < n; k++)
+        if (path[k] && outfile_check(path[k], 0, why, sizeof why) != 0) {
+            fprintf(stderr, "optimize: cannot write %s %s: %s (nothing was searched)\n", opt[k], path[k],
+                    why);
+            exit(3);
+        }
 }
 
 /* A parameter file with a header of comments: what the search scored it
@@ -564,15 +594,16 @@ static int finish_atomic(FILE *f, char *tmp, const char *path)
 static void write_params(const char *path, const char *what, const double *x, const gait_result *r,
                          long gen, long eval, const gait_env *env)
 {
-    char stackbuf[16384], *buf = stackbuf, *tmp;
+    char stackbuf[16384], *buf = stackbuf;
     size_t need;
+    outfile of;
     FILE *f;
     need = gait_params_format(x, stackbuf, sizeof stackbuf);
     if (need >= sizeof stackbuf) {
         buf = xcalloc(need + 1, 1);
         gait_params_format(x, buf, need + 1);
     }
-    f = open_atomic(path, &tmp);
+    f = open_atomic(path, &of);
     if (f) {
         fprintf(f, "# gait optimize: %s %.17g (generation %ld, evaluation %ld)\n", what, r->objective, gen,
                 eval);
@@ -583,7 +614,7 @@ static void write_params(const char *path, const char *what, const double *x, co
         fprintf(f, "# env: incline %.17g rad, load %.17g kg, duration %.17g s, target_speed %.17g m/s\n",
                 env->incline, env->load, env->duration, env->target_speed);
         fputs(buf, f);
-        finish_atomic(f, tmp, path);
+        finish_atomic(&of, path);
     }
     if (buf != stackbuf) free(buf);
 }
@@ -615,12 +646,12 @@ static void put_result(FILE *f, const char *key, const gait_result *r)
 
 static void write_checkpoint(const state *s, const options *o)
 {
-    char *tmp;
+    outfile of;
     FILE *f;
     int i, n = s->n;
     const gait_env *e = &o->env;
     if (!o->checkpoint) return;
-    f = open_atomic(o->checkpoint, &tmp);
+    f = open_atomic(o->checkpoint, &of);
     if (!f) return;
     fprintf(f, "%s %d\n", CKPT_MAGIC, CKPT_VERSION);
     fprintf(f, "library %s\n", gait_version());
@@ -686,7 +717,7 @@ static void write_checkpoint(const state *s, const options *o)
     fprintf(f, "reject %d %a %ld %ld %ld %ld %a %a %a\n", o->no_reject, s->rej_thr, s->rej_stopped,
             s->rej_gens, s->rej_inexact, s->rej_completed, s->sim_spent, s->sim_saved, s->calls_spent);
     fprintf(f, "end\n");
-    finish_atomic(f, tmp, o->checkpoint);
+    finish_atomic(&of, o->checkpoint);
 }
 
 typedef struct reader {
@@ -2031,7 +2062,7 @@ int main(int argc, char **argv)
     options o;
     state s;
     buffers b;
-    int n, lambda, i, j, k, resumed = 0;
+    int n, lambda, i, j, k, resumed = 0, rc = 0;
     double *X, *fraw, *fsel, *sorted, *walked;
     outcome *out;
     gait_result *res;
@@ -2079,6 +2110,11 @@ int main(int argc, char **argv)
         bad = model_error(stderr, "optimize", o.model_file, text, len, &o.spec);
         free(text);
         if (bad) exit(bad);
+    }
+    {
+        const char *const opt[4] = {"--out", "--verify", "--checkpoint", "--log"};
+        const char *const path[4] = {o.out, o.verify, o.checkpoint, o.log};
+        check_outputs(opt, path, 4);
     }
     n = s.n;
     lambda = s.es.lambda;
@@ -2435,7 +2471,8 @@ int main(int argc, char **argv)
            s.best_eval);
     print_terms(&s.best_res);
     printf("\n");
-    if (o.out) printf("best vector: %s\n", o.out);
+    if (o.out && write_failed(o.out)) printf("best vector: NOT written to %s (see the error above)\n", o.out);
+    else if (o.out) printf("best vector: %s\n", o.out);
     {   /* what the candidate runs cost, and what early rejection saved */
         double per_s = s.sim_spent > 0 ? s.calls_spent / s.sim_spent : 0.0;
         printf("simulated: %.1f s in %.0f derivative calls; early rejection %s: %ld candidates stopped in %ld "
@@ -2453,20 +2490,35 @@ int main(int argc, char **argv)
     if (o.verify) {
         if (s.ver_have)
             printf("verified best (%ld verifications): generation %ld, objective %.17g under DOPRI5, "
-                   "speed %.6g m/s, t_fall %.6g s: %s\n", s.ver_count, s.ver_gen, s.ver_res.objective,
-                   s.ver_res.speed, s.ver_res.t_fall, o.verify);
+                   "speed %.6g m/s, t_fall %.6g s: %s%s\n", s.ver_count, s.ver_gen, s.ver_res.objective,
+                   s.ver_res.speed, s.ver_res.t_fall, write_failed(o.verify) ? "NOT written to " : "",
+                   o.verify);
         else
             printf("verified best: none (%ld verifications)\n", s.ver_count);
     }
-    if (o.checkpoint) printf("checkpoint: %s (continue with --resume %s --gens N)\n", o.checkpoint, o.checkpoint);
+    if (o.checkpoint && write_failed(o.checkpoint))
+        printf("checkpoint: NOT written to %s (see the error above)\n", o.checkpoint);
+    else if (o.checkpoint)
+        printf("checkpoint: %s (continue with --resume %s --gens N)\n", o.checkpoint, o.checkpoint);
     printf("reproduce (add --out/--log/--checkpoint as wanted): ");
     print_command(stdout, argv[0], &o, &s);
     fflush(stdout);
-    if (logf) fclose(logf);
+    if (logf) {
+        int bad = fflush(logf) != 0 || ferror(logf);
+        const char *why = bad ? strerror(errno) : "";
+        if (fclose(logf) != 0 && !bad) bad = 1, why = strerror(errno);
+        if (bad) {
+            fprintf(stderr, "optimize: writing --log %s failed: %s\n", o.log, why);
+            note_write(o.log, 1);
+        }
+    }
+
+    for (k = 0; k < MAX_WRITTEN; k++)
+        if (written[k].path && written[k].failed) rc = 3; /* an output is not what it should be */
 
     buffers_free(&b);
     cmaes_free(&s.es);
     free(o.start_file); free(o.model_file); free(o.saved_out); free(o.saved_log);
     free(o.saved_verify);
-    return 0;
+    return rc;
 }

@@ -268,12 +268,11 @@ static void fmt_wall(double s, char *buf, size_t cap)
 
 static int write_experiments(const char *path, const char *runs, const condition *c, int n)
 {
-    FILE *f = fopen(path, "w");
     run_record *r = calloc(MAX_RUNS, sizeof *r);
+    FILE *f = r ? out_open(path) : NULL; /* results.c's outputs */
     int nr = 0, i, j, have = 0;
     double total = 0.0;
-    if (!f || !r) {
-        if (f) fclose(f);
+    if (!f) {
         free(r);
         return -1;
     }
@@ -396,7 +395,7 @@ static int write_experiments(const char *path, const char *runs, const condition
             "the command) and NAME.polish.csv / .out of each condition. The "
             "wall times are this machine's; see docs/performance.md for its speed.\n");
     free(r);
-    return fclose(f) ? -1 : 0;
+    return out_close(f) ? -1 : 0;
 }
 
 #endif /* GAIT_EXAMPLES_RESULTS_EXPERIMENTS_H */

@@ -43,6 +43,7 @@
 #include "env_error.h"
 #include "bovi2011_speeds.h" /* and bovi2011_medium.h */
 #include "emg_onoff.h"
+#include "outfile.h"
 
 #define BASAL_W_PER_KG 1.51     /* model.md sec. 10 */
 #define PAPER_MET_W_PER_KG 3.91 /* the paper's normal walking, incl. basal */
@@ -788,11 +789,12 @@ static void print_timing(const validation *val, const bovi_band *b)
 static int write_csv(const char *path, const gc_recorder *r, const bovi_band *b,
                      const validation *val)
 {
-    FILE *f = fopen(path, "w");
+    outfile of;
+    FILE *f = outfile_open(&of, path, 0) == 0 ? of.f : NULL;
     char name[64];
     int v, i, k, have = r->stride_time.n > 0;
     if (!f) {
-        fprintf(stderr, "walk: cannot write %s: %s\n", path, strerror(errno));
+        fprintf(stderr, "walk: cannot write %s: %s\n", path, of.why);
         return -1;
     }
     fprintf(f, "cycle_pct");
@@ -827,8 +829,8 @@ static int write_csv(const char *path, const gc_recorder *r, const bovi_band *b,
             }
         fprintf(f, "\n");
     }
-    if (fclose(f) != 0) {
-        fprintf(stderr, "walk: error writing %s\n", path);
+    if (outfile_close(&of, 1) != 0) {
+        fprintf(stderr, "walk: writing %s failed: %s\n", path, of.why);
         return -1;
     }
     return 0;
@@ -958,11 +960,12 @@ static void svg_legend(FILE *f, double x, double y)
 static int write_svg(const char *path, const gc_recorder *r, const validation *val,
                      const options *o, const gait_env *env, const gait_result *res)
 {
-    FILE *f = fopen(path, "w");
+    outfile of;
+    FILE *f = outfile_open(&of, path, 0) == 0 ? of.f : NULL;
     char title[64];
     int row, col;
     if (!f) {
-        fprintf(stderr, "walk: cannot write %s: %s\n", path, strerror(errno));
+        fprintf(stderr, "walk: cannot write %s: %s\n", path, of.why);
         return -1;
     }
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -1006,8 +1009,8 @@ static int write_svg(const char *path, const gc_recorder *r, const validation *v
             "Rabuffetti M, Mazzoleni P, Ferrarin M, Gait &amp; Posture 33 (2011) 6-13, "
             "electronic supplement (adults, %s).</text>\n", SVG_H - 16, title);
     fprintf(f, "</svg>\n");
-    if (fclose(f) != 0) {
-        fprintf(stderr, "walk: error writing %s\n", path);
+    if (outfile_close(&of, 1) != 0) {
+        fprintf(stderr, "walk: writing %s failed: %s\n", path, of.why);
         return -1;
     }
     return 0;
@@ -1044,11 +1047,12 @@ static void svg_bars(FILE *f, const int *on, double y, const char *color)
 static int write_timing_svg(const char *path, const gc_recorder *r, const validation *val,
                             const options *o)
 {
-    FILE *f = fopen(path, "w");
+    outfile of;
+    FILE *f = outfile_open(&of, path, 0) == 0 ? of.f : NULL;
     int m, i, have = r->stride_time.n > 0, h = (int)(TROW_Y0 + 8 * TROW_H + 62.0);
     double to = o->band->foot_off_pct[0];
     if (!f) {
-        fprintf(stderr, "walk: cannot write %s: %s\n", path, strerror(errno));
+        fprintf(stderr, "walk: cannot write %s: %s\n", path, of.why);
         return -1;
     }
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -1140,8 +1144,8 @@ static int write_timing_svg(const char *path, const gc_recorder *r, const valida
                 COLOR_EMG1, val->agree_mean[0], val->kappa_mean[0], COLOR_EMG2, val->agree_mean[1],
                 val->kappa_mean[1]);
     fprintf(f, "</svg>\n");
-    if (fclose(f) != 0) {
-        fprintf(stderr, "walk: error writing %s\n", path);
+    if (outfile_close(&of, 1) != 0) {
+        fprintf(stderr, "walk: writing %s failed: %s\n", path, of.why);
         return -1;
     }
     return 0;
@@ -1199,6 +1203,19 @@ int main(int argc, char **argv)
         (st = make_env(&o, &env) ? EXIT_USAGE : 0) != 0) {
         free(o.timing_default);
         return st;
+    }
+    /* every output can be written, before the run (examples/outfile.h) */
+    {
+        const char *outs[3];
+        char why[320];
+        int k;
+        outs[0] = o.csv, outs[1] = o.svg, outs[2] = o.timing_svg;
+        for (k = 0; k < 3; k++)
+            if (outfile_check(outs[k], 0, why, sizeof why) != 0) {
+                fprintf(stderr, "walk: cannot write %s: %s (nothing was simulated)\n", outs[k], why);
+                free(o.timing_default);
+                return EXIT_FILE;
+            }
     }
     rec = calloc(1, sizeof *rec);
     if (!rec) {

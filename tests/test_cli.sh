@@ -331,5 +331,92 @@ check "optimize --bogus" 2 "$build/optimize" --bogus
 expect "optimize names the unknown option" "grep -q \"unknown option '--bogus'\" '$tmp/err'"
 check "optimize --start missing" 3 "$build/optimize" --start "$tmp/no/such/start.txt" --gens 1
 
+# ------------------------------------------- output files (issue 35)
+# every tool that writes (simulate, walk, report, optimize --out, --checkpoint,
+# --verify, --log, gait optimize, results --out): a missing directory, a
+# symbolic link, a fifo, a directory and an unwritable file are refused
+# before any work (exit 3, the path named) and are still what they were; a
+# character device is written into, never replaced; a failed final write
+# (a /dev/full) is exit 3 with no success message (examples/outfile.h)
+od=$tmp/outs
+mkdir "$od" "$od/dir"
+printf 'kept\n' >"$od/target"
+ln -s target "$od/link"
+mkfifo "$od/fifo"
+to=
+if command -v timeout >/dev/null 2>&1; then to="timeout 120"; fi # a fifo used to block
+if [ "$(id -u)" -eq 0 ]; then
+    # a tool that replaced a device would replace the system's: copies of them
+    devnull= devfull=
+    if mknod "$od/null" c 1 3 2>/dev/null && mknod "$od/full" c 1 7 2>/dev/null &&
+       echo x >"$od/null" 2>/dev/null; then devnull=$od/null devfull=$od/full
+    else echo "test_cli: mknod failed: the device cases are not checked"; fi
+    # root may write any file: a file of a tree where nothing can be created
+    ro=; if [ -f /proc/version ]; then ro=/proc/version; fi
+else
+    devnull=/dev/null devfull=/dev/full
+    printf 'kept\n' >"$od/ro"
+    chmod 444 "$od/ro"
+    ro=$od/ro
+fi
+[ -n "$ro" ] && cp "$ro" "$od/ro.before"
+opt1="--gens 1 --pop 4 --threads 1 --duration 0.2"
+out_sim() { $to "$gait" simulate --duration 0.2 --quiet --csv "$1"; }
+out_walk() { $to "$build/walk" --duration 0.5 --quiet --csv "$1" --svg "$od/w.svg"; }
+out_report() { $to "$gait" report --duration 0.5 --quiet --svg "$od/r.svg" --csv "$1"; }
+out_out() { $to "$build/optimize" $opt1 --out "$1"; }
+out_ckpt() { $to "$build/optimize" $opt1 --checkpoint "$1"; }
+out_verify() { $to "$build/optimize" $opt1 --verify "$1"; }
+out_log() { $to "$build/optimize" $opt1 --log "$1"; }
+out_gaitopt() { $to "$gait" optimize $opt1 --checkpoint "$1"; }
+for t in sim walk report out ckpt verify log gaitopt; do
+    check "$t: output in a missing directory" 3 out_$t "$od/nodir/x"
+    expect "$t: the path and the reason, before any work" "grep -q 'cannot write .*$od/nodir/x: cannot create a file in $od/nodir: No such file' '$tmp/err' && grep -q 'nothing was' '$tmp/err' && ! grep -q '^gen \|^wrote\|reached the duration' '$tmp/out' '$tmp/err'"
+    check "$t: output a symbolic link" 3 out_$t "$od/link"
+    expect "$t: the link and its file kept" "[ -L '$od/link' ] && [ \"\$(cat '$od/target')\" = kept ] && grep -q 'symbolic link' '$tmp/err'"
+    check "$t: output a fifo" 3 out_$t "$od/fifo"
+    expect "$t: the fifo kept" "[ -p '$od/fifo' ] && grep -q 'not a regular file (a fifo' '$tmp/err'"
+    check "$t: output a directory" 3 out_$t "$od/dir"
+    expect "$t: the directory kept" "[ -d '$od/dir' ] && [ -z \"\$(ls -A '$od/dir')\" ] && grep -q 'a directory' '$tmp/err'"
+    if [ -n "$ro" ]; then
+        check "$t: output an unwritable file" 3 out_$t "$ro"
+        expect "$t: the unwritable file kept" "cat '$ro' | cmp -s - '$od/ro.before'"
+    fi
+    if [ -n "$devnull" ]; then
+        check "$t: output a character device" 0 out_$t "$devnull"
+        expect "$t: the device written into, not replaced" "[ -c '$devnull' ]"
+        check "$t: a failed final write (a full device)" 3 out_$t "$devfull"
+        expect "$t: the failure said, the device kept" "[ -c '$devfull' ] && grep -q 'failed.*No space left' '$tmp/err'"
+        expect "$t: no success message" "! grep -q '^best vector: $devfull\|^checkpoint: $devfull\|^wrote \|: $devfull\$' '$tmp/out'"
+    fi
+    expect "$t: no temporary file left" "[ -z \"\$(ls '$od' | grep tmp)\" ]"
+done
+# a regular file is replaced whole, with its permissions
+printf 'old\n' >"$od/best.txt"
+chmod 640 "$od/best.txt"
+check "optimize --out over a file" 0 out_out "$od/best.txt"
+expect "the file replaced, its mode kept" "grep -q '^# gait optimize: best objective' '$od/best.txt' && [ \"\$(stat -c %a '$od/best.txt')\" = 640 ]"
+# the issue's commands
+check "gait optimize --out nodir/best.txt" 3 "$gait" optimize $opt1 --out "$od/nodir/best.txt"
+expect "no success message" "! grep -q '^best vector' '$tmp/out'"
+check "gait optimize --checkpoint nodir/c.ckpt" 3 "$gait" optimize $opt1 --checkpoint "$od/nodir/c.ckpt"
+expect "no resume hint" "! grep -q 'continue with --resume' '$tmp/out'"
+# results --out DIR: the directory, and each file in it
+res() { $to "$build/results" --quiet --no-presets --duration 0.5 --out "$1" lv:0:0:; }
+check "results --out a file" 3 res "$od/target"
+expect "results: not a directory, before any work" "grep -q 'is not a directory (nothing was evaluated)' '$tmp/err' && [ \"\$(cat '$od/target')\" = kept ]"
+check "results --out in a missing directory" 3 res "$od/nodir/deeper"
+mkdir "$od/res"
+ln -s ../target "$od/res/results.md"
+check "results: results.md a symbolic link" 3 res "$od/res"
+expect "results: the link named and kept" "grep -q 'results.md: a symbolic link' '$tmp/err' && [ -L '$od/res/results.md' ] && [ \"\$(cat '$od/target')\" = kept ]"
+rm "$od/res/results.md"
+mkfifo "$od/res/results.csv"
+check "results: results.csv a fifo" 3 res "$od/res"
+expect "results: the fifo kept" "[ -p '$od/res/results.csv' ]"
+rm "$od/res/results.csv"
+check "results into the directory" 0 res "$od/res"
+expect "results: written, no temporary file" "[ -s '$od/res/results.md' ] && [ -z \"\$(ls '$od/res' | grep tmp)\" ]"
+
 echo "test_cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
