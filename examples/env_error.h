@@ -80,9 +80,31 @@ static int env_error(FILE *f, const char *prefix, const gait_env *env)
     return 1;
 }
 
+/* An input with no "name value" line (nothing, or blank lines and comments
+ * only) would run the default gait or model unchanged without a word (an
+ * empty pipe: gait presets --show nope | gait eval --params -), so the tools
+ * refuse it: prints "PREFIX: PATH: empty ..." and returns 1 if text is such
+ * an input (is_model: a model file, else a parameter file), 0 otherwise. */
+static int input_empty(FILE *f, const char *prefix, const char *path, const char *text, size_t len,
+                       int is_model)
+{
+    size_t i = 0;
+    while (i < len) {
+        while (i < len && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r')) i++;
+        if (i < len && text[i] != '\n' && text[i] != '#') return 0; /* a line with a word */
+        while (i < len && text[i] != '\n') i++;
+        i++;
+    }
+    fprintf(f, "%s: %s: empty %s: no \"name value\" line (%s): it would change nothing, so it is "
+            "refused\n", prefix, strcmp(path, "-") ? path : "standard input",
+            is_model ? "model file" : "parameter file", len ? "blank lines and comments only" : "no text");
+    return 1;
+}
+
 /* Parses a model file's text (path names it in messages) over *sp with
  * gait_spec_parse and checks the result with gait_spec_invalid. Prints
- * "PREFIX: PATH:LINE: REASON" and returns 3 for a parse error, "PREFIX: PATH:
+ * "PREFIX: PATH:LINE: REASON" and returns 3 for a parse error (or an empty
+ * file, input_empty), "PREFIX: PATH:
  * model field F out of range (allowed: R)" and returns 2 for a field out of
  * range (the tools' exit codes, docs/cli.md); 0 for a good model. */
 static int model_error(FILE *f, const char *prefix, const char *path, const char *text, size_t len,
@@ -90,6 +112,7 @@ static int model_error(FILE *f, const char *prefix, const char *path, const char
 {
     int line = 0, st;
     const char *why = NULL, *field, *range = NULL;
+    if (input_empty(f, prefix, path, text, len, 1)) return 3;
     st = gait_spec_parse(text, len, sp, &line, &why);
     if (st != GAIT_OK) {
         fprintf(f, "%s: %s:%d: %s\n", prefix, path, line, why ? why : gait_status_string(st));

@@ -215,9 +215,14 @@ static int load_params(const char *verb, const char *path, double *p)
     size_t len;
     int line = 0, st;
     const char *why = NULL;
-    char *text = slurp(path, &len);
+    char prefix[64], *text = slurp(path, &len);
     if (!text) {
         fprintf(stderr, "%s %s: cannot read %s: %s\n", prog, verb, path, strerror(errno));
+        return EXIT_FILE;
+    }
+    snprintf(prefix, sizeof prefix, "%s %s", prog, verb);
+    if (input_empty(stderr, prefix, path, text, len, 0)) {
+        free(text);
         return EXIT_FILE;
     }
     st = gait_params_parse_why(text, len, p, &line, &why);
@@ -285,7 +290,8 @@ static const char common_help[] =
 "environment is the base that the other options change):\n"
 "  --preset NAME      a shipped gait with its environment (gait presets)\n"
 "  --params FILE      \"name value\" lines over the preset or the default gait\n"
-"                     (gait presets --show NAME writes one); - = stdin\n"
+"                     (gait presets --show NAME writes one); - = stdin;\n"
+"                     an empty one (no \"name value\" line) is refused\n"
 "  --incline DEG      ground slope in degrees, uphill + (default 0)\n"
 "  --load KG          backpack mass in kg (default 0)\n"
 "  --speed M/S        target speed of J_vel in m/s (default 1.5)\n"
@@ -299,7 +305,8 @@ static const char common_help[] =
 "                     simulated second)\n"
 "  --integrator NAME  dopri5 (default) or rkc (docs/integrator.md)\n"
 "  --model FILE       the model's constants: \"name value\" lines over model.md's\n"
-"                     (gait model --show writes them all; docs/spec.md); - = stdin\n"
+"                     (gait model --show writes them all; docs/spec.md); - = stdin;\n"
+"                     an empty one is refused\n"
 "  --push F:T[:D]     push the trunk with F N forward (negative: backward)\n"
 "                     from T s for D s (default 0.1); --env push_fx=...\n"
 "  --env KEY=VALUE    any gait_env field in SI units (radians for incline)\n";

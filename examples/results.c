@@ -262,6 +262,10 @@ static int add_extra(condition *c, const char *arg)
             fprintf(stderr, "results: %s: cannot read %s: %s\n", c->name, f[3], strerror(errno));
             return -1;
         }
+        if (input_empty(stderr, "results", f[3], text, len, 0)) {
+            free(text);
+            return -1;
+        }
         st = gait_params_parse(text, len, c->params, &line);
         free(text);
         if (st != GAIT_OK) {

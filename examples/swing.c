@@ -99,6 +99,10 @@ int main(int argc, char **argv)
                 mfile = argv[i];
                 continue;
             }
+            if (input_empty(stderr, "swing", argv[i], text, len, 0)) {
+                free(text);
+                return 3;
+            }
             st = gait_params_parse_why(text, len, p, &line, &why);
             free(text);
             if (st != GAIT_OK) {

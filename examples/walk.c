@@ -335,6 +335,10 @@ static int load_params(const options *o, double *p)
         fprintf(stderr, "walk: cannot read %s: %s\n", o->params_file, strerror(errno));
         return EXIT_FILE;
     }
+    if (input_empty(stderr, "walk", o->params_file, text, len, 0)) {
+        free(text);
+        return EXIT_FILE;
+    }
     st = gait_params_parse_why(text, len, p, &line, &why);
     if (st != GAIT_OK) {
         /* the library's reason is a static text: the line is quoted here */

@@ -331,6 +331,37 @@ check "optimize --bogus" 2 "$build/optimize" --bogus
 expect "optimize names the unknown option" "grep -q \"unknown option '--bogus'\" '$tmp/err'"
 check "optimize --start missing" 3 "$build/optimize" --start "$tmp/no/such/start.txt" --gens 1
 
+# ------------------------------------- empty input is not the default (issue 35)
+# an empty parameter or model input (nothing, or blank lines and comments
+# only: an empty pipe) is exit 3 with its own message, for every verb
+: >"$tmp/empty.txt"
+printf '# only a comment\n\n   \n' >"$tmp/comments.txt"
+for v in eval simulate stability converge optimize report; do
+    case $v in
+    simulate) set -- --duration 0.1 --csv "$tmp/e.csv" ;;
+    stability) set -- --quick --cap 0.1 ;;
+    optimize) set -- --gens 1 --pop 4 --duration 0.1 ;;
+    *) set -- --duration 0.1 ;;
+    esac
+    check "$v --params - (empty)" 3 sh -c '"$0" "$@" --params - </dev/null' "$gait" "$v" "$@"
+    expect "$v: the empty input named" "grep -q 'standard input: empty parameter file: no \"name value\" line (no text)' '$tmp/err'"
+    check "$v --params (comments only)" 3 "$gait" "$v" "$@" --params "$tmp/comments.txt"
+    expect "$v: comments only said" "grep -q 'comments.txt: empty parameter file: .*blank lines and comments only' '$tmp/err'"
+    if [ "$v" != optimize ] && [ "$v" != report ]; then # --model - is not passed on to a helper
+        check "$v --model - (empty)" 3 sh -c '"$0" "$@" --model - </dev/null' "$gait" "$v" "$@"
+        expect "$v: the empty model named" "grep -q 'standard input: empty model file' '$tmp/err'"
+    fi
+    check "$v --model (empty file)" 3 "$gait" "$v" "$@" --model "$tmp/empty.txt"
+    expect "$v: the empty model file named" "grep -q 'empty.txt: empty model file: no \"name value\" line (no text)' '$tmp/err'"
+done
+check "model --check (empty file)" 3 "$gait" model --check --model "$tmp/empty.txt"
+check "model --show --model - (empty)" 3 sh -c '"$0" model --show --model - </dev/null' "$gait"
+check "the issue's pipe" 3 sh -c '"$0" presets --show nope 2>/dev/null | "$0" eval --params -' "$gait"
+check "walk --params (empty)" 3 "$build/walk" --params "$tmp/empty.txt" --csv "$tmp/w.csv" --svg "$tmp/w.svg"
+check "walk --model (comments only)" 3 "$build/walk" --model "$tmp/comments.txt" --csv "$tmp/w.csv" --svg "$tmp/w.svg"
+check "swing --params (empty)" 3 "$build/swing" --params "$tmp/empty.txt"
+check "optimize --model (empty)" 3 "$build/optimize" --model "$tmp/empty.txt" --gens 1
+
 # ------------------------------------------- output files (issue 35)
 # every tool that writes (simulate, walk, report, optimize --out, --checkpoint,
 # --verify, --log, gait optimize, results --out): a missing directory, a
