@@ -39,6 +39,11 @@ static void env_error_value(const gait_env *env, const char *field, char *buf, s
         {"max_steps", offsetof(gait_env, max_steps), 1},
         {"max_evals", offsetof(gait_env, max_evals), 1},
         {"integrator", offsetof(gait_env, integrator), 1},
+        {"push_fx", offsetof(gait_env, push_fx), 0},
+        {"push_fy", offsetof(gait_env, push_fy), 0},
+        {"push_start", offsetof(gait_env, push_start), 0},
+        {"push_duration", offsetof(gait_env, push_duration), 0},
+        {"locate_events", offsetof(gait_env, locate_events), 1},
     };
     size_t i;
     snprintf(buf, cap, "?");

@@ -308,7 +308,8 @@ static const char common_help[] =
 "                     (gait model --show writes them all; docs/spec.md); - = stdin;\n"
 "                     an empty one is refused\n"
 "  --push F:T[:D]     push the trunk with F N forward (negative: backward)\n"
-"                     from T s for D s (default 0.1); --env push_fx=...\n"
+"                     from T s for D s (default 0.1); --env push_fx=...; the\n"
+"                     header records it; a push with no effect is named\n"
 "  --env KEY=VALUE    any gait_env field in SI units (radians for incline)\n";
 
 /* Takes a common option at argv[*i] (advancing *i past its value). Returns
@@ -524,10 +525,57 @@ static int make_gait(const char *verb, gaitspec *g, double *p, gait_env *env,
     return check_env(verb, env);
 }
 
+/* 1 if env has a push (any of its fields set: --push, --env push_...). */
+static int has_push(const gait_env *env)
+{
+    return env->push_fx != 0.0 || env->push_fy != 0.0 || env->push_start != 0.0 ||
+           env->push_duration != 0.0;
+}
+
+/* "push F N forward[, F N up] from T s for D s" into buf. */
+static const char *push_text(const gait_env *env, char *buf, size_t cap)
+{
+    char up[64] = "";
+    if (env->push_fy != 0.0) snprintf(up, sizeof up, ", %g N up", env->push_fy);
+    snprintf(buf, cap, "push %g N forward%s from %g s for %g s", env->push_fx, up, env->push_start,
+             env->push_duration);
+    return buf;
+}
+
+static void print_push(FILE *f, const gait_env *env)
+{
+    char buf[160];
+    fputs(push_text(env, buf, sizeof buf), f);
+}
+
 static void print_env(FILE *f, const gait_env *env)
 {
     fprintf(f, "incline %g deg, load %g kg, duration %g s, target %g m/s", env->incline * GX_DEG,
             env->load, env->duration, env->target_speed);
+    if (has_push(env)) {
+        fprintf(f, "; ");
+        print_push(f, env);
+    }
+}
+
+/* A push that cannot change the run is named, on stderr (the run goes on):
+ * no force, no duration, or a start at or after the end of the run at
+ * run_end s. */
+static void push_note(const char *verb, const gait_env *env, double run_end)
+{
+    const char *why;
+    char end[64] = "";
+    if (!has_push(env)) return;
+    if (env->push_fx == 0.0 && env->push_fy == 0.0) why = "has no effect: its force is 0";
+    else if (env->push_duration == 0.0) why = "has no effect: it lasts 0 s";
+    else if (env->push_start >= run_end) why = "has no effect: it starts at or after the end of the run";
+    else if (env->push_start + env->push_duration > run_end) why = "is cut short by the end of the run";
+    else return;
+    if (env->push_start >= run_end || env->push_start + env->push_duration > run_end)
+        snprintf(end, sizeof end, " at %g s", run_end);
+    fprintf(stderr, "%s %s: note: the ", prog, verb);
+    print_push(stderr, env);
+    fprintf(stderr, " %s%s\n", why, end);
 }
 
 /* Help asked for? */
@@ -608,6 +656,8 @@ static void print_result_json(FILE *f, const char *source, const gait_env *env, 
     fprintf(f, ", \"incline_deg\": %.17g, \"load_kg\": %.17g, \"duration\": %.17g, "
                "\"target_speed\": %.17g,\n", env->incline * GX_DEG, env->load, env->duration,
             env->target_speed);
+    fprintf(f, " \"push_fx\": %.17g, \"push_fy\": %.17g, \"push_start\": %.17g, \"push_duration\": %.17g,\n",
+            env->push_fx, env->push_fy, env->push_start, env->push_duration);
     fprintf(f, " \"objective\": %.17g, \"j_fail\": %.17g, \"j_vel\": %.17g, \"j_head\": %.17g, "
                "\"j_effort\": %.17g,\n", r->objective, r->j_fail, r->j_vel, r->j_head, r->j_effort);
     fprintf(f, " \"end\": \"%s\", \"t_end\": %.17g, \"t_fall\": %.17g, \"distance\": %.17g, "
@@ -686,6 +736,7 @@ static int cmd_eval(int argc, char **argv)
         }
     }
     if ((st = make_gait("eval", &g, p, &env, source, sizeof source)) != 0) return st;
+    push_note("eval", &env, env.duration);
     st = run_gait(p, &env, g.has_model ? &g.spec : NULL, &r, &sd, &wall, 1);
     if (st < 0) {
         errmsg("eval", "%s", "out of memory");
@@ -799,6 +850,7 @@ static int cmd_stability(int argc, char **argv)
         }
     }
     if ((st = make_gait("stability", &g, p, &env, source, sizeof source)) != 0) return st;
+    push_note("stability", &env, cap);
     work = malloc(2 * sizeof *work);
     if (!work) {
         errmsg("stability", "%s", "out of memory");
@@ -806,8 +858,13 @@ static int cmd_stability(int argc, char **argv)
     }
     t0 = now_s();
     if (!tsv) {
-        printf("gait %s stability: %s; incline %g deg, load %g kg\n", gait_version(), source,
+        printf("gait %s stability: %s; incline %g deg, load %g kg", gait_version(), source,
                env.incline * GX_DEG, env.load);
+        if (has_push(&env)) {
+            printf("; ");
+            print_push(stdout, &env);
+        }
+        printf("\n");
         printf("walks (cap %g s):\n", cap);
     }
     for (k = 0; k < 3; k++) {
@@ -979,6 +1036,7 @@ static int cmd_converge(int argc, char **argv)
         }
     }
     if ((st = make_gait("converge", &g, p, &env, source, sizeof source)) != 0) return st;
+    push_note("converge", &env, env.duration);
     sim = malloc(sizeof *sim);
     if (!sim) {
         errmsg("converge", "%s", "out of memory");
@@ -1246,6 +1304,12 @@ static int cmd_simulate(int argc, char **argv)
                     (double)k0 / rate, (double)k1 / rate, nf, so.fps, nf - 1);
             return EXIT_USAGE;
         }
+    }
+    if (!quiet) push_note("simulate", &env, env.duration);
+    if (has_push(&env)) { /* the files' headers and the summary name it */
+        char buf[160];
+        size_t n = strlen(source);
+        snprintf(source + n, sizeof source - n, "; %s", push_text(&env, buf, sizeof buf));
     }
     if (to_given && t_to > env.duration && !quiet)
         fprintf(stderr, "%s simulate: note: --to %g s is after the end of the run: the window ends "
@@ -1569,6 +1633,15 @@ static int translate(const char *verb, int argc, char **argv, int to_optimize, c
         if (!strcmp(argv[i], "--model")) model_given = 1;
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
+        if (!strcmp(a, "--push") ||
+            (to_optimize && i + 1 < argc && !strcmp(a, "--env") && !strncmp(argv[i + 1], "push_", 5))) {
+            fprintf(stderr, "%s %s: %s is not an option of %s: %s (gait eval, simulate, stability and "
+                    "converge take it)\n", prog, verb, a[2] == 'p' ? "--push" : "--env push_...", verb,
+                    to_optimize ? "a search scores runs without a push, and its checkpoint would not "
+                                  "record one"
+                                : "the report compares strides with unperturbed walking");
+            return EXIT_USAGE;
+        }
         if (i + 1 < argc && !strcmp(a, "--model") && !strcmp(argv[i + 1], "-")) {
             errmsg(verb, "%s", "--model - (standard input) is not passed on to the helper "
                    "program: give a file");
@@ -1650,7 +1723,8 @@ static const char optimize_help[] =
 "                     h_init (1e-4 s) adds --env h_init=h_max, unless given\n"
 "  --incline DEG, --load KG, --speed M/S, --duration S are passed on; so is\n"
 "  every other option (--pop, --seed, --gens, --threads, --out, --checkpoint,\n"
-"  --resume, --log, ...: gait-optimize --help lists them). Without --gens a\n"
+"  --resume, --log, ...: gait-optimize --help lists them; --push and --env\n"
+"  push_... are refused: a search scores runs without a push). Without --gens a\n"
 "  search runs until a stop rule, up to 1000 generations (about an hour);\n"
 "  --gens 3 is a quick look (about 10-20 s).\n"
 "  The files named by --params, --preset, --model, --start and --resume are\n"
@@ -1673,7 +1747,8 @@ static const char report_help[] =
 "                     --model FILE)\n"
 "  --params FILE, --model FILE, --incline DEG, --load KG, --duration S,\n"
 "  --csv FILE, --svg FILE, --quiet and any other option are passed on to gait-walk\n"
-"  (gait-walk --help lists what it accepts). The --params, --model and\n"
+"  (gait-walk --help lists what it accepts; --push is refused: the report\n"
+"  compares unperturbed strides). The --params, --model and\n"
 "  --preset files are checked here first (exit 3 with the reason, as in\n"
 "  gait eval).\n"
 "  The helper is looked for in $GAIT_WALK, next to this program (as\n"

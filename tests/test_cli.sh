@@ -331,6 +331,46 @@ check "optimize --bogus" 2 "$build/optimize" --bogus
 expect "optimize names the unknown option" "grep -q \"unknown option '--bogus'\" '$tmp/err'"
 check "optimize --start missing" 3 "$build/optimize" --start "$tmp/no/such/start.txt" --gens 1
 
+# --push (issue 35): taken by eval, simulate, stability and converge (their
+# --help and the man page say so), refused by optimize and report; a value
+# out of range is named with it; a push with no effect is named; the text
+# header, the JSON and simulate's CSV header record it
+for v in eval simulate stability converge; do
+    check "$v --help" 0 "$gait" "$v" --help
+    expect "$v --help lists --push" "grep -q '^  --push F:T\[:D\]' '$tmp/out'"
+done
+check "report --push: refused" 2 "$gait" report --push 100:1 --duration 1
+expect "report says why" "grep -q 'report: --push is not an option of report' '$tmp/err'"
+check "optimize --push: refused" 2 "$gait" optimize --push 100:1 --gens 1
+expect "optimize says why" "grep -q 'optimize: --push is not an option of optimize' '$tmp/err'"
+check "optimize --env push_fx: refused" 2 "$gait" optimize --env push_fx=100 --gens 1
+expect "docs/gait.1: --push for the four verbs only" "grep -A16 'push \" F:T' docs/gait.1 | grep -q 'refuse it'"
+check "eval --push out of range (force)" 2 "$gait" eval --push 200000:1 --duration 1
+expect "the force's value" "grep -q 'push_fx = 200000 is outside \[-1e5, 1e5\] N' '$tmp/err'"
+check "eval --push out of range (start)" 2 "$gait" eval --push 100:5000 --duration 1
+expect "the start's value" "grep -q 'push_start = 5000 is outside \[0, 3600\] s' '$tmp/err'"
+check "eval --push after the end" 0 "$gait" eval --push 100:2 --duration 1
+expect "no effect: after the end" "grep -q 'eval: note: the push 100 N forward from 2 s for 0.1 s has no effect: it starts at or after the end of the run at 1 s' '$tmp/err'"
+check "eval --push of zero duration" 0 "$gait" eval --push 100:0.5:0 --duration 1
+expect "no effect: 0 s" "grep -q 'note: the push .* has no effect: it lasts 0 s' '$tmp/err'"
+check "eval --push of zero force" 0 "$gait" eval --push 0:0.5 --duration 1
+expect "no effect: no force" "grep -q 'note: the push .* has no effect: its force is 0' '$tmp/err'"
+check "simulate --push after the end" 0 "$gait" simulate --push 100:2 --duration 1 --csv "$tmp/p.csv"
+expect "simulate names it" "grep -q 'simulate: note: the push .* has no effect' '$tmp/err'"
+check "stability --push of zero duration" 0 "$gait" stability --quick --cap 1 --push 100:0.5:0
+expect "stability names it" "grep -q 'stability: note: the push .* has no effect: it lasts 0 s' '$tmp/err'"
+check "eval --push (a push in the run)" 0 "$gait" eval --push 150:0.5 --duration 1
+expect "the text header records the push" "head -1 '$tmp/out' | grep -q '; push 150 N forward from 0.5 s for 0.1 s\$'"
+expect "an applied push is not noted" "[ ! -s '$tmp/err' ]"
+check "eval --push --json" 0 "$gait" eval --push 150:0.5 --duration 1 --json
+expect "the JSON records the push" "grep -q '\"push_fx\": 150, \"push_fy\": 0, \"push_start\": 0.5, \"push_duration\": 0.1' '$tmp/out'"
+check "eval --json without a push" 0 "$gait" eval --duration 0.2 --json
+expect "the JSON has push 0" "grep -q '\"push_fx\": 0, \"push_fy\": 0, \"push_start\": 0, \"push_duration\": 0,' '$tmp/out'"
+check "simulate --push" 0 "$gait" simulate --push 150:0.5 --duration 1 --quiet --csv "$tmp/p.csv"
+expect "the CSV header records the push" "head -1 '$tmp/p.csv' | grep -q 'simulate: the default gait; push 150 N forward from 0.5 s for 0.1 s;'"
+check "stability --push" 0 "$gait" stability --quick --cap 1 --push 150:0.5
+expect "the stability header records the push" "head -1 '$tmp/out' | grep -q '; push 150 N forward from 0.5 s for 0.1 s\$'"
+
 # ------------------------------------- empty input is not the default (issue 35)
 # an empty parameter or model input (nothing, or blank lines and comments
 # only: an empty pipe) is exit 3 with its own message, for every verb
