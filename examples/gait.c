@@ -15,7 +15,8 @@
  * (or stopped at a joint range or the integrator gave up), 2 bad command
  * line or environment, 3 a file could not be read, parsed or written, 4 a
  * budget (--max-evals, max_steps, h_min) stopped the run before its end, 5
- * out of memory, 127 a helper program was not found; `optimize` and `report`
+ * out of memory, 6 (stability) walks but a converged multiplier is not
+ * shown, 127 a helper program was not found; `optimize` and `report`
  * otherwise pass on the helper's own exit code.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -776,15 +777,24 @@ static const char stability_help[] =
 "  --quick            the walk times only\n"
 "  --tsv              one tab-separated line: the figures of the text output\n"
 "%s"
-"exit: 0 stable: walks the cap under all three, and the three multiplier\n"
-"      estimates are below 0.95 and within 0.1 of each other (with --quick:\n"
-"      walks the cap), 1 otherwise, 2 bad option or environment, 3 file\n";
+"The verdict says what holds and what is not shown:\n"
+"  stable             walks the cap under all three, and the three multiplier\n"
+"                     estimates agree (within 0.1) below 0.95: exit 0\n"
+"  walks ...; not shown: a converged multiplier (the estimates differ, or\n"
+"                     a push of the estimate fell), a multiplier below 0.95,\n"
+"                     or push recovery (the reference run fell): exit 6\n"
+"  falls              under one of the three settings: exit 1\n"
+"exit: 0 stable (with --quick: walks the cap under all three), 1 falls under\n"
+"      one of them, 2 bad option or environment, 3 file unreadable or\n"
+"      invalid, 5 out of memory, 6 walks the cap under all three but a\n"
+"      converged multiplier below 0.95 (or push recovery) is not shown\n";
 
 /* The verdict "stable" (docs/stability.md): walks the cap under all three
  * settings, and the three multiplier estimates are below 1 with a margin and
  * agree with each other (the estimate has converged). */
 #define STABLE_MULT 0.95
 #define STABLE_SPREAD 0.10
+#define EXIT_NOT_SHOWN 6 /* walks the cap, but the multiplier is not shown converged below STABLE_MULT */
 
 /* The three integrator settings of the walk-time check. */
 static void walk_env(const gait_env *base, int k, double cap, gait_env *e)
@@ -807,7 +817,9 @@ static int cmd_stability(int argc, char **argv)
     gait_multiplier m[3];
     gait_push push;
     char source[512];
-    int i, k, st, tsv = 0, quick = 0, nstrides = 8, ok = 1;
+    int i, k, st, tsv = 0, quick = 0, nstrides = 8, walks = 1, fell_mult = 0, conv = 1, below = 1;
+    int push_ok = 1, rc;
+    char why[256] = "";
     long v;
     memset(&g, 0, sizeof g);
     for (i = 1; i < argc; i++) {
@@ -875,7 +887,7 @@ static int cmd_stability(int argc, char **argv)
         gait_sim_run(&work[0]);
         gait_sim_result(&work[0], &r);
         walked_s[k] = r.end_reason == GAIT_END_TIME ? cap : r.t_end;
-        if (walked_s[k] < cap) ok = 0;
+        if (walked_s[k] < cap) walks = 0;
         if (!tsv)
             printf("  %-18s %s at %.2f s, %.4f m/s\n", walk_name[k],
                    r.end_reason == GAIT_END_TIME ? "walked" : end_text(&r), walked_s[k], r.speed);
@@ -893,16 +905,17 @@ static int cmd_stability(int argc, char **argv)
             e.rtol = mrtol[k];
             st = gait_stability_multiplier(p, &e, &g.spec, settle, mpush[k], nstrides, work, &m[k]);
             mult[k] = st == GAIT_OK ? m[k].multiplier : -1.0;
-            if (!(mult[k] >= 0 && mult[k] < STABLE_MULT)) ok = 0;
+            if (mult[k] < 0) fell_mult = 1;
+            else if (!(mult[k] < STABLE_MULT)) below = 0;
         }
         /* converged: the three estimates agree */
-        if (fabs(mult[0] - mult[1]) > STABLE_SPREAD || fabs(mult[0] - mult[2]) > STABLE_SPREAD ||
-            fabs(mult[1] - mult[2]) > STABLE_SPREAD)
-            ok = 0;
+        if (fell_mult || fabs(mult[0] - mult[1]) > STABLE_SPREAD ||
+            fabs(mult[0] - mult[2]) > STABLE_SPREAD || fabs(mult[1] - mult[2]) > STABLE_SPREAD)
+            conv = 0;
         st = gait_stability_push(p, &env, &g.spec, settle, 20.0, 2000.0, 5.0, work, &push);
         if (st != GAIT_OK) {
             push.forward = push.backward = -1.0;
-            ok = 0;
+            push_ok = 0;
         }
         if (!tsv) {
             printf("largest Floquet multiplier (decay of a 0.1 s push at right mid-swing after "
@@ -933,10 +946,48 @@ static int cmd_stability(int argc, char **argv)
         for (k = 0; k < 3; k++) printf("\t%.2f", walked_s[k]);
         for (k = 0; k < 3; k++) printf("\t%.3f", mult[k]);
         printf("\t%.0f\t%.0f\n", push.forward, push.backward);
-    } else {
-        printf("verdict: %s (%.1f s wall)\n", ok ? "stable" : "NOT stable", now_s() - t0);
     }
-    return ok ? 0 : EXIT_FELL;
+    /* the verdict: what holds, and what is not shown */
+    if (!walks) {
+        size_t n = 0;
+        rc = EXIT_FELL;
+        for (k = 0; k < 3; k++)
+            if (walked_s[k] < cap && n < sizeof why)
+                n += (size_t)snprintf(why + n, sizeof why - n, "%s%s at %.2f s", n ? ", " : "",
+                                      walk_name[k], walked_s[k]);
+    } else if (quick || (conv && below && push_ok)) {
+        rc = 0;
+    } else {
+        double lo = mult[0], hi = mult[0];
+        for (k = 1; k < 3; k++) {
+            if (mult[k] < lo) lo = mult[k];
+            if (mult[k] > hi) hi = mult[k];
+        }
+        rc = EXIT_NOT_SHOWN;
+        if (fell_mult)
+            snprintf(why, sizeof why, "a converged multiplier (the run of an estimate fell after its push)");
+        else if (!conv)
+            snprintf(why, sizeof why, "a converged multiplier (the three estimates %.3f, %.3f, %.3f differ "
+                     "by %.3f, more than %.2f)", mult[0], mult[1], mult[2], hi - lo, STABLE_SPREAD);
+        else if (!below)
+            snprintf(why, sizeof why, "a multiplier below %.2f (the three estimates agree at %.3f, %.3f, "
+                     "%.3f)", STABLE_MULT, mult[0], mult[1], mult[2]);
+        else snprintf(why, sizeof why, "push recovery (the reference run fell before the push)");
+    }
+    if (!tsv) {
+        if (rc == EXIT_FELL)
+            printf("verdict: falls: %s (the cap is %g s)", why, cap);
+        else if (quick)
+            printf("verdict: walks %g s under all three settings (--quick: the multiplier and the pushes "
+                   "are not measured)", cap);
+        else if (rc == 0)
+            printf("verdict: stable: walks %g s under all three settings, and the three multiplier "
+                   "estimates agree below %.2f (%.3f, %.3f, %.3f)", cap, STABLE_MULT, mult[0], mult[1],
+                   mult[2]);
+        else printf("verdict: walks %g s under all three settings; not shown: %s", cap, why);
+        printf(" (%.1f s wall)\n", now_s() - t0);
+    }
+    return rc;
 }
 
 /* ================================================================== model */
@@ -1822,6 +1873,8 @@ static const char main_help[] =
 "  3    a file could not be read, parsed or written\n"
 "  4    a budget (--max-evals, max_steps, h_min) stopped the run: not a fall\n"
 "  5    out of memory\n"
+"  6    stability: walks the cap under all three settings, but a converged\n"
+"       multiplier below 0.95 (or push recovery) is not shown\n"
 "  127  optimize / report: the helper program was not found\n";
 
 int main(int argc, char **argv)

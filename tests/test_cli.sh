@@ -224,11 +224,24 @@ check "stability --strides 2" 2 "$gait" stability --strides 2
 # beyond a long: refused before the conversion (undefined behaviour otherwise)
 check "stability --strides 1e300" 2 "$gait" stability --strides 1e300
 check "stability --strides 4.5" 2 "$gait" stability --strides 4.5
+# the verdict (issue 35) says what holds and what is not shown: stable
+# (exit 0), walks but a converged multiplier not shown (exit 6), falls (exit
+# 1); a version-1 gait (committed files) over 5 s, so that it is quick
+v1="--params docs/runs/level/root.txt --model docs/models/v1.txt --cap 5"
+check "stability: stable" 0 "$gait" stability $v1 --settle 3 --strides 4
+expect "verdict: stable, with the estimates" "grep -q '^verdict: stable: walks 5 s under all three settings, and the three multiplier estimates agree below 0.95 (0\.[0-9]*, 0\.[0-9]*, 0\.[0-9]*)' '$tmp/out'"
+check "stability: walks, the multiplier not converged" 6 "$gait" stability $v1 --settle 4 --strides 3
+expect "verdict: what holds and what is not shown" "grep -q '^verdict: walks 5 s under all three settings; not shown: a converged multiplier (the three estimates .* differ by [0-9.]*, more than 0.10)' '$tmp/out'"
+expect "no 'NOT stable'" "! grep -q 'NOT stable' '$tmp/out'"
+check "stability: falls" 1 "$gait" stability --incline 12 --cap 20 --quick
+expect "verdict: the falls named" "grep -q '^verdict: falls: DOPRI5 rtol 1e-5 at [0-9.]* s, DOPRI5 rtol 1e-7 at [0-9.]* s, RKC rtol 1e-4 at [0-9.]* s (the cap is 20 s)' '$tmp/out'"
+check "stability --help: the verdicts and exit 6" 0 "$gait" stability --help
+expect "stability --help documents exit 6" "grep -q '6 walks the cap under all three' '$tmp/out'"
 
 # ------------------------------------------- what a new user trips on
 # one exit-code table (docs/cli.md), in gait --help too
 check "gait --help (exit codes)" 0 "$gait" --help
-for c in 0 1 2 3 4 5 127; do
+for c in 0 1 2 3 4 5 6 127; do
     expect "gait --help lists exit code $c" "grep -q '^  $c  ' '$tmp/out'"
 done
 # every verb checks its environment the same way: exit 2, the field named
@@ -322,7 +335,7 @@ fi
 for v in eval simulate presets stability converge model optimize report version; do
     expect "docs/gait.1 has verb $v" "grep -q '^\\.SS $v\$' docs/gait.1"
 done
-for c in 0 1 2 3 4 5 127; do
+for c in 0 1 2 3 4 5 6 127; do
     expect "docs/gait.1 has exit code $c" "grep -q '^\\.B $c\$' docs/gait.1"
 done
 
