@@ -3,6 +3,7 @@
 #   make                  libgait.a, libgait.so and every example, in build/
 #   make test             unit tests, archive check, example smoke runs
 #   make check            -Werror rebuild, ASan+UBSan, header as C++, valgrind,
+#                         the fuzz targets briefly (check-fuzz),
 #                         results-check (docs/ and the README table current),
 #                         same bits across compilers and platforms, installs
 #   make run              the main job: the shipped walking gait's summary
@@ -15,7 +16,8 @@
 #   make ensemble         docs/ensemble.md from the independent searches of docs/runs/ensemble/
 #                         (make ensemble-check: the committed page is current)
 #   make web              the page build/web/gait.html (docs/web.md); make check-web
-#   make fuzz             libFuzzer targets (docs/hardening.md)
+#   make fuzz             libFuzzer targets (docs/hardening.md); make check-fuzz
+#                         (in make check): each for 10 s, skipped without libFuzzer
 #   make install          PREFIX=/usr/local, DESTDIR honoured (with the man page gait.1)
 #   make check-docs       every command of README.md's and docs/cli.md's sh blocks runs
 #   make amalgamation     the library as one gait.c beside gait.h
@@ -198,6 +200,7 @@ check:
 	$(MAKE) check-valgrind
 	$(MAKE) check-bits
 	$(MAKE) check-web
+	$(MAKE) check-fuzz
 	$(MAKE) results-check
 	$(MAKE) model-study-check
 	$(MAKE) ensemble-check

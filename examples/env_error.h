@@ -20,7 +20,9 @@
 #include <string.h>
 #include "gait.h"
 
-/* Writes the value of a gait_env field, by name, into buf. */
+/* Writes the value of a gait_env field, by name, into buf ("?" for a name
+ * not in the table: tests/test_envmsg.c checks that every field of the
+ * library's table, src/env_fields.def, is in it). */
 static void env_error_value(const gait_env *env, const char *field, char *buf, size_t cap)
 {
     static const struct {
@@ -28,6 +30,7 @@ static void env_error_value(const gait_env *env, const char *field, char *buf, s
         size_t offset;
         int is_long;
     } fields[] = {
+        {"incline", offsetof(gait_env, incline), 0}, /* rad; env_error shows it in degrees */
         {"load", offsetof(gait_env, load), 0},
         {"duration", offsetof(gait_env, duration), 0},
         {"target_speed", offsetof(gait_env, target_speed), 0},

@@ -398,13 +398,11 @@ void gait_env_default(gait_env *env)
     env->integrator = GAIT_ODE_DOPRI5;
 }
 
-/* The range of every gait_env field, in declaration order: one row per field
- * (a new field is one more row). The bounds are double objects, not literals:
+/* The range of every gait_env field, in declaration order (env_fields.def:
+ * a new field is one more row there). The bounds are double objects, not literals:
  * with x87 excess precision (FLT_EVAL_METHOD 2) a literal such as 0.005 is
  * taken in long double and differs from the double 0.005 a caller stores, so
- * comparing with it would reject the default. The incline bound is the
- * double nearest pi/4, which lies below pi/4, so (-pi/4, pi/4) holds all
- * doubles up to it in magnitude. */
+ * comparing with it would reject the default. */
 enum { ENV_DOUBLE, ENV_LONG };
 enum { UPPER_FIXED, UPPER_H_MAX, ZERO_OK }; /* h_init, h_min are bounded by
                                               h_max; budgets may be 0 */
@@ -416,40 +414,10 @@ static const struct env_field {
     int lo_open, hi_open, upper;
     const char *range;
 } env_fields[] = {
-    {"incline", offsetof(gait_env, incline), ENV_DOUBLE, -0.78539816339744828,
-     0.78539816339744828, 0, 0, UPPER_FIXED, "(-pi/4, pi/4) rad"},
-    {"load", offsetof(gait_env, load), ENV_DOUBLE, 0.0, 1000.0, 0, 0, UPPER_FIXED,
-     "[0, 1000] kg"},
-    {"duration", offsetof(gait_env, duration), ENV_DOUBLE, 0.0, 3600.0, 1, 0, UPPER_FIXED,
-     "(0, 3600] s"},
-    {"target_speed", offsetof(gait_env, target_speed), ENV_DOUBLE, 0.0, 10.0, 0, 0,
-     UPPER_FIXED, "[0, 10] m/s"},
-    {"rtol", offsetof(gait_env, rtol), ENV_DOUBLE, 1e-12, 1.0, 0, 0, UPPER_FIXED,
-     "[1e-12, 1]"},
-    {"atol", offsetof(gait_env, atol), ENV_DOUBLE, 1e-15, 1.0, 0, 0, UPPER_FIXED,
-     "[1e-15, 1]"},
-    {"h_init", offsetof(gait_env, h_init), ENV_DOUBLE, 0.0, 0.0, 1, 0, UPPER_H_MAX,
-     "(0, h_max] s"},
-    {"h_min", offsetof(gait_env, h_min), ENV_DOUBLE, 0.0, 0.0, 1, 0, UPPER_H_MAX,
-     "(0, h_max] s"},
-    {"h_max", offsetof(gait_env, h_max), ENV_DOUBLE, 0.0, 0.005, 1, 0, UPPER_FIXED,
-     "(0, 0.005] s"},
-    {"max_steps", offsetof(gait_env, max_steps), ENV_LONG, 1.0, 0.0, 0, 0, ZERO_OK,
-     ">= 1, or 0 (scaled with the duration)"},
-    {"max_evals", offsetof(gait_env, max_evals), ENV_LONG, 7.0, 0.0, 0, 0, ZERO_OK,
-     ">= 7, or 0 (scaled with the duration)"},
-    {"integrator", offsetof(gait_env, integrator), ENV_LONG, GAIT_ODE_DOPRI5, GAIT_ODE_RKC, 0,
-     0, UPPER_FIXED, "0 (GAIT_ODE_DOPRI5) or 1 (GAIT_ODE_RKC)"},
-    {"push_fx", offsetof(gait_env, push_fx), ENV_DOUBLE, -1e5, 1e5, 0, 0, UPPER_FIXED,
-     "[-1e5, 1e5] N"},
-    {"push_fy", offsetof(gait_env, push_fy), ENV_DOUBLE, -1e5, 1e5, 0, 0, UPPER_FIXED,
-     "[-1e5, 1e5] N"},
-    {"push_start", offsetof(gait_env, push_start), ENV_DOUBLE, 0.0, 3600.0, 0, 0, UPPER_FIXED,
-     "[0, 3600] s"},
-    {"push_duration", offsetof(gait_env, push_duration), ENV_DOUBLE, 0.0, 3600.0, 0, 0,
-     UPPER_FIXED, "[0, 3600] s"},
-    {"locate_events", offsetof(gait_env, locate_events), ENV_LONG, 0, 1, 0, 0, UPPER_FIXED,
-     "0 (at step ends) or 1 (located in the step)"},
+#define E(name, type, lo, hi, lo_open, hi_open, upper, range) \
+    {#name, offsetof(gait_env, name), type, lo, hi, lo_open, hi_open, upper, range},
+#include "env_fields.def"
+#undef E
 };
 #define NENV_FIELD ((int)(sizeof env_fields / sizeof env_fields[0]))
 

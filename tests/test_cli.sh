@@ -394,6 +394,7 @@ for v in eval simulate stability converge optimize report; do
     simulate) set -- --duration 0.1 --csv "$tmp/e.csv" ;;
     stability) set -- --quick --cap 0.1 ;;
     optimize) set -- --gens 1 --pop 4 --duration 0.1 ;;
+    report) set -- --duration 0.1 --csv "$tmp/e.csv" --svg "$tmp/e.svg" ;;
     *) set -- --duration 0.1 ;;
     esac
     check "$v --params - (empty)" 3 sh -c '"$0" "$@" --params - </dev/null' "$gait" "$v" "$@"

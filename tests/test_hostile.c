@@ -31,6 +31,7 @@
 #include "harness.h"
 #include "fuzz/check_eval.h"
 #include "fuzz/check_parse.h"
+#include "fuzz/check_spec.h"
 
 /* Size of the gait_eval sweep (random part) and of the step-level sweep. */
 #define SWEEP_RUNS 12000
@@ -1655,8 +1656,9 @@ static void test_determinism(void)
 /* ------------------------------------------- fuzz regressions, corpus */
 
 /* Replays every file of dir through the fuzz checks: `which` 'e' (eval), 'p'
- * (parse) or 0 (by the file name's prefix "eval" / "parse"). Returns the
- * number of files, or -1 if dir cannot be opened. */
+ * (parse), 's' (spec: model text) or 0 (by the file name's prefix "eval" /
+ * "parse" / "spec"). Returns the number of files, or -1 if dir cannot be
+ * opened. */
 static long replay_dir(const char *dir, int which, failure_log *fl)
 {
     DIR *d = opendir(dir);
@@ -1672,7 +1674,8 @@ static long replay_dir(const char *dir, int which, failure_log *fl)
         const char *why;
         if (de->d_name[0] == '.') continue;
         if (!w) w = strncmp(de->d_name, "eval", 4) == 0 ? 'e'
-                    : strncmp(de->d_name, "parse", 5) == 0 ? 'p' : 0;
+                    : strncmp(de->d_name, "parse", 5) == 0 ? 'p'
+                    : strncmp(de->d_name, "spec", 4) == 0 ? 's' : 0;
         if (!w) continue;
         snprintf(path, sizeof path, "%s/%s", dir, de->d_name);
         f = fopen(path, "rb");
@@ -1684,7 +1687,8 @@ static long replay_dir(const char *dir, int which, failure_log *fl)
         data = (unsigned char *)malloc(len ? (size_t)len : 1);
         if (data && fread(data, 1, (size_t)len, f) == (size_t)len) {
             why = w == 'e' ? check_eval_input(data, (size_t)len)
-                           : check_parse_input(data, (size_t)len);
+                  : w == 's' ? check_spec_input(data, (size_t)len)
+                             : check_parse_input(data, (size_t)len);
             if (why && failure_add(fl, why)) printf("  replay %s: %s\n", path, why);
             files++;
         }
@@ -1702,12 +1706,13 @@ static void test_fuzz_replay(void)
         int which;
     } dirs[] = {{"tests/fuzz/regress", 0},
                 {"tests/fuzz/corpus/eval", 'e'},
-                {"tests/fuzz/corpus/parse", 'p'}};
+                {"tests/fuzz/corpus/parse", 'p'},
+                {"tests/fuzz/corpus/spec", 's'}};
     failure_log fl;
-    long n[3];
+    long n[4];
     int i;
     memset(&fl, 0, sizeof fl);
-    for (i = 0; i < 3; i++) {
+    for (i = 0; i < 4; i++) {
         char path[256];
         n[i] = replay_dir(dirs[i].dir, dirs[i].which, &fl);
         if (n[i] < 0) { /* run from build/ or tests/? */
@@ -1717,11 +1722,11 @@ static void test_fuzz_replay(void)
     }
     failure_report(&fl, "fuzz replay");
     CHECK(failure_total(&fl) == 0);
-    if (n[0] < 0 || n[1] < 0 || n[2] < 0)
+    if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[3] < 0)
         printf("info: fuzz replay: tests/fuzz not found from the working directory, skipped\n");
     else
-        printf("info: fuzz replay: %ld regression inputs, %ld + %ld seed inputs, %ld failures\n",
-               n[0], n[1], n[2], failure_total(&fl));
+        printf("info: fuzz replay: %ld regression inputs, %ld + %ld + %ld seed inputs (eval, parse, "
+               "spec), %ld failures\n", n[0], n[1], n[2], n[3], failure_total(&fl));
 }
 
 /* ------------------------------------------------------------- suite */

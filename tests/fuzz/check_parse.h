@@ -21,6 +21,7 @@
 #define GAIT_CHECK_PARSE_H
 
 #include <math.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -102,16 +103,29 @@ static const char *check_format_roundtrip(const double *p, size_t cap)
     return NULL;
 }
 
-/* The env keys gait.h documents (the field names of struct gait_env);
- * "integrator" (a method name) is 11. */
+/* The env keys: the library's own field table (src/env_fields.def, from
+ * which gait_env_set knows its keys), so that a new field cannot be missing
+ * here. Each key with its offset and whether it is a count (a long). */
+#define CHECK_ENV_DOUBLE 0
+#define CHECK_ENV_LONG 1
+static const struct check_env_field {
+    const char *name;
+    size_t offset;
+    int is_long;
+} check_env_fields[] = {
+#define E(name, type, lo, hi, lo_open, hi_open, upper, range) \
+    {#name, offsetof(gait_env, name), CHECK_##type},
+#include "../../src/env_fields.def"
+#undef E
+};
+#define CHECK_NENV ((int)(sizeof check_env_fields / sizeof check_env_fields[0]))
+
+/* The index of key in check_env_fields, or -1. */
 static int check_env_key(const char *key)
 {
-    static const char *const keys[] = {"incline", "load", "duration", "target_speed", "rtol",
-                                       "atol", "h_init", "h_min", "h_max", "max_steps",
-                                       "max_evals", "integrator"};
     int i;
-    for (i = 0; i < 12; i++)
-        if (strcmp(key, keys[i]) == 0) return i;
+    for (i = 0; i < CHECK_NENV; i++)
+        if (strcmp(key, check_env_fields[i].name) == 0) return i;
     return -1;
 }
 
@@ -147,21 +161,22 @@ static int check_env_value_ok(const char *value, int count)
 static const char *check_env_set(const char *key, const char *value)
 {
     gait_env env, before;
-    int st, ok, k = check_env_key(key);
+    int st, ok, k = check_env_key(key), is_long;
     gait_env_default(&env);
     before = env;
     st = gait_env_set(&env, key, value);
-    if (k == 11) {
+    if (k >= 0 && check_env_fields[k].offset == offsetof(gait_env, integrator)) {
         if (st != GAIT_OK && st != GAIT_EPARSE) return "env_set: integrator neither OK nor EPARSE";
         if (st != GAIT_OK && memcmp(&env, &before, sizeof env) != 0)
             return "env_set: env changed on error";
         return NULL;
     }
+    is_long = k >= 0 && check_env_fields[k].is_long;
     if (k < 0) {
         if (st != GAIT_EINVAL) return "env_set: unknown key not GAIT_EINVAL";
     } else if (st != GAIT_OK && st != GAIT_EPARSE) {
         return "env_set: known key gives neither OK nor EPARSE";
-    } else if ((ok = check_env_value_ok(value, k >= 9)) >= 0 && ok != (st == GAIT_OK)) {
+    } else if ((ok = check_env_value_ok(value, is_long)) >= 0 && ok != (st == GAIT_OK)) {
         return ok ? "env_set: refused a number strtod reads (white space around it allowed)"
                   : "env_set: accepted what strtod does not read as one finite number";
     }
@@ -173,15 +188,14 @@ static const char *check_env_set(const char *key, const char *value)
         /* exactly the named field may change, to strtod's (finite) value */
         gait_env expect = before;
         double v = strtod(value, NULL); /* strtod skips the leading space */
-        double *d[9];
-        d[0] = &expect.incline, d[1] = &expect.load, d[2] = &expect.duration;
-        d[3] = &expect.target_speed, d[4] = &expect.rtol, d[5] = &expect.atol;
-        d[6] = &expect.h_init, d[7] = &expect.h_min, d[8] = &expect.h_max;
+        char *at = (char *)&expect + check_env_fields[k].offset;
         if (!check_parse_finite(v)) return "env_set: accepted a non-finite value";
-        if (k < 9) *d[k] = v;
-        else if (k == 9) expect.max_steps = (long)v;
-        else expect.max_evals = (long)v;
-        if (k >= 9 && (v != floor(v) || v < 0.0)) return "env_set: accepted a bad count";
+        if (is_long) {
+            long n;
+            if (v != floor(v) || v < 0.0) return "env_set: accepted a bad count";
+            n = (long)v;
+            memcpy(at, &n, sizeof n);
+        } else memcpy(at, &v, sizeof v);
         if (memcmp(&env, &expect, sizeof env) != 0) return "env_set: not exactly the field set";
     }
     return NULL;
