@@ -1550,6 +1550,12 @@ static int run_helper(const char *argv0, const char *envvar, const char *install
     char cand[3][4096];
     int ncand = 0, k, status;
     pid_t pid;
+    /* a helper named by the environment is the one meant: not another */
+    if (over && *over && access(over, X_OK) != 0) {
+        fprintf(stderr, "%s: $%s is '%s', which cannot be run: %s (unset it to run the %s next to "
+                "%s or on PATH)\n", prog, envvar, over, strerror(errno), installed, prog);
+        return EXIT_NOTFOUND;
+    }
     if (over && *over) snprintf(cand[ncand++], sizeof cand[0], "%s", over);
     if (slash) {
         int dl = (int)(slash - argv0);
@@ -1781,7 +1787,8 @@ static const char optimize_help[] =
 "  The files named by --params, --preset, --model, --start and --resume are\n"
 "  checked here first (exit 3 with the reason, as in gait eval).\n"
 "  The helper is looked for in $GAIT_OPTIMIZE, next to this program (as\n"
-"  gait-optimize, then optimize), then on PATH.\n"
+"  gait-optimize, then optimize), then on PATH; a $GAIT_OPTIMIZE that cannot\n"
+"  be run is exit 127.\n"
 "  Outputs (--out, --checkpoint, --verify, --log) are checked by the helper\n"
 "  before the search (docs/cli.md, \"Output files\").\n"
 "exit: the helper's exit code (0 done, 2 bad option or environment, 3 an\n"
@@ -1803,7 +1810,8 @@ static const char report_help[] =
 "  --preset files are checked here first (exit 3 with the reason, as in\n"
 "  gait eval).\n"
 "  The helper is looked for in $GAIT_WALK, next to this program (as\n"
-"  gait-walk, then walk), then on PATH.\n"
+"  gait-walk, then walk), then on PATH; a $GAIT_WALK that cannot be run is\n"
+"  exit 127.\n"
 "exit: the helper's exit code, the same table as gait eval: 0 walked, 1 fell,\n"
 "      2 bad option or environment, 3 file unreadable, invalid or not\n"
 "      written, 4 stopped by a budget, 5 out of memory; 127 helper not found\n";

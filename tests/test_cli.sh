@@ -136,6 +136,10 @@ expect "report wrote its figure" "[ -s '$tmp/c.svg' ] && [ -s '$tmp/c.csv' ]"
 mkdir "$tmp/alone"
 cp "$gait" "$tmp/alone/gait"
 check "a helper that is not there" 127 env PATH=/nonexistent GAIT_WALK= "$tmp/alone/gait" report
+check "GAIT_WALK naming a missing program" 127 env GAIT_WALK="$tmp/no-such-walk" "$gait" report \
+    --duration 0.5 --quiet --csv "$tmp/gw.csv" --svg "$tmp/gw.svg"
+expect "the variable and its value named" "grep -q \"GAIT_WALK is '$tmp/no-such-walk', which cannot be run\" '$tmp/err' && [ ! -e '$tmp/gw.csv' ]"
+check "GAIT_OPTIMIZE naming a missing program" 127 env GAIT_OPTIMIZE="$tmp/no-such-opt" "$gait" optimize --gens 1
 
 # walk --band: another speed of Bovi 2011 (fast: stride length 1.6665 m);
 # medium is the default, byte for byte (the wall-time line aside)
