@@ -34,10 +34,23 @@ NODE ?= node
 
 .PHONY: web check-web check-web-node web-docs
 
+# Can $(WEB_CC) build a wasm32-wasi module (the wasi-libc sysroot, lld and
+# the wasm32 builtins)? A probe of one function that includes <stdio.h>; its
+# errors in $(WEB_DIR)/probe.log. Without it the page cannot be built: make
+# web fails with this reason, make check-web skips the page with it.
+WEB_NEEDS = Debian: apt-get install clang-14 lld-14 wasi-libc libclang-rt-14-dev-wasm32
+web_probe = mkdir -p $(WEB_DIR) && \
+    printf '\043include <stdio.h>\nint gait_web_probe(void) { return EOF; }\n' \
+        > $(WEB_DIR)/probe.c && \
+    $(WEB_CC) $(WEB_FLAGS) -o $(WEB_DIR)/probe.wasm $(WEB_DIR)/probe.c > $(WEB_DIR)/probe.log 2>&1
+web_why = $(WEB_CC) cannot build for wasm32-wasi ($$(grep -m1 -i 'error' $(WEB_DIR)/probe.log || \
+    echo "see $(WEB_DIR)/probe.log"); $(WEB_NEEDS))
+
 web: $(WEB_DIR)/gait.html
 
 $(WEB_DIR)/gait.wasm: $(WEB_SRC) $(WEB_DEPS)
 	@mkdir -p $(@D)
+	@if ! { $(web_probe); }; then echo "web: $(web_why)" >&2; exit 1; fi
 	$(WEB_CC) $(WEB_CFLAGS) $(WEB_FLAGS) -o $@ $(WEB_SRC)
 
 $(WEB_DIR)/native: tests/web/native.c examples/web/web.c examples/gaitcycle.h $(LIB_A) $(WEB_DEPS) \
@@ -63,7 +76,9 @@ $(WEB_DIR)/gait.html: examples/web/page.html examples/web/gait.js $(WEB_DIR)/gai
 # native.txt first: tests/web/native.c's checks (bits, the model sliders, the
 # stride analysis) need neither chromium nor node
 check-web: $(WEB_DIR)/native.txt
-	@if ! command -v $(CHROMIUM) >/dev/null 2>&1; then \
+	@if ! { $(web_probe); }; then \
+	    echo "check-web: the page is not built and not checked, skipped: $(web_why); the native checks ran"; \
+	elif ! command -v $(CHROMIUM) >/dev/null 2>&1; then \
 	    echo "check-web: $(CHROMIUM) not installed, skipped (check-web-node instead)"; \
 	    $(MAKE) check-web-node; \
 	elif ! command -v $(PYTHON) >/dev/null 2>&1; then \
@@ -78,6 +93,8 @@ check-web: $(WEB_DIR)/native.txt
 check-web-node:
 	@if ! command -v $(NODE) >/dev/null 2>&1; then \
 	    echo "check-web-node: $(NODE) not installed, skipped"; \
+	elif ! { $(web_probe); }; then \
+	    echo "check-web-node: the page is not built, skipped: $(web_why)"; \
 	else \
 	    set -e; $(MAKE) $(WEB_DIR)/gait.html; \
 	    $(NODE) tests/web/check_web_node.js $(WEB_DIR)/gait.html $(WEB_DIR)/native.txt; \
