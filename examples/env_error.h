@@ -109,6 +109,92 @@ static int input_empty(FILE *f, const char *prefix, const char *path, const char
     return 1;
 }
 
+/* The word [s, e) for a message: at most 40 bytes, a byte that is not
+ * printable ASCII as \xNN. */
+static const char *input_show(const char *s, const char *e, char *buf, size_t cap)
+{
+    size_t n = 0;
+    int k;
+    for (k = 0; s < e && k < 40 && n + 5 < cap; s++, k++) {
+        unsigned char c = (unsigned char)*s;
+        if (c >= 0x20 && c < 0x7f) buf[n++] = (char)c;
+        else n += (size_t)snprintf(buf + n, cap - n, "\\x%02x", c);
+    }
+    if (s < e && n + 4 < cap) {
+        memcpy(buf + n, "...", 3);
+        n += 3;
+    }
+    buf[n] = '\0';
+    return buf;
+}
+
+static int input_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+/* The words of line `line` (1-based) of text as the parsers split it: w[0]
+ * the name, w[1] the value, w[2] what follows (to a '#'), each [start, end). */
+static void input_words(const char *text, size_t len, int line, const char *w[3][2])
+{
+    const char *s = text, *end = text + len, *e;
+    int k;
+    for (k = 1; k < line && s < end; k++) {
+        const char *nl = (const char *)memchr(s, '\n', (size_t)(end - s));
+        s = nl ? nl + 1 : end;
+    }
+    e = (const char *)memchr(s, '\n', (size_t)(end - s));
+    if (!e) e = end;
+    for (k = 0; k < 3; k++) {
+        while (s < e && input_space(*s)) s++;
+        w[k][0] = s;
+        if (k < 2)
+            while (s < e && !input_space(*s) && *s != '#') s++;
+        else
+            while (s < e && *s != '#') s++;
+        w[k][1] = s;
+        if (s < e && *s == '#') s = e;
+    }
+    while (w[2][1] > w[2][0] && input_space(w[2][1][-1])) w[2][1]--;
+}
+
+/* A parse error of a parameter or model file in the words of the file:
+ * "PREFIX: PATH:LINE: " and the library's reason why (gait_params_parse_why,
+ * gait_spec_parse: static texts) with the word it is about quoted; hint
+ * follows an unknown name (where the names are listed). */
+static void input_error(FILE *f, const char *prefix, const char *path, const char *text, size_t len,
+                        int line, const char *why, const char *hint)
+{
+    const char *w[3][2];
+    char a[200];
+    if (!why) why = "parse error";
+    input_words(text, len, line, w);
+    fprintf(f, "%s: %s:%d: ", prefix, strcmp(path, "-") ? path : "standard input", line);
+    if (!strncmp(why, "unknown ", 8))
+        fprintf(f, "%s '%s' %s\n", why, input_show(w[0][0], w[0][1], a, sizeof a), hint);
+    else if (!strncmp(why, "no value", 8))
+        fprintf(f, "no value after '%s'\n", input_show(w[0][0], w[0][1], a, sizeof a));
+    else if (!strncmp(why, "not a number", 12) || !strncmp(why, "not finite", 10) ||
+             !strncmp(why, "not an integer", 14))
+        fprintf(f, "'%s' is %s\n", input_show(w[1][0], w[1][1], a, sizeof a), why);
+    else if (!strncmp(why, "out of range", 12))
+        fprintf(f, "value %s %s\n", input_show(w[1][0], w[1][1], a, sizeof a), why);
+    else if (!strncmp(why, "trailing text", 13))
+        fprintf(f, "%s: '%s'\n", why, input_show(w[2][0], w[2][1], a, sizeof a));
+    else fprintf(f, "%s\n", why);
+}
+
+/* The last line of text whose name is field (0 if none). */
+static int input_field_line(const char *text, size_t len, const char *field)
+{
+    const char *w[3][2];
+    int line, lines = 1, found = 0;
+    size_t i, n = strlen(field);
+    for (i = 0; i < len; i++) lines += text[i] == '\n';
+    for (line = 1; line <= lines; line++) {
+        input_words(text, len, line, w);
+        if ((size_t)(w[0][1] - w[0][0]) == n && !memcmp(w[0][0], field, n)) found = line;
+    }
+    return found;
+}
+
 /* Parses a model file's text (path names it in messages) over *sp with
  * gait_spec_parse and checks the result with gait_spec_invalid. Prints
  * "PREFIX: PATH:LINE: REASON" and returns 3 for a parse error (or an empty
@@ -123,11 +209,22 @@ static int model_error(FILE *f, const char *prefix, const char *path, const char
     if (input_empty(f, prefix, path, text, len, 1)) return 3;
     st = gait_spec_parse(text, len, sp, &line, &why);
     if (st != GAIT_OK) {
-        fprintf(f, "%s: %s:%d: %s\n", prefix, path, line, why ? why : gait_status_string(st));
+        input_error(f, prefix, path, text, len, line, why ? why : gait_status_string(st),
+                    "(gait model --show lists them)");
         return 3;
     }
     if ((field = gait_spec_invalid(sp, &range)) != NULL) {
-        fprintf(f, "%s: %s: model field %s out of range (allowed: %s)\n", prefix, path, field, range);
+        /* the line that set it (none: the preset's model under the file) */
+        int at = input_field_line(text, len, field);
+        const char *w[3][2];
+        char a[200];
+        if (at) {
+            input_words(text, len, at, w);
+            fprintf(f, "%s: %s:%d: model field %s = %s out of range (allowed: %s)\n", prefix,
+                    strcmp(path, "-") ? path : "standard input", at, field,
+                    input_show(w[1][0], w[1][1], a, sizeof a), range);
+        } else
+            fprintf(f, "%s: %s: model field %s out of range (allowed: %s)\n", prefix, path, field, range);
         return 2;
     }
     return 0;

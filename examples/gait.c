@@ -112,71 +112,6 @@ static void progress_cb(void *ctx, double t, double duration)
     progress_update((progress *)ctx, t, duration);
 }
 
-/* The word [s, e) for a message: at most 40 bytes, a byte that is not
- * printable ASCII as \xNN. */
-static const char *show_word(const char *s, const char *e, char *buf, size_t cap)
-{
-    size_t n = 0;
-    int k;
-    for (k = 0; s < e && k < 40 && n + 5 < cap; s++, k++) {
-        unsigned char c = (unsigned char)*s;
-        if (c >= 0x20 && c < 0x7f) buf[n++] = (char)c;
-        else n += (size_t)snprintf(buf + n, cap - n, "\\x%02x", c);
-    }
-    if (s < e && n + 4 < cap) {
-        memcpy(buf + n, "...", 3);
-        n += 3;
-    }
-    buf[n] = '\0';
-    return buf;
-}
-
-static int word_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
-
-/* The error of gait_params_parse_why in the words of a parameter file: the
- * reason, with the offending word of line `line` of text (the library's
- * reasons are static texts, so the tool quotes the word itself). */
-static void params_error(const char *verb, const char *path, const char *text, size_t len,
-                         int line, const char *why)
-{
-    const char *s = text, *end = text + len, *e, *w[3][2];
-    char a[200];
-    int k;
-    if (!why) why = "parse error";
-    for (k = 1; k < line && s < end; k++) {
-        const char *nl = memchr(s, '\n', (size_t)(end - s));
-        s = nl ? nl + 1 : end;
-    }
-    e = memchr(s, '\n', (size_t)(end - s));
-    if (!e) e = end;
-    /* the name, the value and what follows it, as parse_line splits a line */
-    for (k = 0; k < 3; k++) {
-        while (s < e && word_space(*s)) s++;
-        w[k][0] = s;
-        if (k < 2)
-            while (s < e && !word_space(*s) && *s != '#') s++;
-        else
-            while (s < e && *s != '#') s++;
-        w[k][1] = s;
-        if (s < e && *s == '#') s = e;
-    }
-    while (w[2][1] > w[2][0] && word_space(w[2][1][-1])) w[2][1]--;
-    fprintf(stderr, "%s %s: %s:%d: ", prog, verb, path, line);
-    if (!strncmp(why, "unknown design variable", 23))
-        fprintf(stderr, "unknown design variable '%s' (gait presets --show level lists them)\n",
-                show_word(w[0][0], w[0][1], a, sizeof a));
-    else if (!strncmp(why, "no value", 8))
-        fprintf(stderr, "no value after '%s'\n", show_word(w[0][0], w[0][1], a, sizeof a));
-    else if (!strncmp(why, "not a number", 12) || !strncmp(why, "not finite", 10))
-        fprintf(stderr, "'%s' is %s\n", show_word(w[1][0], w[1][1], a, sizeof a), why);
-    else if (!strncmp(why, "out of range", 12))
-        fprintf(stderr, "value %s %s\n", show_word(w[1][0], w[1][1], a, sizeof a), why);
-    else if (!strncmp(why, "trailing text", 13))
-        fprintf(stderr, "%s: '%s'\n", why, show_word(w[2][0], w[2][1], a, sizeof a));
-    else fprintf(stderr, "%s\n", why);
-}
-
-
 /* Reads a whole file ("-" = standard input) into a malloc'd buffer. */
 static char *slurp(const char *path, size_t *len)
 {
@@ -227,7 +162,9 @@ static int load_params(const char *verb, const char *path, double *p)
         return EXIT_FILE;
     }
     st = gait_params_parse_why(text, len, p, &line, &why);
-    if (st != GAIT_OK) params_error(verb, path, text, len, line, why);
+    if (st != GAIT_OK)
+        input_error(stderr, prefix, path, text, len, line, why,
+                    "(gait presets --show level lists them)");
     free(text);
     return st == GAIT_OK ? 0 : EXIT_FILE;
 }

@@ -104,11 +104,11 @@ int main(int argc, char **argv)
                 return 3;
             }
             st = gait_params_parse_why(text, len, p, &line, &why);
+            if (st != GAIT_OK)
+                input_error(stderr, "swing", argv[i], text, len, line, why ? why : gait_status_string(st),
+                            "(gait presets --show level lists them)");
             free(text);
-            if (st != GAIT_OK) {
-                fprintf(stderr, "swing: %s:%d: %s\n", argv[i], line, why ? why : gait_status_string(st));
-                return 3;
-            }
+            if (st != GAIT_OK) return 3;
             pfile = argv[i];
         } else if (!strcmp(a, "--incline") || !strcmp(a, "--load") || !strcmp(a, "--duration")) {
             double v;

@@ -340,25 +340,9 @@ static int load_params(const options *o, double *p)
         return EXIT_FILE;
     }
     st = gait_params_parse_why(text, len, p, &line, &why);
-    if (st != GAIT_OK) {
-        /* the library's reason is a static text: the line is quoted here */
-        const char *s = text, *end = text + len, *e;
-        int k;
-        fprintf(stderr, "walk: %s:%d: %s", o->params_file, line, why ? why : gait_status_string(st));
-        for (k = 1; k < line && s < end; k++) {
-            const char *nl = memchr(s, '\n', (size_t)(end - s));
-            s = nl ? nl + 1 : end;
-        }
-        e = memchr(s, '\n', (size_t)(end - s));
-        if (!e) e = end;
-        fprintf(stderr, " (the line: '");
-        for (k = 0; s < e && k < 60; s++, k++) {
-            unsigned char c = (unsigned char)*s;
-            if (c >= 0x20 && c < 0x7f) fputc(c, stderr);
-            else fprintf(stderr, "\\x%02x", c);
-        }
-        fprintf(stderr, "%s')\n", s < e ? "..." : "");
-    }
+    if (st != GAIT_OK) /* the reason with the word it is about (env_error.h) */
+        input_error(stderr, "walk", o->params_file, text, len, line, why ? why : gait_status_string(st),
+                    "(gait presets --show level lists them)");
     free(text);
     return st == GAIT_OK ? 0 : EXIT_FILE;
 }

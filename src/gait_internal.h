@@ -96,8 +96,10 @@ int gaitC_contact(const gait_model *m, const gaitK_kin *k, double force[GAIT_NSP
 
 /* ------------------------------------------------------------------ spec */
 
-/* One C-locale number [s, e) (gait_params_parse's reader); 1 = finite. */
-int gaitP_number(const char *s, const char *e, double *v);
+/* One C-locale number [s, e) (gait_params_parse's reader); 1 = finite, else
+ * 0 with *why (if why is not NULL) the reason gait_params_parse_why gives:
+ * not a number (a comma: use '.'), not finite (nan, inf), out of range. */
+int gaitP_number(const char *s, const char *e, double *v, const char **why);
 /* The locale's decimal point in a formatted line back to '.'; new length. */
 size_t gaitP_point(char *line, size_t n);
 /* The lever trigonometry of a spec: cos, sin of phi_max, sin(phi_ref -

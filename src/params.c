@@ -181,14 +181,6 @@ static int c_number_kind(const char *s, const char *e, double *v)
     return gait_isfinite(*v) ? NUM_OK : NUM_RANGE;
 }
 
-/* 1 = [s, e) is one finite number (c_number_kind). */
-static int c_number(const char *s, const char *e, double *v)
-{
-    return c_number_kind(s, e, v) == NUM_OK;
-}
-
-int gaitP_number(const char *s, const char *e, double *v) { return c_number(s, e, v); }
-
 /* Replaces the locale's decimal point in the NUL-terminated line by '.';
  * returns the new length. */
 static size_t c_point(char *line, size_t n)
@@ -256,6 +248,13 @@ static const char *number_why(const char *s, const char *e, int kind)
     if (kind == NUM_RANGE) return WHY_RANGE;
     if (is_nonfinite_word(s, e)) return WHY_INF;
     return memchr(s, ',', (size_t)(e - s)) ? WHY_COMMA : WHY_NOTNUM;
+}
+
+int gaitP_number(const char *s, const char *e, double *v, const char **why)
+{
+    int kind = c_number_kind(s, e, v);
+    if (why) *why = kind == NUM_OK ? NULL : number_why(s, e, kind);
+    return kind == NUM_OK;
 }
 
 /* 1 if [s, e) holds a control byte other than tab and CR (or DEL). */

@@ -226,10 +226,7 @@ static int spec_line(const char *s, const char *e, gait_spec *sp, const char **w
         *why = "no value";
         return -1;
     }
-    if (!gaitP_number(v0, t, &v)) {
-        *why = "not a finite number (use '.' as the decimal point)";
-        return -1;
-    }
+    if (!gaitP_number(v0, t, &v, why)) return -1; /* why: as for a parameter file */
     for (s = t; s < e && is_blank(*s); s++) {}
     if (s != e && *s != '#') {
         *why = "trailing text after the value";

@@ -188,8 +188,9 @@ check(gait.evaluate(p, e1, model=gait.Model())["objective"] == r["objective"],
       "model=Model() = no model")
 # parse errors name the line and the reason, and leave the model as it was
 for text, line, msg in (("# c\nmtu.SOL.fmax 1600\nnope 1\n", 3, "unknown model field 'nope'"),
-                        ("mtu.SOL.fmax 1,5\n", 1, "'1,5' is not a finite number"),
-                        ("mtu.SOL.fmax nan\n", 1, "'nan' is not a finite number"),
+                        ("mtu.SOL.fmax 1,5\n", 1, "'1,5' is not a number (use '.' as the decimal point)"),
+                        ("mtu.SOL.fmax nan\n", 1, "'nan' is not finite (nan and inf are not values)"),
+                        ("mtu.SOL.fmax 1e400\n", 1, "value 1e400 out of range (beyond the largest double"),
                         ("\nmtu.SOL.fmax 1 x\n", 2, "trailing text after the value: 'x'"),
                         ("mtu.SOL.lever0.joint 1.5\n", 1, "'1.5' is not an integer"),
                         ("mtu.SOL.fmax\n", 1, "no value after 'mtu.SOL.fmax'")):
