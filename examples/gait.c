@@ -56,9 +56,33 @@ static void errmsg(const char *verb, const char *fmt, const char *arg)
     fputc('\n', stderr);
 }
 
+/* 1 if s holds a hexadecimal number (0x..., which strtod and the library's
+ * reader take): numbers on the command line are decimal only, so that
+ * --load 0x10 is an error and not 16 kg. */
+static int has_hex(const char *s)
+{
+    for (; *s; s++)
+        if (s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) return 1;
+    return 0;
+}
+
+/* A hexadecimal number as the value of option opt: says so and returns 1.
+ * (--env KEY=VALUE: the value.) */
+static int hex_refused(const char *verb, const char *opt, const char *val)
+{
+    const char *num = !strcmp(opt, "--env") && strchr(val, '=') ? strchr(val, '=') + 1 : val;
+    if (!has_hex(num)) return 0;
+    fprintf(stderr, "%s %s: %s %s: a hexadecimal number; numbers on the command line are decimal", prog,
+            verb, opt, val);
+    if (strcmp(opt, "--push")) fprintf(stderr, " (write %.17g)", strtod(num, NULL));
+    fputc('\n', stderr);
+    return 1;
+}
+
 static int parse_double(const char *s, double *v)
 {
     char *end;
+    if (has_hex(s)) return -1;
     errno = 0;
     *v = strtod(s, &end);
     return end != s && *end == '\0' && errno != ERANGE && isfinite(*v) ? 0 : -1;
@@ -317,6 +341,7 @@ static int apply_env(const char *verb, const char *opt, const char *val, gait_en
                                          {"--incline", "incline"}};
     char what[256];
     size_t k;
+    if (hex_refused(verb, opt, val)) return EXIT_USAGE;
     if (!strcmp(opt, "--env")) {
         char name[64];
         const char *eq = strchr(val, '=');
@@ -1403,7 +1428,8 @@ static int cmd_presets(int argc, char **argv)
         gait_preset(k, NULL, &env);
         if (!duration) continue;
         snprintf(what, sizeof what, "--duration %s", duration);
-        if (set_field("presets", what, "duration", duration, &env) || check_env("presets", &env))
+        if (hex_refused("presets", "--duration", duration) ||
+            set_field("presets", what, "duration", duration, &env) || check_env("presets", &env))
             return EXIT_USAGE;
     }
     if (show) {
@@ -1636,6 +1662,12 @@ static int translate(const char *verb, int argc, char **argv, int to_optimize, c
                                 : "the report compares strides with unperturbed walking");
             return EXIT_USAGE;
         }
+        if (i + 1 < argc &&
+            (!strcmp(a, "--incline") || !strcmp(a, "--load") || !strcmp(a, "--speed") ||
+             !strcmp(a, "--duration") || !strcmp(a, "--rtol") || !strcmp(a, "--atol") ||
+             !strcmp(a, "--h-max") || !strcmp(a, "--max-evals") || !strcmp(a, "--env")) &&
+            hex_refused(verb, a, argv[i + 1]))
+            return EXIT_USAGE;
         if (i + 1 < argc && !strcmp(a, "--model") && !strcmp(argv[i + 1], "-")) {
             errmsg(verb, "%s", "--model - (standard input) is not passed on to the helper "
                    "program: give a file");

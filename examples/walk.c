@@ -176,6 +176,13 @@ static void usage(FILE *out)
 static int parse_number(const char *opt, const char *s, double *out)
 {
     char *end;
+    const char *h;
+    for (h = s; *h; h++) /* decimal only: --load 0x10 is not 16 kg */
+        if (h[0] == '0' && (h[1] == 'x' || h[1] == 'X')) {
+            fprintf(stderr, "walk: %s %s: a hexadecimal number; numbers on the command line are "
+                    "decimal\n", opt, s);
+            return -1;
+        }
     errno = 0;
     *out = strtod(s, &end);
     if (end == s || *end != '\0' || errno == ERANGE || !isfinite(*out)) {

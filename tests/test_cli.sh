@@ -307,6 +307,23 @@ check "optimize --model missing" 3 "$gait" optimize --model "$tmp/none.txt" --ge
 check "optimize --resume missing" 3 "$gait" optimize --resume "$tmp/none.ckpt"
 check "walk --params missing" 3 "$build/walk" --params "$tmp/none.txt"
 check "report of a fall" 1 "$gait" report --incline 12 --duration 3 --quiet --csv "$tmp/c.csv" --svg "$tmp/c.svg"
+# numbers on the command line are decimal (issue 35): --load 0x10 is not 16 kg
+for v in eval simulate stability converge optimize report; do
+    case $v in
+    simulate) set -- --csv "$tmp/h.csv" ;;
+    optimize) set -- --gens 1 ;;
+    report) set -- --csv "$tmp/h.csv" --svg "$tmp/h.svg" ;;
+    *) set -- ;;
+    esac
+    check "$v --load 0x10: refused" 2 "$gait" "$v" --load 0x10 --duration 0.1 "$@"
+    expect "$v: a hexadecimal number, said" "grep -q -- '--load 0x10: a hexadecimal number; numbers on the command line are decimal' '$tmp/err'"
+done
+check "eval --env load=0X1p4: refused" 2 "$gait" eval --env load=0X1p4
+expect "the decimal value given" "grep -q 'numbers on the command line are decimal (write 16)' '$tmp/err'"
+check "eval --push 0x64:1: refused" 2 "$gait" eval --push 0x64:1
+check "presets --duration 0x1: refused" 2 "$gait" presets --eval level --duration 0x1
+check "stability --cap 0x10: refused" 2 "$gait" stability --cap 0x10
+check "walk --load 0x10: refused" 2 "$build/walk" --load 0x10 --csv "$tmp/h.csv" --svg "$tmp/h.svg"
 # messages of the environment options
 check "--env max_steps=-5" 2 "$gait" eval --env max_steps=-5
 expect "max_steps: out of range, with its range" "grep -q 'max_steps=-5: out of range (an integer field: 0 to 2147483647); max_steps is >= 1, or 0' '$tmp/err'"
