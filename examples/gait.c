@@ -15,7 +15,8 @@
  * (or stopped at a joint range or the integrator gave up), 2 bad command
  * line or environment, 3 a file could not be read, parsed or written, 4 a
  * budget (--max-calls, max_steps, h_min) stopped the run before its end, 5
- * out of memory, 127 a helper program was not found; `optimize` and `report`
+ * out of memory, 6 (stability) walks but a converged multiplier is not
+ * shown, 127 a helper program was not found; `optimize` and `report`
  * otherwise pass on the helper's own exit code.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -35,6 +36,7 @@
 #include "budget.h"
 #include "gait_export.h"
 #include "measures.h"
+#include "outfile.h"
 
 #define EXIT_FELL 1
 #define EXIT_USAGE 2
@@ -56,9 +58,33 @@ static void errmsg(const char *verb, const char *fmt, const char *arg)
     fputc('\n', stderr);
 }
 
+/* 1 if s holds a hexadecimal number (0x..., which strtod and the library's
+ * reader take): numbers on the command line are decimal only, so that
+ * --load 0x10 is an error and not 16 kg. */
+static int has_hex(const char *s)
+{
+    for (; *s; s++)
+        if (s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) return 1;
+    return 0;
+}
+
+/* A hexadecimal number as the value of option opt: says so and returns 1.
+ * (--env KEY=VALUE: the value.) */
+static int hex_refused(const char *verb, const char *opt, const char *val)
+{
+    const char *num = !strcmp(opt, "--env") && strchr(val, '=') ? strchr(val, '=') + 1 : val;
+    if (!has_hex(num)) return 0;
+    fprintf(stderr, "%s %s: %s %s: a hexadecimal number; numbers on the command line are decimal", prog,
+            verb, opt, val);
+    if (strcmp(opt, "--push")) fprintf(stderr, " (write %.17g)", strtod(num, NULL));
+    fputc('\n', stderr);
+    return 1;
+}
+
 static int parse_double(const char *s, double *v)
 {
     char *end;
+    if (has_hex(s)) return -1;
     errno = 0;
     *v = strtod(s, &end);
     return end != s && *end == '\0' && errno != ERANGE && isfinite(*v) ? 0 : -1;
@@ -112,71 +138,6 @@ static void progress_cb(void *ctx, double t, double duration)
     progress_update((progress *)ctx, t, duration);
 }
 
-/* The word [s, e) for a message: at most 40 bytes, a byte that is not
- * printable ASCII as \xNN. */
-static const char *show_word(const char *s, const char *e, char *buf, size_t cap)
-{
-    size_t n = 0;
-    int k;
-    for (k = 0; s < e && k < 40 && n + 5 < cap; s++, k++) {
-        unsigned char c = (unsigned char)*s;
-        if (c >= 0x20 && c < 0x7f) buf[n++] = (char)c;
-        else n += (size_t)snprintf(buf + n, cap - n, "\\x%02x", c);
-    }
-    if (s < e && n + 4 < cap) {
-        memcpy(buf + n, "...", 3);
-        n += 3;
-    }
-    buf[n] = '\0';
-    return buf;
-}
-
-static int word_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
-
-/* The error of gait_params_parse_why in the words of a parameter file: the
- * reason, with the offending word of line `line` of text (the library's
- * reasons are static texts, so the tool quotes the word itself). */
-static void params_error(const char *verb, const char *path, const char *text, size_t len,
-                         int line, const char *why)
-{
-    const char *s = text, *end = text + len, *e, *w[3][2];
-    char a[200];
-    int k;
-    if (!why) why = "parse error";
-    for (k = 1; k < line && s < end; k++) {
-        const char *nl = memchr(s, '\n', (size_t)(end - s));
-        s = nl ? nl + 1 : end;
-    }
-    e = memchr(s, '\n', (size_t)(end - s));
-    if (!e) e = end;
-    /* the name, the value and what follows it, as parse_line splits a line */
-    for (k = 0; k < 3; k++) {
-        while (s < e && word_space(*s)) s++;
-        w[k][0] = s;
-        if (k < 2)
-            while (s < e && !word_space(*s) && *s != '#') s++;
-        else
-            while (s < e && *s != '#') s++;
-        w[k][1] = s;
-        if (s < e && *s == '#') s = e;
-    }
-    while (w[2][1] > w[2][0] && word_space(w[2][1][-1])) w[2][1]--;
-    fprintf(stderr, "%s %s: %s:%d: ", prog, verb, path, line);
-    if (!strncmp(why, "unknown design variable", 23))
-        fprintf(stderr, "unknown design variable '%s' (gait presets --show level lists them)\n",
-                show_word(w[0][0], w[0][1], a, sizeof a));
-    else if (!strncmp(why, "no value", 8))
-        fprintf(stderr, "no value after '%s'\n", show_word(w[0][0], w[0][1], a, sizeof a));
-    else if (!strncmp(why, "not a number", 12) || !strncmp(why, "not finite", 10))
-        fprintf(stderr, "'%s' is %s\n", show_word(w[1][0], w[1][1], a, sizeof a), why);
-    else if (!strncmp(why, "out of range", 12))
-        fprintf(stderr, "value %s %s\n", show_word(w[1][0], w[1][1], a, sizeof a), why);
-    else if (!strncmp(why, "trailing text", 13))
-        fprintf(stderr, "%s: '%s'\n", why, show_word(w[2][0], w[2][1], a, sizeof a));
-    else fprintf(stderr, "%s\n", why);
-}
-
-
 /* Reads a whole file ("-" = standard input) into a malloc'd buffer. */
 static char *slurp(const char *path, size_t *len)
 {
@@ -216,13 +177,20 @@ static int load_params(const char *verb, const char *path, double *p)
     size_t len;
     int line = 0, st;
     const char *why = NULL;
-    char *text = slurp(path, &len);
+    char prefix[64], *text = slurp(path, &len);
     if (!text) {
         fprintf(stderr, "%s %s: cannot read %s: %s\n", prog, verb, path, strerror(errno));
         return EXIT_FILE;
     }
+    snprintf(prefix, sizeof prefix, "%s %s", prog, verb);
+    if (input_empty(stderr, prefix, path, text, len, 0)) {
+        free(text);
+        return EXIT_FILE;
+    }
     st = gait_params_parse_why(text, len, p, &line, &why);
-    if (st != GAIT_OK) params_error(verb, path, text, len, line, why);
+    if (st != GAIT_OK)
+        input_error(stderr, prefix, path, text, len, line, why,
+                    "(gait presets --show level lists them)");
     free(text);
     return st == GAIT_OK ? 0 : EXIT_FILE;
 }
@@ -286,7 +254,8 @@ static const char common_help[] =
 "environment is the base that the other options change):\n"
 "  --preset NAME      a shipped gait with its environment (gait presets)\n"
 "  --params FILE      \"name value\" lines over the preset or the default gait\n"
-"                     (gait presets --show NAME writes one); - = stdin\n"
+"                     (gait presets --show NAME writes one); - = stdin;\n"
+"                     an empty one (no \"name value\" line) is refused\n"
 "  --incline DEG      ground slope in degrees, uphill + (default 0)\n"
 "  --load KG          backpack mass in kg (default 0)\n"
 "  --speed M/S        target speed of J_vel in m/s (default 1.5)\n"
@@ -301,9 +270,11 @@ static const char common_help[] =
 "                     duration is refused); --max-evals N is its old name\n"
 "  --integrator NAME  dopri5 (default) or rkc (docs/integrator.md)\n"
 "  --model FILE       the model's constants: \"name value\" lines over model.md's\n"
-"                     (gait model --show writes them all; docs/spec.md); - = stdin\n"
+"                     (gait model --show writes them all; docs/spec.md); - = stdin;\n"
+"                     an empty one is refused\n"
 "  --push F:T[:D]     push the trunk with F N forward (negative: backward)\n"
-"                     from T s for D s (default 0.1); --env push_fx=...\n"
+"                     from T s for D s (default 0.1); --env push_fx=...; the\n"
+"                     header records it; a push with no effect is named\n"
 "  --env KEY=VALUE    any gait_env field in SI units (radians for incline)\n";
 
 /* Takes a common option at argv[*i] (advancing *i past its value). Returns
@@ -374,6 +345,7 @@ static int apply_env(const char *verb, const char *opt, const char *val, gait_en
                                          {"--incline", "incline"}};
     char what[256];
     size_t k;
+    if (hex_refused(verb, opt, val)) return EXIT_USAGE;
     if (!strcmp(opt, "--env")) {
         char name[64];
         const char *eq = strchr(val, '=');
@@ -569,10 +541,57 @@ static int make_gait(const char *verb, gaitspec *g, double *p, gait_env *env,
     return 0;
 }
 
+/* 1 if env has a push (any of its fields set: --push, --env push_...). */
+static int has_push(const gait_env *env)
+{
+    return env->push_fx != 0.0 || env->push_fy != 0.0 || env->push_start != 0.0 ||
+           env->push_duration != 0.0;
+}
+
+/* "push F N forward[, F N up] from T s for D s" into buf. */
+static const char *push_text(const gait_env *env, char *buf, size_t cap)
+{
+    char up[64] = "";
+    if (env->push_fy != 0.0) snprintf(up, sizeof up, ", %g N up", env->push_fy);
+    snprintf(buf, cap, "push %g N forward%s from %g s for %g s", env->push_fx, up, env->push_start,
+             env->push_duration);
+    return buf;
+}
+
+static void print_push(FILE *f, const gait_env *env)
+{
+    char buf[160];
+    fputs(push_text(env, buf, sizeof buf), f);
+}
+
 static void print_env(FILE *f, const gait_env *env)
 {
     fprintf(f, "incline %g deg, load %g kg, duration %g s, target %g m/s", env->incline * GX_DEG,
             env->load, env->duration, env->target_speed);
+    if (has_push(env)) {
+        fprintf(f, "; ");
+        print_push(f, env);
+    }
+}
+
+/* A push that cannot change the run is named, on stderr (the run goes on):
+ * no force, no duration, or a start at or after the end of the run at
+ * run_end s. */
+static void push_note(const char *verb, const gait_env *env, double run_end)
+{
+    const char *why;
+    char end[64] = "";
+    if (!has_push(env)) return;
+    if (env->push_fx == 0.0 && env->push_fy == 0.0) why = "has no effect: its force is 0";
+    else if (env->push_duration == 0.0) why = "has no effect: it lasts 0 s";
+    else if (env->push_start >= run_end) why = "has no effect: it starts at or after the end of the run";
+    else if (env->push_start + env->push_duration > run_end) why = "is cut short by the end of the run";
+    else return;
+    if (env->push_start >= run_end || env->push_start + env->push_duration > run_end)
+        snprintf(end, sizeof end, " at %g s", run_end);
+    fprintf(stderr, "%s %s: note: the ", prog, verb);
+    print_push(stderr, env);
+    fprintf(stderr, " %s%s\n", why, end);
 }
 
 /* Help asked for? */
@@ -785,6 +804,8 @@ static void print_result_json(FILE *f, const char *source, const gait_env *env, 
     fprintf(f, ", \"incline_deg\": %.17g, \"load_kg\": %.17g, \"duration\": %.17g, "
                "\"target_speed\": %.17g,\n", env->incline * GX_DEG, env->load, env->duration,
             env->target_speed);
+    fprintf(f, " \"push_fx\": %.17g, \"push_fy\": %.17g, \"push_start\": %.17g, \"push_duration\": %.17g,\n",
+            env->push_fx, env->push_fy, env->push_start, env->push_duration);
     fprintf(f, " \"objective\": %.17g, \"j_fail\": %.17g, \"j_vel\": %.17g, \"j_head\": %.17g, "
                "\"j_effort\": %.17g,\n", r->objective, r->j_fail, r->j_vel, r->j_head, r->j_effort);
     fprintf(f, " \"end\": \"%s\", \"t_end\": %.17g, \"t_fall\": %.17g, \"distance\": %.17g, "
@@ -891,6 +912,7 @@ static int cmd_eval(int argc, char **argv)
         }
     }
     if ((st = make_gait("eval", &g, p, &env, source, sizeof source)) != 0) return st;
+    push_note("eval", &env, env.duration);
     st = run_gait(p, &env, g.has_model ? &g.spec : NULL, &r, &sd, &ms, &wall, 1);
     if (st < 0) {
         errmsg("eval", "%s", "out of memory");
@@ -930,15 +952,24 @@ static const char stability_help[] =
 "  --quick            the walk times only\n"
 "  --tsv              one tab-separated line: the figures of the text output\n"
 "%s"
-"exit: 0 stable: walks the cap under all three, and the three multiplier\n"
-"      estimates are below 0.95 and within 0.1 of each other (with --quick:\n"
-"      walks the cap), 1 otherwise, 2 bad option or environment, 3 file\n";
+"The verdict says what holds and what is not shown:\n"
+"  stable             walks the cap under all three, and the three multiplier\n"
+"                     estimates agree (within 0.1) below 0.95: exit 0\n"
+"  walks ...; not shown: a converged multiplier (the estimates differ, or\n"
+"                     a push of the estimate fell), a multiplier below 0.95,\n"
+"                     or push recovery (the reference run fell): exit 6\n"
+"  falls              under one of the three settings: exit 1\n"
+"exit: 0 stable (with --quick: walks the cap under all three), 1 falls under\n"
+"      one of them, 2 bad option or environment, 3 file unreadable or\n"
+"      invalid, 5 out of memory, 6 walks the cap under all three but a\n"
+"      converged multiplier below 0.95 (or push recovery) is not shown\n";
 
 /* The verdict "stable" (docs/stability.md): walks the cap under all three
  * settings, and the three multiplier estimates are below 1 with a margin and
  * agree with each other (the estimate has converged). */
 #define STABLE_MULT 0.95
 #define STABLE_SPREAD 0.10
+#define EXIT_NOT_SHOWN 6 /* walks the cap, but the multiplier is not shown converged below STABLE_MULT */
 
 /* The three integrator settings of the walk-time check. */
 static void walk_env(const gait_env *base, int k, double cap, gait_env *e)
@@ -961,7 +992,9 @@ static int cmd_stability(int argc, char **argv)
     gait_multiplier m[3];
     gait_push push;
     char source[512];
-    int i, k, st, tsv = 0, quick = 0, nstrides = 8, ok = 1;
+    int i, k, st, tsv = 0, quick = 0, nstrides = 8, walks = 1, fell_mult = 0, conv = 1, below = 1;
+    int push_ok = 1, rc;
+    char why[256] = "";
     long v;
     memset(&g, 0, sizeof g);
     for (i = 1; i < argc; i++) {
@@ -1004,6 +1037,7 @@ static int cmd_stability(int argc, char **argv)
         }
     }
     if ((st = make_gait("stability", &g, p, &env, source, sizeof source)) != 0) return st;
+    push_note("stability", &env, cap);
     work = malloc(2 * sizeof *work);
     if (!work) {
         errmsg("stability", "%s", "out of memory");
@@ -1011,8 +1045,13 @@ static int cmd_stability(int argc, char **argv)
     }
     t0 = now_s();
     if (!tsv) {
-        printf("gait %s stability: %s; incline %g deg, load %g kg\n", gait_version(), source,
+        printf("gait %s stability: %s; incline %g deg, load %g kg", gait_version(), source,
                env.incline * GX_DEG, env.load);
+        if (has_push(&env)) {
+            printf("; ");
+            print_push(stdout, &env);
+        }
+        printf("\n");
         printf("walks (cap %g s):\n", cap);
     }
     for (k = 0; k < 3; k++) {
@@ -1023,7 +1062,7 @@ static int cmd_stability(int argc, char **argv)
         gait_sim_run(&work[0]);
         gait_sim_result(&work[0], &r);
         walked_s[k] = r.end_reason == GAIT_END_TIME ? cap : r.t_end;
-        if (walked_s[k] < cap) ok = 0;
+        if (walked_s[k] < cap) walks = 0;
         if (!tsv)
             printf("  %-18s %s at %.2f s, %.4f m/s\n", walk_name[k],
                    r.end_reason == GAIT_END_TIME ? "walked" : end_text(&r), walked_s[k], r.speed);
@@ -1041,16 +1080,17 @@ static int cmd_stability(int argc, char **argv)
             e.rtol = mrtol[k];
             st = gait_stability_multiplier(p, &e, &g.spec, settle, mpush[k], nstrides, work, &m[k]);
             mult[k] = st == GAIT_OK ? m[k].multiplier : -1.0;
-            if (!(mult[k] >= 0 && mult[k] < STABLE_MULT)) ok = 0;
+            if (mult[k] < 0) fell_mult = 1;
+            else if (!(mult[k] < STABLE_MULT)) below = 0;
         }
         /* converged: the three estimates agree */
-        if (fabs(mult[0] - mult[1]) > STABLE_SPREAD || fabs(mult[0] - mult[2]) > STABLE_SPREAD ||
-            fabs(mult[1] - mult[2]) > STABLE_SPREAD)
-            ok = 0;
+        if (fell_mult || fabs(mult[0] - mult[1]) > STABLE_SPREAD ||
+            fabs(mult[0] - mult[2]) > STABLE_SPREAD || fabs(mult[1] - mult[2]) > STABLE_SPREAD)
+            conv = 0;
         st = gait_stability_push(p, &env, &g.spec, settle, 20.0, 2000.0, 5.0, work, &push);
         if (st != GAIT_OK) {
             push.forward = push.backward = -1.0;
-            ok = 0;
+            push_ok = 0;
         }
         if (!tsv) {
             printf("largest Floquet multiplier (decay of a 0.1 s push at right mid-swing after "
@@ -1081,10 +1121,48 @@ static int cmd_stability(int argc, char **argv)
         for (k = 0; k < 3; k++) printf("\t%.2f", walked_s[k]);
         for (k = 0; k < 3; k++) printf("\t%.3f", mult[k]);
         printf("\t%.0f\t%.0f\n", push.forward, push.backward);
-    } else {
-        printf("verdict: %s (%.1f s wall)\n", ok ? "stable" : "NOT stable", now_s() - t0);
     }
-    return ok ? 0 : EXIT_FELL;
+    /* the verdict: what holds, and what is not shown */
+    if (!walks) {
+        size_t n = 0;
+        rc = EXIT_FELL;
+        for (k = 0; k < 3; k++)
+            if (walked_s[k] < cap && n < sizeof why)
+                n += (size_t)snprintf(why + n, sizeof why - n, "%s%s at %.2f s", n ? ", " : "",
+                                      walk_name[k], walked_s[k]);
+    } else if (quick || (conv && below && push_ok)) {
+        rc = 0;
+    } else {
+        double lo = mult[0], hi = mult[0];
+        for (k = 1; k < 3; k++) {
+            if (mult[k] < lo) lo = mult[k];
+            if (mult[k] > hi) hi = mult[k];
+        }
+        rc = EXIT_NOT_SHOWN;
+        if (fell_mult)
+            snprintf(why, sizeof why, "a converged multiplier (the run of an estimate fell after its push)");
+        else if (!conv)
+            snprintf(why, sizeof why, "a converged multiplier (the three estimates %.3f, %.3f, %.3f differ "
+                     "by %.3f, more than %.2f)", mult[0], mult[1], mult[2], hi - lo, STABLE_SPREAD);
+        else if (!below)
+            snprintf(why, sizeof why, "a multiplier below %.2f (the three estimates agree at %.3f, %.3f, "
+                     "%.3f)", STABLE_MULT, mult[0], mult[1], mult[2]);
+        else snprintf(why, sizeof why, "push recovery (the reference run fell before the push)");
+    }
+    if (!tsv) {
+        if (rc == EXIT_FELL)
+            printf("verdict: falls: %s (the cap is %g s)", why, cap);
+        else if (quick)
+            printf("verdict: walks %g s under all three settings (--quick: the multiplier and the pushes "
+                   "are not measured)", cap);
+        else if (rc == 0)
+            printf("verdict: stable: walks %g s under all three settings, and the three multiplier "
+                   "estimates agree below %.2f (%.3f, %.3f, %.3f)", cap, STABLE_MULT, mult[0], mult[1],
+                   mult[2]);
+        else printf("verdict: walks %g s under all three settings; not shown: %s", cap, why);
+        printf(" (%.1f s wall)\n", now_s() - t0);
+    }
+    return rc;
 }
 
 /* ================================================================== model */
@@ -1184,6 +1262,7 @@ static int cmd_converge(int argc, char **argv)
         }
     }
     if ((st = make_gait("converge", &g, p, &env, source, sizeof source)) != 0) return st;
+    push_note("converge", &env, env.duration);
     sim = malloc(sizeof *sim);
     if (!sim) {
         errmsg("converge", "%s", "out of memory");
@@ -1287,53 +1366,47 @@ static int write_one(const char *path, const char *what, int kind, const gx_trac
                      const gx_meta *meta, int degrees, const gx_svg_opts *so, int quiet,
                      const gait_result *r, double t_steady)
 {
-    FILE *f = strcmp(path, "-") ? fopen(path, "w") : stdout;
+    outfile of;
     int bad;
     const char *base;
-    if (!f) {
-        fprintf(stderr, "%s simulate: cannot write %s: %s\n", prog, path, strerror(errno));
+    if (outfile_open(&of, path, OUTFILE_DASH) != 0) {
+        fprintf(stderr, "%s simulate: cannot write %s: %s\n", prog, path, of.why);
         return EXIT_FILE;
     }
     base = strrchr(path, '/');
     base = base ? base + 1 : path;
     switch (kind) {
     case 0:
-        csv_comment(f, meta, r, t_steady);
-        bad = gx_write_csv(f, tr, degrees);
+        csv_comment(of.f, meta, r, t_steady);
+        bad = gx_write_csv(of.f, tr, degrees);
         break;
-    case 1: bad = gx_write_mot(f, tr, base); break;
-    case 2: bad = gx_write_sto(f, tr, base); break;
-    default: bad = gx_write_svg(f, tr, meta, so); break;
+    case 1: bad = gx_write_mot(of.f, tr, base); break;
+    case 2: bad = gx_write_sto(of.f, tr, base); break;
+    default: bad = gx_write_svg(of.f, tr, meta, so); break;
     }
-    if (f != stdout) bad |= fclose(f) != 0;
-    else bad |= fflush(f) != 0;
-    if (bad) {
-        fprintf(stderr, "%s simulate: writing %s failed%s\n", prog, path,
-                kind == 3 && tr->n < 2 ? " (fewer than two samples)" : "");
+    if (bad) { /* discarded: a file keeps its old text */
+        outfile_close(&of, 0);
+        fprintf(stderr, "%s simulate: writing %s failed%s%s%s\n", prog, path,
+                kind == 3 && tr->n < 2 ? " (fewer than two samples)" : "", of.why[0] ? ": " : "",
+                of.why);
+        return EXIT_FILE;
+    }
+    if (outfile_close(&of, 1) != 0) {
+        fprintf(stderr, "%s simulate: writing %s failed: %s\n", prog, path, of.why);
         return EXIT_FILE;
     }
     if (!quiet) fprintf(stderr, "wrote %s (%s, %ld samples)\n", path, what, tr->n);
     return 0;
 }
 
-/* Can path be written? Opened for appending (so an existing file keeps its
- * contents until the run is done), and removed again if it did not exist.
- * Returns 0 or EXIT_FILE (message printed). */
+/* Can path be written (examples/outfile.h)? Returns 0 or EXIT_FILE (message
+ * printed). */
 static int check_writable(const char *path)
 {
-    FILE *f;
-    int existed;
-    if (!strcmp(path, "-")) return 0;
-    existed = access(path, F_OK) == 0;
-    f = fopen(path, "a");
-    if (!f) {
-        fprintf(stderr, "%s simulate: cannot write %s: %s (nothing was simulated)\n", prog, path,
-                strerror(errno));
-        return EXIT_FILE;
-    }
-    fclose(f);
-    if (!existed) remove(path);
-    return 0;
+    char why[320];
+    if (outfile_check(path, OUTFILE_DASH, why, sizeof why) == 0) return 0;
+    fprintf(stderr, "%s simulate: cannot write %s: %s (nothing was simulated)\n", prog, path, why);
+    return EXIT_FILE;
 }
 
 /* The animation's frame count for samples from t0 to t1 (gx_write_svg). */
@@ -1457,6 +1530,12 @@ static int cmd_simulate(int argc, char **argv)
                     (double)k0 / rate, (double)k1 / rate, nf, so.fps, nf - 1);
             return EXIT_USAGE;
         }
+    }
+    if (!quiet) push_note("simulate", &env, env.duration);
+    if (has_push(&env)) { /* the files' headers and the summary name it */
+        char buf[160];
+        size_t n = strlen(source);
+        snprintf(source + n, sizeof source - n, "; %s", push_text(&env, buf, sizeof buf));
     }
     if (to_given && t_to > env.duration && !quiet)
         fprintf(stderr, "%s simulate: note: --to %g s is after the end of the run: the window ends "
@@ -1591,7 +1670,8 @@ static int cmd_presets(int argc, char **argv)
         gait_preset(k, NULL, &env);
         if (!duration) continue;
         snprintf(what, sizeof what, "--duration %s", duration);
-        if (set_field("presets", what, "duration", duration, &env) || check_env("presets", &env))
+        if (hex_refused("presets", "--duration", duration) ||
+            set_field("presets", what, "duration", duration, &env) || check_env("presets", &env))
             return EXIT_USAGE;
     }
     if (show) {
@@ -1723,6 +1803,12 @@ static int run_helper(const char *argv0, const char *envvar, const char *install
     char cand[3][4096];
     int ncand = 0, k, status;
     pid_t pid;
+    /* a helper named by the environment is the one meant: not another */
+    if (over && *over && access(over, X_OK) != 0) {
+        fprintf(stderr, "%s: $%s is '%s', which cannot be run: %s (unset it to run the %s next to "
+                "%s or on PATH)\n", prog, envvar, over, strerror(errno), installed, prog);
+        return EXIT_NOTFOUND;
+    }
     if (over && *over) snprintf(cand[ncand++], sizeof cand[0], "%s", over);
     if (slash) {
         int dl = (int)(slash - argv0);
@@ -1857,6 +1943,21 @@ static int translate(const char *verb, int argc, char **argv, int to_optimize, c
         if (!strcmp(argv[i], "--model")) model_given = 1;
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
+        if (!strcmp(a, "--push") ||
+            (to_optimize && i + 1 < argc && !strcmp(a, "--env") && !strncmp(argv[i + 1], "push_", 5))) {
+            fprintf(stderr, "%s %s: %s is not an option of %s: %s (gait eval, simulate, stability and "
+                    "converge take it)\n", prog, verb, a[2] == 'p' ? "--push" : "--env push_...", verb,
+                    to_optimize ? "a search scores runs without a push, and its checkpoint would not "
+                                  "record one"
+                                : "the report compares strides with unperturbed walking");
+            return EXIT_USAGE;
+        }
+        if (i + 1 < argc &&
+            (!strcmp(a, "--incline") || !strcmp(a, "--load") || !strcmp(a, "--speed") ||
+             !strcmp(a, "--duration") || !strcmp(a, "--rtol") || !strcmp(a, "--atol") ||
+             !strcmp(a, "--h-max") || !strcmp(a, "--max-evals") || !strcmp(a, "--env")) &&
+            hex_refused(verb, a, argv[i + 1]))
+            return EXIT_USAGE;
         if (i + 1 < argc && !strcmp(a, "--model") && !strcmp(argv[i + 1], "-")) {
             errmsg(verb, "%s", "--model - (standard input) is not passed on to the helper "
                    "program: give a file");
@@ -1952,15 +2053,20 @@ static const char optimize_help[] =
 "                     stops the start vector before the duration\n"
 "  --incline DEG, --load KG, --speed M/S, --duration S are passed on; so is\n"
 "  every other option (--pop, --seed, --gens, --threads, --out, --checkpoint,\n"
-"  --resume, --log, ...: gait-optimize --help lists them). Without --gens a\n"
+"  --resume, --log, ...: gait-optimize --help lists them; --push and --env\n"
+"  push_... are refused: a search scores runs without a push). Without --gens a\n"
 "  search runs until a stop rule, up to 1000 generations (about an hour);\n"
 "  --gens 3 is a quick look (about 10-20 s).\n"
 "  The files named by --params, --preset, --model, --start and --resume are\n"
 "  checked here first (exit 3 with the reason, as in gait eval).\n"
 "  The helper is looked for in $GAIT_OPTIMIZE, next to this program (as\n"
-"  gait-optimize, then optimize), then on PATH.\n"
-"exit: the helper's exit code (0 done, 2 bad option or environment), 3 a\n"
-"      file above unreadable or invalid, 5 out of memory, 127 helper not found\n";
+"  gait-optimize, then optimize), then on PATH; a $GAIT_OPTIMIZE that cannot\n"
+"  be run is exit 127.\n"
+"  Outputs (--out, --checkpoint, --verify, --log) are checked by the helper\n"
+"  before the search (docs/cli.md, \"Output files\").\n"
+"exit: the helper's exit code (0 done, 2 bad option or environment, 3 an\n"
+"      output not writable or its last write failed), 3 a file above\n"
+"      unreadable or invalid, 5 out of memory, 127 helper not found\n";
 
 static const char report_help[] =
 "usage: gait report [options]   (runs gait-walk, the gait-cycle report example)\n"
@@ -1972,11 +2078,13 @@ static const char report_help[] =
 "                     --model FILE)\n"
 "  --params FILE, --model FILE, --incline DEG, --load KG, --duration S,\n"
 "  --csv FILE, --svg FILE, --quiet and any other option are passed on to gait-walk\n"
-"  (gait-walk --help lists what it accepts). The --params, --model and\n"
+"  (gait-walk --help lists what it accepts; --push is refused: the report\n"
+"  compares unperturbed strides). The --params, --model and\n"
 "  --preset files are checked here first (exit 3 with the reason, as in\n"
 "  gait eval).\n"
 "  The helper is looked for in $GAIT_WALK, next to this program (as\n"
-"  gait-walk, then walk), then on PATH.\n"
+"  gait-walk, then walk), then on PATH; a $GAIT_WALK that cannot be run is\n"
+"  exit 127.\n"
 "exit: the helper's exit code, the same table as gait eval: 0 walked, 1 fell,\n"
 "      2 bad option or environment, 3 file unreadable, invalid or not\n"
 "      written, 4 stopped by a budget, 5 out of memory; 127 helper not found\n";
@@ -2046,6 +2154,8 @@ static const char main_help[] =
 "  3    a file could not be read, parsed or written\n"
 "  4    a budget (--max-calls, max_steps, h_min) stopped the run: not a fall\n"
 "  5    out of memory\n"
+"  6    stability: walks the cap under all three settings, but a converged\n"
+"       multiplier below 0.95 (or push recovery) is not shown\n"
 "  127  optimize / report: the helper program was not found\n";
 
 int main(int argc, char **argv)

@@ -44,6 +44,7 @@
 #include "env_error.h"
 #include "bovi2011_speeds.h" /* and bovi2011_medium.h */
 #include "emg_onoff.h"
+#include "outfile.h"
 
 #define BASAL_W_PER_KG 1.51     /* model.md sec. 10 */
 #define PAPER_MET_W_PER_KG 3.91 /* the paper's normal walking, incl. basal */
@@ -174,6 +175,13 @@ static void usage(FILE *out)
 static int parse_number(const char *opt, const char *s, double *out)
 {
     char *end;
+    const char *h;
+    for (h = s; *h; h++) /* decimal only: --load 0x10 is not 16 kg */
+        if (h[0] == '0' && (h[1] == 'x' || h[1] == 'X')) {
+            fprintf(stderr, "walk: %s %s: a hexadecimal number; numbers on the command line are "
+                    "decimal\n", opt, s);
+            return -1;
+        }
     errno = 0;
     *out = strtod(s, &end);
     if (end == s || *end != '\0' || errno == ERANGE || !isfinite(*out)) {
@@ -333,26 +341,14 @@ static int load_params(const options *o, double *p)
         fprintf(stderr, "walk: cannot read %s: %s\n", o->params_file, strerror(errno));
         return EXIT_FILE;
     }
-    st = gait_params_parse_why(text, len, p, &line, &why);
-    if (st != GAIT_OK) {
-        /* the library's reason is a static text: the line is quoted here */
-        const char *s = text, *end = text + len, *e;
-        int k;
-        fprintf(stderr, "walk: %s:%d: %s", o->params_file, line, why ? why : gait_status_string(st));
-        for (k = 1; k < line && s < end; k++) {
-            const char *nl = memchr(s, '\n', (size_t)(end - s));
-            s = nl ? nl + 1 : end;
-        }
-        e = memchr(s, '\n', (size_t)(end - s));
-        if (!e) e = end;
-        fprintf(stderr, " (the line: '");
-        for (k = 0; s < e && k < 60; s++, k++) {
-            unsigned char c = (unsigned char)*s;
-            if (c >= 0x20 && c < 0x7f) fputc(c, stderr);
-            else fprintf(stderr, "\\x%02x", c);
-        }
-        fprintf(stderr, "%s')\n", s < e ? "..." : "");
+    if (input_empty(stderr, "walk", o->params_file, text, len, 0)) {
+        free(text);
+        return EXIT_FILE;
     }
+    st = gait_params_parse_why(text, len, p, &line, &why);
+    if (st != GAIT_OK) /* the reason with the word it is about (env_error.h) */
+        input_error(stderr, "walk", o->params_file, text, len, line, why ? why : gait_status_string(st),
+                    "(gait presets --show level lists them)");
     free(text);
     return st == GAIT_OK ? 0 : EXIT_FILE;
 }
@@ -789,11 +785,12 @@ static void print_timing(const validation *val, const bovi_band *b)
 static int write_csv(const char *path, const gc_recorder *r, const bovi_band *b,
                      const validation *val)
 {
-    FILE *f = fopen(path, "w");
+    outfile of;
+    FILE *f = outfile_open(&of, path, 0) == 0 ? of.f : NULL;
     char name[64];
     int v, i, k, have = r->stride_time.n > 0;
     if (!f) {
-        fprintf(stderr, "walk: cannot write %s: %s\n", path, strerror(errno));
+        fprintf(stderr, "walk: cannot write %s: %s\n", path, of.why);
         return -1;
     }
     fprintf(f, "cycle_pct");
@@ -828,8 +825,8 @@ static int write_csv(const char *path, const gc_recorder *r, const bovi_band *b,
             }
         fprintf(f, "\n");
     }
-    if (fclose(f) != 0) {
-        fprintf(stderr, "walk: error writing %s\n", path);
+    if (outfile_close(&of, 1) != 0) {
+        fprintf(stderr, "walk: writing %s failed: %s\n", path, of.why);
         return -1;
     }
     return 0;
@@ -959,11 +956,12 @@ static void svg_legend(FILE *f, double x, double y)
 static int write_svg(const char *path, const gc_recorder *r, const validation *val,
                      const options *o, const gait_env *env, const gait_result *res)
 {
-    FILE *f = fopen(path, "w");
+    outfile of;
+    FILE *f = outfile_open(&of, path, 0) == 0 ? of.f : NULL;
     char title[64];
     int row, col;
     if (!f) {
-        fprintf(stderr, "walk: cannot write %s: %s\n", path, strerror(errno));
+        fprintf(stderr, "walk: cannot write %s: %s\n", path, of.why);
         return -1;
     }
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -1007,8 +1005,8 @@ static int write_svg(const char *path, const gc_recorder *r, const validation *v
             "Rabuffetti M, Mazzoleni P, Ferrarin M, Gait &amp; Posture 33 (2011) 6-13, "
             "electronic supplement (adults, %s).</text>\n", SVG_H - 16, title);
     fprintf(f, "</svg>\n");
-    if (fclose(f) != 0) {
-        fprintf(stderr, "walk: error writing %s\n", path);
+    if (outfile_close(&of, 1) != 0) {
+        fprintf(stderr, "walk: writing %s failed: %s\n", path, of.why);
         return -1;
     }
     return 0;
@@ -1045,11 +1043,12 @@ static void svg_bars(FILE *f, const int *on, double y, const char *color)
 static int write_timing_svg(const char *path, const gc_recorder *r, const validation *val,
                             const options *o)
 {
-    FILE *f = fopen(path, "w");
+    outfile of;
+    FILE *f = outfile_open(&of, path, 0) == 0 ? of.f : NULL;
     int m, i, have = r->stride_time.n > 0, h = (int)(TROW_Y0 + 8 * TROW_H + 62.0);
     double to = o->band->foot_off_pct[0];
     if (!f) {
-        fprintf(stderr, "walk: cannot write %s: %s\n", path, strerror(errno));
+        fprintf(stderr, "walk: cannot write %s: %s\n", path, of.why);
         return -1;
     }
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -1141,8 +1140,8 @@ static int write_timing_svg(const char *path, const gc_recorder *r, const valida
                 COLOR_EMG1, val->agree_mean[0], val->kappa_mean[0], COLOR_EMG2, val->agree_mean[1],
                 val->kappa_mean[1]);
     fprintf(f, "</svg>\n");
-    if (fclose(f) != 0) {
-        fprintf(stderr, "walk: error writing %s\n", path);
+    if (outfile_close(&of, 1) != 0) {
+        fprintf(stderr, "walk: writing %s failed: %s\n", path, of.why);
         return -1;
     }
     return 0;
@@ -1200,6 +1199,19 @@ int main(int argc, char **argv)
         (st = make_env(&o, &env) ? EXIT_USAGE : 0) != 0) {
         free(o.timing_default);
         return st;
+    }
+    /* every output can be written, before the run (examples/outfile.h) */
+    {
+        const char *outs[3];
+        char why[320];
+        int k;
+        outs[0] = o.csv, outs[1] = o.svg, outs[2] = o.timing_svg;
+        for (k = 0; k < 3; k++)
+            if (outfile_check(outs[k], 0, why, sizeof why) != 0) {
+                fprintf(stderr, "walk: cannot write %s: %s (nothing was simulated)\n", outs[k], why);
+                free(o.timing_default);
+                return EXIT_FILE;
+            }
     }
     rec = calloc(1, sizeof *rec);
     if (!rec) {

@@ -136,6 +136,10 @@ expect "report wrote its figure" "[ -s '$tmp/c.svg' ] && [ -s '$tmp/c.csv' ]"
 mkdir "$tmp/alone"
 cp "$gait" "$tmp/alone/gait"
 check "a helper that is not there" 127 env PATH=/nonexistent GAIT_WALK= "$tmp/alone/gait" report
+check "GAIT_WALK naming a missing program" 127 env GAIT_WALK="$tmp/no-such-walk" "$gait" report \
+    --duration 0.5 --quiet --csv "$tmp/gw.csv" --svg "$tmp/gw.svg"
+expect "the variable and its value named" "grep -q \"GAIT_WALK is '$tmp/no-such-walk', which cannot be run\" '$tmp/err' && [ ! -e '$tmp/gw.csv' ]"
+check "GAIT_OPTIMIZE naming a missing program" 127 env GAIT_OPTIMIZE="$tmp/no-such-opt" "$gait" optimize --gens 1
 
 # walk --band: another speed of Bovi 2011 (fast: stride length 1.6665 m);
 # medium is the default, byte for byte (the wall-time line aside)
@@ -163,13 +167,13 @@ check "eval --model (weak soleus)" 0 "$gait" eval --duration 1 --model "$tmp/wea
 expect "an edited model changes the objective" "! grep '^objective' '$tmp/out' | cmp -s - '$tmp/obj_default.txt'"
 printf 'gravity 9.81\nmtu.SOL.fmax 1,5\n' >"$tmp/bad.txt"
 check "model --check: comma decimal" 3 "$gait" model --check --model "$tmp/bad.txt"
-expect "the line and the reason" "grep -q 'bad.txt:2: not a finite number' '$tmp/err'"
+expect "the line, the word and the reason" "grep -q \"bad.txt:2: '1,5' is not a number (use '.' as the decimal point)\" '$tmp/err'"
 printf 'mtu.SOL.fmx 1\n' >"$tmp/bad.txt"
 check "eval --model: unknown field" 3 "$gait" eval --model "$tmp/bad.txt"
 expect "unknown field named" "grep -q 'bad.txt:1: unknown model field' '$tmp/err'"
 printf 'mtu.SOL.fmax -1\n' >"$tmp/bad.txt"
 check "eval --model: out of range" 2 "$gait" eval --model "$tmp/bad.txt"
-expect "the field and its range" "grep -q 'model field mtu.SOL.fmax out of range (allowed: (0, 1e5\] N)' '$tmp/err'"
+expect "the line, the field, its value and its range" "grep -q 'bad.txt:1: model field mtu.SOL.fmax = -1 out of range (allowed: (0, 1e5\] N)' '$tmp/err'"
 check "optimize --model (1 generation)" 0 "$build/optimize" --gens 1 --pop 4 --threads 1 --duration 0.2 \
     --model "$tmp/weak.txt" --checkpoint "$tmp/m.ckpt"
 expect "the checkpoint records the model" "grep -q '^model_file $tmp/weak.txt\$' '$tmp/m.ckpt'"
@@ -224,11 +228,24 @@ check "stability --strides 2" 2 "$gait" stability --strides 2
 # beyond a long: refused before the conversion (undefined behaviour otherwise)
 check "stability --strides 1e300" 2 "$gait" stability --strides 1e300
 check "stability --strides 4.5" 2 "$gait" stability --strides 4.5
+# the verdict (issue 35) says what holds and what is not shown: stable
+# (exit 0), walks but a converged multiplier not shown (exit 6), falls (exit
+# 1); a version-1 gait (committed files) over 5 s, so that it is quick
+v1="--params docs/runs/level/root.txt --model docs/models/v1.txt --cap 5"
+check "stability: stable" 0 "$gait" stability $v1 --settle 3 --strides 4
+expect "verdict: stable, with the estimates" "grep -q '^verdict: stable: walks 5 s under all three settings, and the three multiplier estimates agree below 0.95 (0\.[0-9]*, 0\.[0-9]*, 0\.[0-9]*)' '$tmp/out'"
+check "stability: walks, the multiplier not converged" 6 "$gait" stability $v1 --settle 4 --strides 3
+expect "verdict: what holds and what is not shown" "grep -q '^verdict: walks 5 s under all three settings; not shown: a converged multiplier (the three estimates .* differ by [0-9.]*, more than 0.10)' '$tmp/out'"
+expect "no 'NOT stable'" "! grep -q 'NOT stable' '$tmp/out'"
+check "stability: falls" 1 "$gait" stability --incline 12 --cap 20 --quick
+expect "verdict: the falls named" "grep -q '^verdict: falls: DOPRI5 rtol 1e-5 at [0-9.]* s, DOPRI5 rtol 1e-7 at [0-9.]* s, RKC rtol 1e-4 at [0-9.]* s (the cap is 20 s)' '$tmp/out'"
+check "stability --help: the verdicts and exit 6" 0 "$gait" stability --help
+expect "stability --help documents exit 6" "grep -q '6 walks the cap under all three' '$tmp/out'"
 
 # ------------------------------------------- what a new user trips on
 # one exit-code table (docs/cli.md), in gait --help too
 check "gait --help (exit codes)" 0 "$gait" --help
-for c in 0 1 2 3 4 5 127; do
+for c in 0 1 2 3 4 5 6 127; do
     expect "gait --help lists exit code $c" "grep -q '^  $c  ' '$tmp/out'"
 done
 # every verb checks its environment the same way: exit 2, the field named
@@ -261,6 +278,23 @@ perr "1e400" 'G_SOL 1e400\n' "1: value 1e400 out of range"
 perr "trailing text" 'G_SOL 1 2\n' "1: trailing text after the value: '2'"
 perr "no value" 'G_SOL\n' "1: no value after 'G_SOL'"
 perr "binary" 'G_SOL 1\n\177ELF\001\002\n' "2: a NUL or control byte (binary data, not a text file)"
+# model files: the line and the word at fault, and the reason as for a parameter file
+merr() { # merr DESCRIPTION TEXT EXPECTED-EXIT EXPECTED-MESSAGE (after "FILE:")
+    printf "$2" >"$tmp/merr.txt"
+    check "model error: $1" "$3" "$gait" model --check --model "$tmp/merr.txt"
+    expect "model error: $1: says so" "grep -qF -- \"merr.txt:$4\" '$tmp/err'"
+}
+merr "unknown field" 'gravity 9.81\ngravty 9.81\n' 3 "2: unknown model field 'gravty' (gait model --show lists them)"
+merr "comma" 'mtu.SOL.fmax 1,5\n' 3 "1: '1,5' is not a number (use '.' as the decimal point)"
+merr "nan" 'mtu.SOL.fmax nan\n' 3 "1: 'nan' is not finite (nan and inf are not values)"
+merr "1e400" 'mtu.SOL.fmax 1e400\n' 3 "1: value 1e400 out of range (beyond the largest double, about 1.8e308)"
+merr "trailing text" '# c\nmtu.SOL.fmax 1 2\n' 3 "2: trailing text after the value: '2'"
+merr "no value" 'mtu.SOL.fmax\n' 3 "1: no value after 'mtu.SOL.fmax'"
+merr "not an integer" 'mtu.SOL.lever0.joint 1.5\n' 3 "1: '1.5' is not an integer"
+merr "out of range, with its line" '# c\nmtu.SOL.fmax 2000\nmtu.SOL.fmax -7\n' 2 "3: model field mtu.SOL.fmax = -7 out of range (allowed: (0, 1e5] N)"
+printf 'mtu.SOL.fmax 1,5\n' >"$tmp/merr.txt"
+check "walk --model: the word" 3 "$build/walk" --model "$tmp/merr.txt" --csv "$tmp/w.csv" --svg "$tmp/w.svg"
+expect "walk quotes the word" "grep -qF \"walk: $tmp/merr.txt:1: '1,5' is not a number\" '$tmp/err'"
 check "walk: parse error" 3 "$build/walk" --params "$tmp/perr.txt" --duration 1 --csv "$tmp/w.csv" --svg "$tmp/w.svg"
 expect "walk gives the reason" "grep -q 'perr.txt:2: a NUL or control byte' '$tmp/err'"
 # the helpers' files are checked first: exit 3 as in eval
@@ -273,6 +307,23 @@ check "optimize --model missing" 3 "$gait" optimize --model "$tmp/none.txt" --ge
 check "optimize --resume missing" 3 "$gait" optimize --resume "$tmp/none.ckpt"
 check "walk --params missing" 3 "$build/walk" --params "$tmp/none.txt"
 check "report of a fall" 1 "$gait" report --incline 12 --duration 3 --quiet --csv "$tmp/c.csv" --svg "$tmp/c.svg"
+# numbers on the command line are decimal (issue 35): --load 0x10 is not 16 kg
+for v in eval simulate stability converge optimize report; do
+    case $v in
+    simulate) set -- --csv "$tmp/h.csv" ;;
+    optimize) set -- --gens 1 ;;
+    report) set -- --csv "$tmp/h.csv" --svg "$tmp/h.svg" ;;
+    *) set -- ;;
+    esac
+    check "$v --load 0x10: refused" 2 "$gait" "$v" --load 0x10 --duration 0.1 "$@"
+    expect "$v: a hexadecimal number, said" "grep -q -- '--load 0x10: a hexadecimal number; numbers on the command line are decimal' '$tmp/err'"
+done
+check "eval --env load=0X1p4: refused" 2 "$gait" eval --env load=0X1p4
+expect "the decimal value given" "grep -q 'numbers on the command line are decimal (write 16)' '$tmp/err'"
+check "eval --push 0x64:1: refused" 2 "$gait" eval --push 0x64:1
+check "presets --duration 0x1: refused" 2 "$gait" presets --eval level --duration 0x1
+check "stability --cap 0x10: refused" 2 "$gait" stability --cap 0x10
+check "walk --load 0x10: refused" 2 "$build/walk" --load 0x10 --csv "$tmp/h.csv" --svg "$tmp/h.svg"
 # messages of the environment options
 check "--env max_steps=-5" 2 "$gait" eval --env max_steps=-5
 expect "max_steps: out of range, with its range" "grep -q 'max_steps=-5: out of range (an integer field: 0 to 2147483647); max_steps is >= 1, or 0' '$tmp/err'"
@@ -322,7 +373,7 @@ fi
 for v in eval simulate presets stability converge model optimize report version; do
     expect "docs/gait.1 has verb $v" "grep -q '^\\.SS $v\$' docs/gait.1"
 done
-for c in 0 1 2 3 4 5 127; do
+for c in 0 1 2 3 4 5 6 127; do
     expect "docs/gait.1 has exit code $c" "grep -q '^\\.B $c\$' docs/gait.1"
 done
 
@@ -330,6 +381,165 @@ done
 check "optimize --bogus" 2 "$build/optimize" --bogus
 expect "optimize names the unknown option" "grep -q \"unknown option '--bogus'\" '$tmp/err'"
 check "optimize --start missing" 3 "$build/optimize" --start "$tmp/no/such/start.txt" --gens 1
+
+# --push (issue 35): taken by eval, simulate, stability and converge (their
+# --help and the man page say so), refused by optimize and report; a value
+# out of range is named with it; a push with no effect is named; the text
+# header, the JSON and simulate's CSV header record it
+for v in eval simulate stability converge; do
+    check "$v --help" 0 "$gait" "$v" --help
+    expect "$v --help lists --push" "grep -q '^  --push F:T\[:D\]' '$tmp/out'"
+done
+check "report --push: refused" 2 "$gait" report --push 100:1 --duration 1
+expect "report says why" "grep -q 'report: --push is not an option of report' '$tmp/err'"
+check "optimize --push: refused" 2 "$gait" optimize --push 100:1 --gens 1
+expect "optimize says why" "grep -q 'optimize: --push is not an option of optimize' '$tmp/err'"
+check "optimize --env push_fx: refused" 2 "$gait" optimize --env push_fx=100 --gens 1
+expect "docs/gait.1: --push for the four verbs only" "grep -A16 'push \" F:T' docs/gait.1 | grep -q 'refuse it'"
+check "eval --push out of range (force)" 2 "$gait" eval --push 200000:1 --duration 1
+expect "the force's value" "grep -q 'push_fx = 200000 is outside \[-1e5, 1e5\] N' '$tmp/err'"
+check "eval --push out of range (start)" 2 "$gait" eval --push 100:5000 --duration 1
+expect "the start's value" "grep -q 'push_start = 5000 is outside \[0, 3600\] s' '$tmp/err'"
+check "eval --push after the end" 0 "$gait" eval --push 100:2 --duration 1
+expect "no effect: after the end" "grep -q 'eval: note: the push 100 N forward from 2 s for 0.1 s has no effect: it starts at or after the end of the run at 1 s' '$tmp/err'"
+check "eval --push of zero duration" 0 "$gait" eval --push 100:0.5:0 --duration 1
+expect "no effect: 0 s" "grep -q 'note: the push .* has no effect: it lasts 0 s' '$tmp/err'"
+check "eval --push of zero force" 0 "$gait" eval --push 0:0.5 --duration 1
+expect "no effect: no force" "grep -q 'note: the push .* has no effect: its force is 0' '$tmp/err'"
+check "simulate --push after the end" 0 "$gait" simulate --push 100:2 --duration 1 --csv "$tmp/p.csv"
+expect "simulate names it" "grep -q 'simulate: note: the push .* has no effect' '$tmp/err'"
+check "stability --push of zero duration" 0 "$gait" stability --quick --cap 1 --push 100:0.5:0
+expect "stability names it" "grep -q 'stability: note: the push .* has no effect: it lasts 0 s' '$tmp/err'"
+check "eval --push (a push in the run)" 0 "$gait" eval --push 150:0.5 --duration 1
+expect "the text header records the push" "head -1 '$tmp/out' | grep -q '; push 150 N forward from 0.5 s for 0.1 s\$'"
+expect "an applied push is not noted" "[ ! -s '$tmp/err' ]"
+check "eval --push --json" 0 "$gait" eval --push 150:0.5 --duration 1 --json
+expect "the JSON records the push" "grep -q '\"push_fx\": 150, \"push_fy\": 0, \"push_start\": 0.5, \"push_duration\": 0.1' '$tmp/out'"
+check "eval --json without a push" 0 "$gait" eval --duration 0.2 --json
+expect "the JSON has push 0" "grep -q '\"push_fx\": 0, \"push_fy\": 0, \"push_start\": 0, \"push_duration\": 0,' '$tmp/out'"
+check "simulate --push" 0 "$gait" simulate --push 150:0.5 --duration 1 --quiet --csv "$tmp/p.csv"
+expect "the CSV header records the push" "head -1 '$tmp/p.csv' | grep -q 'simulate: the default gait; push 150 N forward from 0.5 s for 0.1 s;'"
+check "stability --push" 0 "$gait" stability --quick --cap 1 --push 150:0.5
+expect "the stability header records the push" "head -1 '$tmp/out' | grep -q '; push 150 N forward from 0.5 s for 0.1 s\$'"
+
+# ------------------------------------- empty input is not the default (issue 35)
+# an empty parameter or model input (nothing, or blank lines and comments
+# only: an empty pipe) is exit 3 with its own message, for every verb
+: >"$tmp/empty.txt"
+printf '# only a comment\n\n   \n' >"$tmp/comments.txt"
+for v in eval simulate stability converge optimize report; do
+    case $v in
+    simulate) set -- --duration 0.1 --csv "$tmp/e.csv" ;;
+    stability) set -- --quick --cap 0.1 ;;
+    optimize) set -- --gens 1 --pop 4 --duration 0.1 ;;
+    report) set -- --duration 0.1 --csv "$tmp/e.csv" --svg "$tmp/e.svg" ;;
+    *) set -- --duration 0.1 ;;
+    esac
+    check "$v --params - (empty)" 3 sh -c '"$0" "$@" --params - </dev/null' "$gait" "$v" "$@"
+    expect "$v: the empty input named" "grep -q 'standard input: empty parameter file: no \"name value\" line (no text)' '$tmp/err'"
+    check "$v --params (comments only)" 3 "$gait" "$v" "$@" --params "$tmp/comments.txt"
+    expect "$v: comments only said" "grep -q 'comments.txt: empty parameter file: .*blank lines and comments only' '$tmp/err'"
+    if [ "$v" != optimize ] && [ "$v" != report ]; then # --model - is not passed on to a helper
+        check "$v --model - (empty)" 3 sh -c '"$0" "$@" --model - </dev/null' "$gait" "$v" "$@"
+        expect "$v: the empty model named" "grep -q 'standard input: empty model file' '$tmp/err'"
+    fi
+    check "$v --model (empty file)" 3 "$gait" "$v" "$@" --model "$tmp/empty.txt"
+    expect "$v: the empty model file named" "grep -q 'empty.txt: empty model file: no \"name value\" line (no text)' '$tmp/err'"
+done
+check "model --check (empty file)" 3 "$gait" model --check --model "$tmp/empty.txt"
+check "model --show --model - (empty)" 3 sh -c '"$0" model --show --model - </dev/null' "$gait"
+check "the issue's pipe" 3 sh -c '"$0" presets --show nope 2>/dev/null | "$0" eval --params -' "$gait"
+check "walk --params (empty)" 3 "$build/walk" --params "$tmp/empty.txt" --csv "$tmp/w.csv" --svg "$tmp/w.svg"
+check "walk --model (comments only)" 3 "$build/walk" --model "$tmp/comments.txt" --csv "$tmp/w.csv" --svg "$tmp/w.svg"
+check "swing --params (empty)" 3 "$build/swing" --params "$tmp/empty.txt"
+check "optimize --model (empty)" 3 "$build/optimize" --model "$tmp/empty.txt" --gens 1
+
+# ------------------------------------------- output files (issue 35)
+# every tool that writes (simulate, walk, report, optimize --out, --checkpoint,
+# --verify, --log, gait optimize, results --out): a missing directory, a
+# symbolic link, a fifo, a directory and an unwritable file are refused
+# before any work (exit 3, the path named) and are still what they were; a
+# character device is written into, never replaced; a failed final write
+# (a /dev/full) is exit 3 with no success message (examples/outfile.h)
+od=$tmp/outs
+mkdir "$od" "$od/dir"
+printf 'kept\n' >"$od/target"
+ln -s target "$od/link"
+mkfifo "$od/fifo"
+to=
+if command -v timeout >/dev/null 2>&1; then to="timeout 120"; fi # a fifo used to block
+if [ "$(id -u)" -eq 0 ]; then
+    # a tool that replaced a device would replace the system's: copies of them
+    devnull= devfull=
+    if mknod "$od/null" c 1 3 2>/dev/null && mknod "$od/full" c 1 7 2>/dev/null &&
+       echo x >"$od/null" 2>/dev/null; then devnull=$od/null devfull=$od/full
+    else echo "test_cli: mknod failed: the device cases are not checked"; fi
+    # root may write any file: a file of a tree where nothing can be created
+    ro=; if [ -f /proc/version ]; then ro=/proc/version; fi
+else
+    devnull=/dev/null devfull=/dev/full
+    printf 'kept\n' >"$od/ro"
+    chmod 444 "$od/ro"
+    ro=$od/ro
+fi
+[ -n "$ro" ] && cp "$ro" "$od/ro.before"
+opt1="--gens 1 --pop 4 --threads 1 --duration 0.2"
+out_sim() { $to "$gait" simulate --duration 0.2 --quiet --csv "$1"; }
+out_walk() { $to "$build/walk" --duration 0.5 --quiet --csv "$1" --svg "$od/w.svg"; }
+out_report() { $to "$gait" report --duration 0.5 --quiet --svg "$od/r.svg" --csv "$1"; }
+out_out() { $to "$build/optimize" $opt1 --out "$1"; }
+out_ckpt() { $to "$build/optimize" $opt1 --checkpoint "$1"; }
+out_verify() { $to "$build/optimize" $opt1 --verify "$1"; }
+out_log() { $to "$build/optimize" $opt1 --log "$1"; }
+out_gaitopt() { $to "$gait" optimize $opt1 --checkpoint "$1"; }
+for t in sim walk report out ckpt verify log gaitopt; do
+    check "$t: output in a missing directory" 3 out_$t "$od/nodir/x"
+    expect "$t: the path and the reason, before any work" "grep -q 'cannot write .*$od/nodir/x: cannot create a file in $od/nodir: No such file' '$tmp/err' && grep -q 'nothing was' '$tmp/err' && ! grep -q '^gen \|^wrote\|reached the duration' '$tmp/out' '$tmp/err'"
+    check "$t: output a symbolic link" 3 out_$t "$od/link"
+    expect "$t: the link and its file kept" "[ -L '$od/link' ] && [ \"\$(cat '$od/target')\" = kept ] && grep -q 'symbolic link' '$tmp/err'"
+    check "$t: output a fifo" 3 out_$t "$od/fifo"
+    expect "$t: the fifo kept" "[ -p '$od/fifo' ] && grep -q 'not a regular file (a fifo' '$tmp/err'"
+    check "$t: output a directory" 3 out_$t "$od/dir"
+    expect "$t: the directory kept" "[ -d '$od/dir' ] && [ -z \"\$(ls -A '$od/dir')\" ] && grep -q 'a directory' '$tmp/err'"
+    if [ -n "$ro" ]; then
+        check "$t: output an unwritable file" 3 out_$t "$ro"
+        expect "$t: the unwritable file kept" "cat '$ro' | cmp -s - '$od/ro.before'"
+    fi
+    if [ -n "$devnull" ]; then
+        check "$t: output a character device" 0 out_$t "$devnull"
+        expect "$t: the device written into, not replaced" "[ -c '$devnull' ]"
+        check "$t: a failed final write (a full device)" 3 out_$t "$devfull"
+        expect "$t: the failure said, the device kept" "[ -c '$devfull' ] && grep -q 'failed.*No space left' '$tmp/err'"
+        expect "$t: no success message" "! grep -q '^best vector: $devfull\|^checkpoint: $devfull\|^wrote \|: $devfull\$' '$tmp/out'"
+    fi
+    expect "$t: no temporary file left" "[ -z \"\$(ls '$od' | grep tmp)\" ]"
+done
+# a regular file is replaced whole, with its permissions
+printf 'old\n' >"$od/best.txt"
+chmod 640 "$od/best.txt"
+check "optimize --out over a file" 0 out_out "$od/best.txt"
+expect "the file replaced, its mode kept" "grep -q '^# gait optimize: best objective' '$od/best.txt' && [ \"\$(stat -c %a '$od/best.txt')\" = 640 ]"
+# the issue's commands
+check "gait optimize --out nodir/best.txt" 3 "$gait" optimize $opt1 --out "$od/nodir/best.txt"
+expect "no success message" "! grep -q '^best vector' '$tmp/out'"
+check "gait optimize --checkpoint nodir/c.ckpt" 3 "$gait" optimize $opt1 --checkpoint "$od/nodir/c.ckpt"
+expect "no resume hint" "! grep -q 'continue with --resume' '$tmp/out'"
+# results --out DIR: the directory, and each file in it
+res() { $to "$build/results" --quiet --no-presets --duration 0.5 --out "$1" lv:0:0:; }
+check "results --out a file" 3 res "$od/target"
+expect "results: not a directory, before any work" "grep -q 'is not a directory (nothing was evaluated)' '$tmp/err' && [ \"\$(cat '$od/target')\" = kept ]"
+check "results --out in a missing directory" 3 res "$od/nodir/deeper"
+mkdir "$od/res"
+ln -s ../target "$od/res/results.md"
+check "results: results.md a symbolic link" 3 res "$od/res"
+expect "results: the link named and kept" "grep -q 'results.md: a symbolic link' '$tmp/err' && [ -L '$od/res/results.md' ] && [ \"\$(cat '$od/target')\" = kept ]"
+rm "$od/res/results.md"
+mkfifo "$od/res/results.csv"
+check "results: results.csv a fifo" 3 res "$od/res"
+expect "results: the fifo kept" "[ -p '$od/res/results.csv' ]"
+rm "$od/res/results.csv"
+check "results into the directory" 0 res "$od/res"
+expect "results: written, no temporary file" "[ -s '$od/res/results.md' ] && [ -z \"\$(ls '$od/res' | grep tmp)\" ]"
 
 echo "test_cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
