@@ -17,6 +17,11 @@ set -eu
 build=${1:?usage: ensemble_table.sh BUILD_DIR RUNS_DIR OUT_MD}
 runs=${2:?usage: ensemble_table.sh BUILD_DIR RUNS_DIR OUT_MD}
 out=${3:?usage: ensemble_table.sh BUILD_DIR RUNS_DIR OUT_MD}
+# the page is written at the end: its directory must be writable before the runs
+odir=$(dirname "$out")
+[ -d "$odir" ] && [ -w "$odir" ] || { echo "ensemble_table: cannot write $out (no writable $odir)" >&2; exit 3; }
+[ ! -e "$out" ] || { [ -f "$out" ] && [ -w "$out" ]; } ||
+    { echo "ensemble_table: $out is not a writable regular file" >&2; exit 3; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 

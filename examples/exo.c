@@ -84,6 +84,21 @@ static char *slurp(const char *path, size_t *len)
     return buf;
 }
 
+/* Reads the parameter file path over p; 0, or -1 with the message printed. */
+static int read_params(const char *path, double *p)
+{
+    size_t len = 0;
+    int line = 0;
+    char *text = slurp(path, &len);
+    if (!text || gait_params_parse(text, len, p, &line) != GAIT_OK) {
+        fprintf(stderr, "exo: cannot read %s (line %d)\n", path, line);
+        free(text);
+        return -1;
+    }
+    free(text);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     const profile prof = {20.0, 0.25, 0.45, 0.55};
@@ -123,17 +138,7 @@ int main(int argc, char **argv)
         }
         free(text);
     }
-    if (base_file) {
-        size_t len = 0;
-        int line = 0;
-        char *text = slurp(base_file, &len);
-        if (!text || gait_params_parse(text, len, p, &line) != GAIT_OK) {
-            fprintf(stderr, "exo: cannot read %s (line %d)\n", base_file, line);
-            free(text);
-            return 2;
-        }
-        free(text);
-    }
+    if (base_file && read_params(base_file, p) != 0) return 2;
     base_spec = spec;
 
     /* 1-2: without and with the assist as data */
@@ -165,16 +170,10 @@ int main(int argc, char **argv)
 
     /* 4: a gait re-optimised with the assist */
     if (params_file) {
-        size_t len = 0;
-        int line = 0;
-        char *text = slurp(params_file, &len);
-        if (!text || gait_params_parse(text, len, p, &line) != GAIT_OK) {
-            fprintf(stderr, "exo: cannot read %s (line %d)\n", params_file, line);
-            free(text);
+        if (read_params(params_file, p) != 0) {
             free(sim);
             return 2;
         }
-        free(text);
         gait_eval_spec(p, &env, &spec, &reopt);
         report("re-optimised gait, assist", &reopt, base.metabolic, mass);
         if (reopt.end_reason != GAIT_END_TIME) ok = 0;

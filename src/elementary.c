@@ -245,21 +245,30 @@ static void two_sum(double a, double b, double *s, double *e)
     *e = (a - ap) + (b - bp);
 }
 
+/* The kernels' polynomials in z = r^2 (Estrin; z2 = z^2, z4 = z^4):
+ * sin r = r + r^3 sin_poly, sin_poly = -1/3! + z/5! - ... + z^7/17!, and
+ * cos r = 1 - (z/2 - z^2 cos_poly), cos_poly = 1/4! - z/6! + ... + z^6/16!. */
+static inline double sin_poly(double z, double z2, double z4)
+{
+    return ((-1.0 / 6.0 + z * (1.0 / 120.0)) + z2 * (-1.0 / 5040.0 + z * (1.0 / 362880.0))) +
+           z4 * ((-1.0 / 39916800.0 + z * (1.0 / 6227020800.0)) +
+                 z2 * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0)));
+}
+
+static inline double cos_poly(double z, double z2, double z4)
+{
+    return ((1.0 / 24.0 + z * (-1.0 / 720.0)) + z2 * (1.0 / 40320.0 + z * (-1.0 / 3628800.0))) +
+           z4 * ((1.0 / 479001600.0 + z * (-1.0 / 87178291200.0)) + z2 * (1.0 / 20922789888000.0));
+}
+
 /* sin and cos of r + lo for |r| <= pi/4 (a little over), lo a tail below
  * ulp(r): Taylor to r^17 and r^16 (remainders below 1e-19 and 3e-18), the
  * tail entering to first order. */
 static void sincos_kernel(double r, double lo, double *s, double *c)
 {
-    double z = r * r, z2 = z * z, z4 = z2 * z2, ps, pc;
-    /* sin r = r + r^3 ps(z), ps = -1/3! + z/5! - ... + z^7/17! (Estrin) */
-    ps = ((-1.0 / 6.0 + z * (1.0 / 120.0)) + z2 * (-1.0 / 5040.0 + z * (1.0 / 362880.0))) +
-         z4 * ((-1.0 / 39916800.0 + z * (1.0 / 6227020800.0)) +
-               z2 * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0)));
-    *s = r + ((z * r) * ps + lo * (1.0 - 0.5 * z));
-    /* cos r = 1 - (z/2 - z^2 pc(z)), pc = 1/4! - z/6! + ... + z^6/16! */
-    pc = ((1.0 / 24.0 + z * (-1.0 / 720.0)) + z2 * (1.0 / 40320.0 + z * (-1.0 / 3628800.0))) +
-         z4 * ((1.0 / 479001600.0 + z * (-1.0 / 87178291200.0)) + z2 * (1.0 / 20922789888000.0));
-    *c = 1.0 - (0.5 * z - ((z * z) * pc - r * lo));
+    double z = r * r, z2 = z * z, z4 = z2 * z2;
+    *s = r + ((z * r) * sin_poly(z, z2, z4) + lo * (1.0 - 0.5 * z));
+    *c = 1.0 - (0.5 * z - ((z * z) * cos_poly(z, z2, z4) - r * lo));
 }
 
 /* sincos_kernel(r, 0, s, c), shorter: with lo = +0 the tail terms are
@@ -268,14 +277,9 @@ static void sincos_kernel(double r, double lo, double *s, double *c)
  * (z/2 - B) when B is a zero of either sign). */
 static inline void sincos_kernel0(double r, double *s, double *c)
 {
-    double z = r * r, z2 = z * z, z4 = z2 * z2, ps, pc;
-    ps = ((-1.0 / 6.0 + z * (1.0 / 120.0)) + z2 * (-1.0 / 5040.0 + z * (1.0 / 362880.0))) +
-         z4 * ((-1.0 / 39916800.0 + z * (1.0 / 6227020800.0)) +
-               z2 * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0)));
-    *s = r + (z * r) * ps;
-    pc = ((1.0 / 24.0 + z * (-1.0 / 720.0)) + z2 * (1.0 / 40320.0 + z * (-1.0 / 3628800.0))) +
-         z4 * ((1.0 / 479001600.0 + z * (-1.0 / 87178291200.0)) + z2 * (1.0 / 20922789888000.0));
-    *c = 1.0 - (0.5 * z - (z * z) * pc);
+    double z = r * r, z2 = z * z, z4 = z2 * z2;
+    *s = r + (z * r) * sin_poly(z, z2, z4);
+    *c = 1.0 - (0.5 * z - (z * z) * cos_poly(z, z2, z4));
 }
 
 void gaitF_sincos(double x, double *sinx, double *cosx)

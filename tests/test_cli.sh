@@ -13,26 +13,8 @@ trap 'rm -rf "$tmp"' EXIT
 fails=0
 passes=0
 
-check() { # check DESCRIPTION EXPECTED-EXIT COMMAND...
-    what=$1 want=$2
-    shift 2
-    "$@" >"$tmp/out" 2>"$tmp/err"
-    got=$?
-    if [ "$got" -eq "$want" ]; then
-        passes=$((passes + 1))
-    else
-        fails=$((fails + 1))
-        echo "FAIL test_cli: $what: exit $got, expected $want ($*)"
-        sed 's/^/  | /' "$tmp/err" | head -5
-    fi
-}
-
-expect() { # expect DESCRIPTION SHELL-CONDITION
-    if eval "$2"; then passes=$((passes + 1)); else
-        fails=$((fails + 1))
-        echo "FAIL test_cli: $1: $2"
-    fi
-}
+suite=test_cli
+. "$(dirname "$0")/cli_harness.sh" # check, expect
 
 # help and usage
 check "gait --help" 0 "$gait" --help

@@ -32,7 +32,9 @@
 #include "../gait.h"
 #include "../src/gait_internal.h"
 
-static int parse_fails(const char *text, int want_line)
+/* text is refused on line want_line with a reason (containing why_has, if
+ * not NULL), and the spec is untouched. */
+static int parse_fails_why(const char *text, int want_line, const char *why_has)
 {
     gait_spec sp, before;
     int line = -1, st;
@@ -40,13 +42,16 @@ static int parse_fails(const char *text, int want_line)
     gait_spec_default(&sp);
     before = sp;
     st = gait_spec_parse(text, strlen(text), &sp, &line, &why);
-    if (st != GAIT_EPARSE || line != want_line || !why || memcmp(&sp, &before, sizeof sp) != 0) {
+    if (st != GAIT_EPARSE || line != want_line || !why || (why_has && !strstr(why, why_has)) ||
+        memcmp(&sp, &before, sizeof sp) != 0) {
         printf("FAIL   parse of '%s': status %d, line %d (want %d), why %s\n", text, st, line,
                want_line, why ? why : "NULL");
         return 0;
     }
     return 1;
 }
+
+static int parse_fails(const char *text, int want_line) { return parse_fails_why(text, want_line, NULL); }
 
 /* A caller's device: the same spring as gait_spec's AFO (k N m/rad, slack
  * at the neutral dorsiflexion), written the same way. */
@@ -127,22 +132,7 @@ static void test_model_v1(void)
 
 /* An integer field given a value beyond int's range: refused with the
  * range as the reason (not "not an integer"), spec untouched. */
-static int int_out_of_range(const char *text)
-{
-    gait_spec sp, before;
-    int line = -1, st;
-    const char *why = NULL;
-    gait_spec_default(&sp);
-    before = sp;
-    st = gait_spec_parse(text, strlen(text), &sp, &line, &why);
-    if (st != GAIT_EPARSE || line != 1 || !why || !strstr(why, "range") ||
-        memcmp(&sp, &before, sizeof sp) != 0) {
-        printf("FAIL   parse of '%s': status %d, line %d, why %s\n", text, st, line,
-               why ? why : "NULL");
-        return 0;
-    }
-    return 1;
-}
+static int int_out_of_range(const char *text) { return parse_fails_why(text, 1, "range"); }
 
 #define TEST_PI 3.14159265358979323846
 

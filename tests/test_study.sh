@@ -12,26 +12,8 @@ trap 'rm -rf "$tmp"' EXIT
 fails=0
 passes=0
 
-check() { # check DESCRIPTION EXPECTED-EXIT COMMAND...
-    what=$1 want=$2
-    shift 2
-    "$@" >"$tmp/out" 2>"$tmp/err"
-    got=$?
-    if [ "$got" -eq "$want" ]; then
-        passes=$((passes + 1))
-    else
-        fails=$((fails + 1))
-        echo "FAIL test_study: $what: exit $got, expected $want ($*)"
-        sed 's/^/  | /' "$tmp/err" | head -5
-    fi
-}
-
-expect() { # expect DESCRIPTION SHELL-CONDITION
-    if eval "$2"; then passes=$((passes + 1)); else
-        fails=$((fails + 1))
-        echo "FAIL test_study: $1: $2"
-    fi
-}
+suite=test_study
+. "$(dirname "$0")/cli_harness.sh" # check, expect
 
 "$gait" presets --show weak60 >"$tmp/weak60.txt"
 # model version 1's foot (the presets' own models carry it), then the deficits
