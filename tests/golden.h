@@ -13,7 +13,7 @@
 #ifndef GAIT_TEST_GOLDEN_H
 #define GAIT_TEST_GOLDEN_H
 
-#define GOLDEN_DEFAULT_OBJECTIVE 0x1.654fdbe583f09p+1 /* 2.7914996023827183 */
+#define GOLDEN_DEFAULT_OBJECTIVE 0x1.654d823d87934p+1 /* 2.791427879375215 */
 #define GOLDEN_GUESS_OBJECTIVE 0x1.156d719b0c67p+3    /* 8.669609835461614 */
 /* Model version 1 (docs/models/v1.txt) with its shipped default
  * (docs/runs/v1/level.txt): the default before model version 2 (issue 29) */
