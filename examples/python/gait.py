@@ -752,8 +752,9 @@ def muscle_metabolic(frame, model=None, constants=None):
         g = 0.5 if ln < 0.5 else ln if ln < 1.0 else 3.0 - 2.0 * ln if ln < 1.5 else 0.0
         heat = mass * (act_s * lam * math.sin(hp * u) + act_f * (1.0 - lam) * (1.0 - math.cos(hp * u)))
         heat += mass * g * (maint_s * lam * math.sin(hp * a) + maint_f * (1.0 - lam) * (1.0 - math.cos(hp * a)))
-        if vce < 0.0:
-            heat += short * force * -vce + fce * -vce
+        if vce < 0.0:  # (heat + shortening) + work, in measures.h's order: the same bits
+            heat += short * force * -vce
+            heat += fce * -vce
         out.append(heat)
     return out
 
