@@ -310,6 +310,10 @@ SWEEP = $(foreach c,level weak80 contract60,$(foreach v,1.25 1.0,\
     $(c)_v$(v):0:0:docs/runs/deficits/$(c)_v$(v).verified.txt:$(if $(filter level,$(c)),docs/models/v1.txt,docs/models/$(c).txt):$(v)))
 # (the gaits of decline5 and of the sweeps were found under model version 1: each carries its file;
 # level_v1, version 1's level gait, is the level of the chains' trends until they are found again)
+# the spread of every figure over each condition's independent searches (issue 29):
+# the ensemble runner's runs; level's are the recipe level_v2_cont, level_v1's level_v1_cont
+RESULTS_ENSEMBLE = --ensemble docs/runs/ensemble --recipe level=level_v2_cont \
+    --recipe level_v1=level_v1_cont
 RESULTS_ARGS ?= level_v1:0:0:docs/runs/v1/level.txt:docs/models/v1.txt decline5:-5:0:docs/runs/decline5.txt:docs/models/v1.txt $(SWEEP)
 # the ankle exoskeleton example (examples/exo.c) with its re-optimised gait;
 # exit 1 = a run fell (the shipped gait with the assist does), reported in the file
@@ -322,7 +326,7 @@ results: $(BUILD)/results $(BUILD)/exo
 	    $(if $(wildcard docs/experiments.txt),--runs docs/experiments.txt) \
 	    $(if $(wildcard docs/results_notes.md),--notes docs/results_notes.md) \
 	    $(if $(wildcard docs/stability.tsv),--stability docs/stability.tsv) \
-	    $(RESULTS_ARGS)
+	    $(RESULTS_ENSEMBLE) $(RESULTS_ARGS)
 	sh tests/check_results.sh $(if $(wildcard docs/results_notes.md),--notes docs/results_notes.md) \
 	    docs $(BUILD)/results $(RESULTS_ARGS)
 	sh tests/check_readme_table.sh docs/results_readme.md README.md
@@ -361,7 +365,7 @@ results-check: $(BUILD)/results $(BUILD)/exo
 	    $(if $(wildcard docs/experiments.txt),--runs docs/experiments.txt) \
 	    $(if $(wildcard docs/results_notes.md),--notes docs/results_notes.md) \
 	    $(if $(wildcard docs/stability.tsv),--stability docs/stability.tsv) \
-	    $(RESULTS_ARGS)
+	    $(RESULTS_ENSEMBLE) $(RESULTS_ARGS)
 	for f in $(BUILD)/results-check/*; do cmp "$$f" "docs/$${f##*/}" || exit 1; done
 	sh tests/check_readme_table.sh docs/results_readme.md README.md
 	@echo "results-check: docs/ and the README's preset table are up to date"
@@ -378,6 +382,7 @@ $(BUILD)/results: examples/gaitcycle.h examples/svgplot.h examples/results_exper
 # build/walk's output now.
 # (level_v1: the level of the chains' model, version 1, that the trends are drawn against)
 RESULTS_SMOKE_ARGS = fall5:5:0: level_v1:0:0:docs/runs/v1/level.txt:docs/models/v1.txt
+EXAMPLE_SMOKE += sh tests/check_spread.sh $(BUILD);
 EXAMPLE_SMOKE += $(BUILD)/results --quiet --out $(BUILD)/results-smoke --duration 4 \
     $(RESULTS_SMOKE_ARGS) && $(BUILD)/walk --duration 4 --csv $(BUILD)/results-smoke-walk.csv \
     --svg $(BUILD)/results-smoke-walk.svg > $(BUILD)/results-smoke-walk.txt && \

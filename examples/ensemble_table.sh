@@ -28,6 +28,16 @@ trap 'rm -rf "$tmp"' EXIT
 # the option VALUE of OPT in a recipe text ('' if absent)
 optval() { printf '%s\n' "$1" | tr ' ' '\n' | awk -v o="$2" 'p { print; exit } $0 == o { p = 1 }'; }
 
+# the recipe's condition as walk options (its --incline, --load, --speed, --duration)
+condargs() {
+    a=""
+    for o in --incline --load --speed --duration; do
+        v=$(optval "$1" $o)
+        [ -z "$v" ] || a="$a $o $v"
+    done
+    printf '%s' "${a# }"
+}
+
 # every search with a verified vector: NAME SEED MODEL(-) START PARAMS
 : > "$tmp/list"
 for rec in "$runs"/*.recipe; do
@@ -35,26 +45,28 @@ for rec in "$runs"/*.recipe; do
     name=$(basename "$rec" .recipe)
     r=$(cat "$rec")
     model=$(optval "$r" --model); [ -n "$model" ] || model=-
+    cond=$(condargs "$r"); [ -n "$cond" ] || cond=-
     start=$(optval "$r" --start)
     if [ -n "$start" ]; then start="continued: \`$start\`"; else start="guess"; fi
     for v in "$runs/${name}"_s*.verified.txt; do
         [ -f "$v" ] || continue
         seed=${v##*_s}; seed=${seed%.verified.txt}
-        printf '%s\t%s\t%s\t%s\t%s\n' "$name" "$seed" "$model" "$start" "$v" >> "$tmp/list"
+        printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$seed" "$model" "$start" "$v" "$cond" >> "$tmp/list"
     done
 done
 sort -t "$(printf '\t')" -k1,1 -k2,2n "$tmp/list" > "$tmp/sorted"
 
 measure() {
-    id=$1 model=$2 params=$3
+    id=$1 model=$2 params=$3 cond=$4
     margs="--params $params"
     [ "$model" = - ] || margs="$margs --model $model"
+    [ "$cond" = - ] || margs="$margs $cond"
     # shellcheck disable=SC2086
     "$build/walk" $margs --csv "$tmp/$id.csv" --svg "$tmp/$id.svg" > "$tmp/$id.walk" 2>&1 || true
 }
 set --
-while IFS="$(printf '\t')" read -r name seed model start params; do
-    measure "${name}_$seed" "$model" "$params" &
+while IFS="$(printf '\t')" read -r name seed model start params cond; do
+    measure "${name}_$seed" "$model" "$params" "$cond" &
     set -- "$@" $!
     if [ $# -ge 2 ]; then wait "$1"; shift; fi
 done < "$tmp/sorted"
@@ -65,7 +77,7 @@ wf() { awk -v l="$2" -v k="$3" 'index($0, l) == 1 { s = substr($0, length(l) + 1
 
 # one row per search, tab-separated, for the tables and the spreads
 : > "$tmp/rows"
-while IFS="$(printf '\t')" read -r name seed model start params; do
+while IFS="$(printf '\t')" read -r name seed model start params cond; do
     id=${name}_$seed
     csv=$runs/${name}_s$seed.csv
     gens=n/a evals=n/a wall=n/a stop="running (ended for time)"
@@ -109,7 +121,7 @@ echo "Each recipe of \`docs/runs/ensemble/\` is one search setting run with seve
 echo "(\`examples/ensemble.sh\`, commands and wall times in [runs/ensemble/README.md](runs/ensemble/README.md)). A"
 echo "row is one search's verified best: the lowest-ranked vector of the search that walks 120 s in fresh runs under"
 echo "DOPRI5 at rtol 1e-5 and 1e-7 and under RKC at 1e-4. Every figure is that vector evaluated again with the"
-echo "recipe's model under \`gait_env_default\` (DOPRI5, rtol 1e-5, 10 s) by \`build/walk\`: R and its terms over"
+echo "recipe's model and condition (its incline and load) under \`gait_env_default\` (DOPRI5, rtol 1e-5, 10 s) by \`build/walk\`: R and its terms over"
 echo "the whole run, the gait over strides 3 on (speed, metabolic power with basal, stride, cadence), and the"
 echo "percentage of the gait cycle within 1 SD of Bovi 2011's medium-speed means (ankle data +20 deg)."
 echo
@@ -143,7 +155,7 @@ echo "simulated seconds and derivative calls it spent, the candidates stopped ea
 echo
 echo "| recipe | seed | simulated (s) | derivative calls | stopped early | run on for the selection | selection not exact (generations) | not simulated, at most (s) |"
 echo "|---|---|---|---|---|---|---|---|"
-while IFS="$(printf '\t')" read -r name seed model start params; do
+while IFS="$(printf '\t')" read -r name seed model start params cond; do
     csv=$runs/${name}_s$seed.csv
     # the last '#' line of a finished session (the logs of the optimiser
     # before version 10 of its checkpoints), else the last generation's

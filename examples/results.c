@@ -31,6 +31,7 @@
 #include <string.h>
 #include <time.h>
 #include <sys/stat.h>
+#include <dirent.h>
 
 #include "gait.h"
 #include "env_error.h"
@@ -96,13 +97,22 @@ typedef struct condition {
     gait_result res;
     double wall;                  /* s */
     summary s;
+    /* the spread over independent searches (--ensemble; issue 29): the range of
+       each figure over this gait and its recipe's verified bests */
+    char recipe[NAME_CAP];        /* the recipe in the ensemble directory ('' none) */
+    int sp_n, sp_used;            /* searches found, of them usable (walk) */
+    int sp_self;                  /* this gait is one of them (the same vector) */
+    double sp_lo[16], sp_hi[16];  /* per SP_ figure (spread_value) */
+    char sp_seeds[96];            /* the seeds, comma-separated */
 } condition;
 
 typedef struct options {
-    const char *out, *runs, *notes, *stability, *exo;
+    const char *out, *runs, *notes, *stability, *exo, *ensemble;
     double duration;
     int have_duration, no_presets, quiet, list, study;
     const char *summarise;
+    int nrecipe;                  /* --recipe COND=RECIPE pairs */
+    const char *recipe[MAX_COND];
 } options;
 
 static double now_s(void)
@@ -766,6 +776,254 @@ static double band_moments(const summary *s)
     return (band_pct(s, GC_MHIP) + band_pct(s, GC_MKNEE) + band_pct(s, GC_MANKLE)) / 3.0;
 }
 
+/* ============================================================ the spread */
+
+/* Issue 29: every figure with the spread of its search. A condition's
+ * searches are the ensemble runner's verified bests DIR/RECIPE_sSEED.verified.txt
+ * (examples/ensemble.sh; RECIPE the condition's name, or what --recipe
+ * COND=RECIPE names), each evaluated exactly as the condition (its model and
+ * environment); the range of each figure is taken over them and the
+ * condition's own gait (which is normally one of them: the lowest verified R
+ * ships). */
+enum {
+    SP_R, SP_SPEED, SP_STRIDE, SP_CADENCE, SP_MET, SP_MET_TOT, SP_COT, SP_GRF, SP_MHIP,
+    SP_MKNEE, SP_MANKLE, SP_HIPFLEX, SP_KNEELR, SP_ANKLED, SP_ANGLES, SP_MOMENTS, SP_N
+};
+#define SP_MAX_SEARCHES 16
+
+static const char *num(const condition *c, double x, int dec, char *buf, size_t cap);
+
+static double spread_value(const condition *c, int k)
+{
+    const summary *s = &c->s;
+    switch (k) {
+    case SP_R: return c->res.objective;
+    case SP_SPEED: return s->speed;
+    case SP_STRIDE: return s->stride_len;
+    case SP_CADENCE: return s->cadence;
+    case SP_MET: return s->met_basal_kg;
+    case SP_MET_TOT: return s->met_basal_tot;
+    case SP_COT: return s->cot_basal;
+    case SP_GRF: return s->grf_late;
+    case SP_MHIP: return s->m_hip_ext;
+    case SP_MKNEE: return s->m_knee_ext;
+    case SP_MANKLE: return s->m_ankle_pf;
+    case SP_HIPFLEX: return s->hip_flex;
+    case SP_KNEELR: return s->knee_flex_lr;
+    case SP_ANKLED: return s->ankle_dorsi;
+    case SP_ANGLES: return band_angles(s);
+    default: return band_moments(s);
+    }
+}
+
+static void spread_fold(condition *c, const condition *m)
+{
+    int k;
+    for (k = 0; k < SP_N; k++) {
+        double v = spread_value(m, k);
+        if (c->sp_used == 0 || v < c->sp_lo[k]) c->sp_lo[k] = v;
+        if (c->sp_used == 0 || v > c->sp_hi[k]) c->sp_hi[k] = v;
+    }
+    c->sp_used++;
+}
+
+static int name_cmp(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* The recipe's condition must be c's: the same model (--model, else model.md's),
+ * incline, load and target speed. Returns 0, or -1 (message printed). */
+static int recipe_matches(const condition *c, const char *dir)
+{
+    char path[PATH_CAP], *text, *tok, *model = NULL, *save = NULL;
+    double incline = 0.0, load = 0.0, speed;
+    gait_env e;
+    gait_spec *spec;
+    char *fa, *fb;
+    size_t len;
+    int st = 0, line = 0;
+    gait_env_default(&e);
+    speed = e.target_speed;
+    if (snprintf(path, sizeof path, "%s/%s.recipe", dir, c->recipe) >= (int)sizeof path ||
+        !(text = read_file(path, &len))) {
+        fprintf(stderr, "results: %s: no recipe %s/%s.recipe\n", c->name, dir, c->recipe);
+        return -1;
+    }
+    for (tok = strtok_r(text, " \t\r\n", &save); tok; tok = strtok_r(NULL, " \t\r\n", &save)) {
+        char *v;
+        if (strcmp(tok, "--model") && strcmp(tok, "--incline") && strcmp(tok, "--load") &&
+            strcmp(tok, "--speed"))
+            continue;
+        v = strtok_r(NULL, " \t\r\n", &save);
+        if (!v) break;
+        if (!strcmp(tok, "--model")) model = v;
+        else if (parse_double(v, !strcmp(tok, "--incline") ? &incline
+                              : !strcmp(tok, "--load") ? &load : &speed)) st = -1;
+    }
+    if (st || fabs(incline - c->incline_deg) > 1e-9 || fabs(load - c->load) > 1e-9 ||
+        fabs(speed - c->env.target_speed) > 1e-12) {
+        fprintf(stderr, "results: %s: recipe %s is for incline %g deg, load %g kg, target %g m/s, "
+                "not the condition's %g deg, %g kg, %g m/s\n", c->name, path, incline, load,
+                speed, c->incline_deg, c->load, c->env.target_speed);
+        free(text);
+        return -1;
+    }
+    spec = malloc(sizeof *spec);
+    fa = malloc(1 << 16);
+    fb = malloc(1 << 16);
+    if (!spec || !fa || !fb) st = -1;
+    if (!st) {
+        gait_spec_default(spec);
+        if (model) {
+            size_t ml;
+            char *mt = read_file(model, &ml);
+            if (!mt || gait_spec_parse(mt, ml, spec, &line, NULL) != GAIT_OK) {
+                fprintf(stderr, "results: %s: recipe %s: cannot read its model %s\n", c->name,
+                        path, model);
+                st = -1;
+            }
+            free(mt);
+        }
+    }
+    if (!st && (gait_spec_format(spec, fa, 1 << 16) >= 1 << 16 ||
+                gait_spec_format(&c->spec, fb, 1 << 16) >= 1 << 16)) st = -1;
+    if (!st && strcmp(fa, fb) != 0) {
+        fprintf(stderr, "results: %s: recipe %s runs another model (%s) than the condition's "
+                "(%s)\n", c->name, path, model ? model : "model.md's", c->model);
+        st = -1;
+    }
+    free(spec);
+    free(fa);
+    free(fb);
+    free(text);
+    return st;
+}
+
+/* Reads the searches of c's recipe in dir and folds each, evaluated as c,
+ * into c's range (c already evaluated). Returns 0, or -1 (message printed). */
+static int spread_gather(condition *c, const char *dir, const options *o)
+{
+    DIR *d;
+    struct dirent *e;
+    char *names[SP_MAX_SEARCHES];
+    size_t plen = strlen(c->recipe);
+    int n = 0, i, bad = 0;
+    condition *m;
+    c->sp_n = c->sp_used = c->sp_self = 0;
+    c->sp_seeds[0] = '\0';
+    if (!c->recipe[0]) return 0;
+    d = opendir(dir);
+    if (d) { /* a recipe with no searches is nothing to compare */
+        int found = 0;
+        while ((e = readdir(d)) != NULL)
+            if (!strncmp(e->d_name, c->recipe, plen) && !strncmp(e->d_name + plen, "_s", 2) &&
+                strstr(e->d_name, ".verified.txt")) found = 1;
+        closedir(d);
+        if (!found) return 0;
+        if (recipe_matches(c, dir)) return -1;
+        d = opendir(dir);
+    }
+    if (!d) {
+        fprintf(stderr, "results: --ensemble %s: %s\n", dir, strerror(errno));
+        return -1;
+    }
+    while ((e = readdir(d)) != NULL) {
+        const char *nm = e->d_name, *q;
+        size_t len = strlen(nm);
+        static const char tail[] = ".verified.txt";
+        if (strncmp(nm, c->recipe, plen) != 0 || strncmp(nm + plen, "_s", 2) != 0) continue;
+        if (len < plen + 2 + sizeof tail || strcmp(nm + len - (sizeof tail - 1), tail) != 0)
+            continue;
+        for (q = nm + plen + 2; q < nm + len - (sizeof tail - 1); q++)
+            if (*q < '0' || *q > '9') break;
+        if (q != nm + len - (sizeof tail - 1)) continue;
+        if (n == SP_MAX_SEARCHES) {
+            fprintf(stderr, "results: %s: more than %d searches of %s in %s\n", c->name,
+                    SP_MAX_SEARCHES, c->recipe, dir);
+            bad = 1;
+            break;
+        }
+        names[n] = malloc(len + 1);
+        if (!names[n]) {
+            bad = 1;
+            break;
+        }
+        memcpy(names[n++], nm, len + 1);
+    }
+    closedir(d);
+    qsort(names, (size_t)n, sizeof names[0], name_cmp);
+    m = bad ? NULL : malloc(sizeof *m);
+    if (!bad && !m) bad = 1;
+    if (!bad && usable(c)) spread_fold(c, c);
+    for (i = 0; i < n && !bad; i++) {
+        char path[PATH_CAP], *text;
+        size_t len, sl = strlen(c->sp_seeds);
+        int line = 0, st, same, k;
+        if (snprintf(path, sizeof path, "%s/%s", dir, names[i]) >= (int)sizeof path ||
+            !(text = read_file(path, &len))) {
+            fprintf(stderr, "results: %s: cannot read %s/%s\n", c->name, dir, names[i]);
+            bad = 1;
+            break;
+        }
+        *m = *c;
+        gait_params_default(m->params);
+        st = gait_params_parse(text, len, m->params, &line);
+        free(text);
+        if (st != GAIT_OK) {
+            fprintf(stderr, "results: %s:%d: %s\n", path, line, gait_status_string(st));
+            bad = 1;
+            break;
+        }
+        snprintf(c->sp_seeds + sl, sizeof c->sp_seeds - sl, "%s%.*s", sl ? "," : "",
+                 (int)(strlen(names[i]) - plen - 2 - 13), names[i] + plen + 2);
+        c->sp_n++;
+        for (same = 1, k = 0; k < GAIT_NPARAM; k++)
+            if (m->params[k] != c->params[k]) same = 0;
+        if (same) { /* the condition's own gait: already folded in */
+            c->sp_self = 1;
+            continue;
+        }
+        if (evaluate(m, o)) {
+            bad = 1;
+            break;
+        }
+        if (usable(m)) spread_fold(c, m);
+    }
+    for (i = 0; i < n; i++) free(names[i]);
+    free(m);
+    return bad ? -1 : 0;
+}
+
+/* "1.478 (1.469-1.496)": the condition's value and its range, or the value
+ * alone when there is no range (fewer than two gaits) */
+static const char *spread_cell(const condition *c, int k, int dec, char *buf, size_t cap)
+{
+    char v[32];
+    num(c, spread_value(c, k), dec, v, sizeof v);
+    if (c->sp_used < 2 || !usable(c)) snprintf(buf, cap, "%s", v);
+    else snprintf(buf, cap, "%s (%.*f-%.*f)", v, dec, c->sp_lo[k], dec, c->sp_hi[k]);
+    return buf;
+}
+
+/* Whether the change of figure k from a to b exceeds the spread: the two
+ * ranges over the searches do not overlap. */
+static const char *spread_verdict(const condition *a, const condition *b, int k, int dec,
+                                  char *buf, size_t cap)
+{
+    if (a->sp_used < 2 || b->sp_used < 2) {
+        snprintf(buf, cap, "the spread is not measured (%s has %s)",
+                 a->sp_used < 2 ? a->name : b->name,
+                 (a->sp_used < 2 ? a : b)->sp_n ? "one gait that walks" : "one search");
+        return buf;
+    }
+    snprintf(buf, cap, "%s the spread of the searches (%s %.*f-%.*f, %s %.*f-%.*f over %d and %d "
+             "gaits)", a->sp_hi[k] < b->sp_lo[k] || b->sp_hi[k] < a->sp_lo[k] ? "**larger than**"
+             : "**within**", a->name, dec, a->sp_lo[k], dec, a->sp_hi[k], b->name, dec,
+             b->sp_lo[k], dec, b->sp_hi[k], a->sp_used, b->sp_used);
+    return buf;
+}
+
 /* The output being written (examples/outfile.h: a temporary file renamed
  * into place when complete; a link, a directory or a fifo refused): the
  * files are written one at a time, each by out_open ... out_close; the
@@ -1252,6 +1510,39 @@ static void table_band(FILE *f, const condition *c, int n)
     fprintf(f, "\n");
 }
 
+
+/* The spread of each condition's figures over its independent searches
+ * (--ensemble): the shipped gait's value and the range over the gaits. */
+static void table_spread(FILE *f, const condition *c, int n, const char *dir)
+{
+    int i, any = 0;
+    char b[12][64];
+    fprintf(f, "<!-- table: spread -->\n| condition | recipe | searches (seeds) | gaits that walk | R | "
+            "speed (m/s) | stride length (m) | cadence (steps/min) | + basal (W/kg body) | angles "
+            "within 1 SD (%%) | moments within 1 SD (%%) | hip extensor (N m/kg) | knee extensor "
+            "(N m/kg) | ankle plantarflexor (N m/kg) |\n|---|---|---|---|---|---|---|---|---|---|---|"
+            "---|---|---|\n");
+    for (i = 0; i < n; i++) {
+        const condition *k = &c[i];
+        if (!k->sp_n) continue;
+        any = 1;
+        row_name(f, k);
+        fprintf(f, " `%s` | %d (%s)%s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+                k->recipe, k->sp_n, k->sp_seeds, k->sp_self ? "" : " + the shipped gait",
+                k->sp_used, spread_cell(k, SP_R, 4, b[0], 64), spread_cell(k, SP_SPEED, 3, b[1], 64),
+                spread_cell(k, SP_STRIDE, 3, b[2], 64), spread_cell(k, SP_CADENCE, 1, b[3], 64),
+                spread_cell(k, SP_MET, 2, b[4], 64), spread_cell(k, SP_ANGLES, 0, b[5], 64),
+                spread_cell(k, SP_MOMENTS, 0, b[6], 64), spread_cell(k, SP_MHIP, 2, b[7], 64),
+                spread_cell(k, SP_MKNEE, 2, b[8], 64), spread_cell(k, SP_MANKLE, 2, b[9], 64));
+    }
+    if (!any) fprintf(f, "| (no condition has searches in `%s`) | | | | | | | | | | | | | |\n", dir);
+    fprintf(f, "\n");
+    fprintf(f, "Conditions with a single search (no spread yet):");
+    for (i = 0, any = 0; i < n; i++)
+        if (!c[i].sp_n) fprintf(f, "%s %s", any++ ? "," : "", c[i].name);
+    fprintf(f, "%s.\n\n", any ? "" : " none");
+}
+
 /* ---------------------------------------------- comparison sentences */
 
 /* Describes how y[0..n-1] (ordered by x) moves: every step up, overall up,
@@ -1352,7 +1643,7 @@ static double stride_spread(const series *s)
 static void sentences_load(FILE *f, const series *s)
 {
     double y[MAX_COND], lo = 1e300, hi = -1e300;
-    char b[128];
+    char b[128], bv[256];
     int n = s->n, k;
     const condition *level = n > 0 && is_level(s, 0) ? s->c[0] : NULL;
     if (!level || !has_nonlevel(s)) {
@@ -1383,6 +1674,9 @@ static void sentences_load(FILE *f, const series *s)
             "per-load values): with basal, per kg of %s, ", body_phrase);
     list_values(f, s, g_met_basal, 2, " W/kg");
     fprintf(f, "; it %s, %s. ", trend(y, n, b, sizeof b), as_paper(rises(y, n)));
+    fprintf(f, "From level to %s, %+.2f W/kg: %s. ", s->c[n - 1]->name,
+            g_met_basal(s->c[n - 1]) - g_met_basal(level),
+            spread_verdict(level, s->c[n - 1], SP_MET, 2, bv, sizeof bv));
     series_values(s, g_met_tot, y);
     fprintf(f, "Per kg of body + load it %s.\n", trend(y, n, b, sizeof b));
     /* GRF slope through the level gait */
@@ -1414,15 +1708,21 @@ static void sentences_load(FILE *f, const series *s)
         }
         series_values(s, g_hip_ext, y);
         fprintf(f, ". **%d of these 5 rise** from level to the heaviest load, as the paper "
-                "reports for all 5. Hip extensor moment (paper: not stated for loads): %s.\n",
+                "reports for all 5. Hip extensor moment (paper: not stated for loads): %s. ",
                 up, trend(y, n, b, sizeof b));
+        fprintf(f, "From level to %s the knee extensor moment changes by %+.2f N m/kg: %s; ",
+                s->c[n - 1]->name, g_knee_ext(s->c[n - 1]) - g_knee_ext(level),
+                spread_verdict(level, s->c[n - 1], SP_MKNEE, 2, bv, sizeof bv));
+        fprintf(f, "the ankle plantarflexor moment by %+.2f N m/kg: %s.\n",
+                g_ankle_pf(s->c[n - 1]) - g_ankle_pf(level),
+                spread_verdict(level, s->c[n - 1], SP_MANKLE, 2, bv, sizeof bv));
     }
 }
 
 static void sentences_incline(FILE *f, const series *all, const condition *conds, int nc)
 {
     double y[MAX_COND];
-    char b[128];
+    char b[128], bv[256];
     int n, k, any = 0;
     const condition *level = find(conds, nc, 0.0, 0.0);
     series up, *s = &up;
@@ -1488,7 +1788,10 @@ static void sentences_incline(FILE *f, const series *all, const condition *conds
             "with basal, per kg, ");
     list_values(f, s, g_met_basal, 2, " W/kg");
     series_values(s, g_met_basal, y);
-    fprintf(f, "; it %s, %s.", trend(y, n, b, sizeof b), as_paper(rises(y, n)));
+    fprintf(f, "; it %s, %s. From level to %s, %+.2f W/kg: %s.", trend(y, n, b, sizeof b),
+            as_paper(rises(y, n)), s->c[n - 1]->name,
+            g_met_basal(s->c[n - 1]) - g_met_basal(level),
+            spread_verdict(level, s->c[n - 1], SP_MET, 2, bv, sizeof bv));
     {
         static const double deg[2] = {5.0, 10.0};
         static const double paper[2] = {DORN_MET_INCREASE_5DEG_PCT, DORN_MET_INCREASE_10DEG_PCT};
@@ -2037,6 +2340,19 @@ static int write_markdown(const char *path, const condition *c, int n, const ser
             "normal walking, not an error.\n\n", DORN_WITHIN_SD_ANGLES_PCT,
             DORN_WITHIN_SD_MOMENTS_PCT);
 
+    if (o->ensemble) {
+        fprintf(f, "## The spread over independent searches\n\n");
+        table_spread(f, c, n, o->ensemble);
+        fprintf(f, "Each condition's shipped gait (first figure) and, in brackets, the range "
+                "over it and its recipe's independent searches: the ensemble runner's verified "
+                "bests `%s/RECIPE_sSEED.verified.txt` (examples/ensemble.sh, "
+                "[ensemble.md](ensemble.md)), each evaluated here exactly as the condition "
+                "(its model, incline, load and target; DOPRI5 at rtol 1e-5, %.3g s). The shipped "
+                "gait is the lowest verified R among them. A trend of the comparison below "
+                "counts as larger than the spread when the two conditions' ranges do not "
+                "overlap.\n\n", o->ensemble, n ? c[0].env.duration : 0.0);
+    }
+
     fprintf(f, "## Peak muscle forces\n\n");
     table_muscles(f, c, n);
     fprintf(f, "Peak of the mean force over the whole cycle, right leg.\n\n");
@@ -2205,7 +2521,8 @@ static void usage(FILE *out)
 {
     fprintf(out,
             "usage: results [--out DIR] [--duration S] [--no-presets] [--runs FILE]\n"
-            "               [--notes FILE] [--stability FILE] [--quiet]\n"
+            "               [--notes FILE] [--stability FILE] [--ensemble DIR]\n"
+            "               [--recipe COND=RECIPE ...] [--quiet]\n"
             "               [NAME:INCLINE_DEG:LOAD_KG:PARAMFILE[:MODELFILE[:TARGET]] ...]\n"
             "       results --list [CONDITIONS ...]\n"
             "       results --summarise-runs DIR\n"
@@ -2219,6 +2536,11 @@ static void usage(FILE *out)
             "                   {{FIELD}} are replaced by the generated figures\n"
             "  --stability FILE a tab-separated stability table (docs/stability.md); if\n"
             "                   the file exists, results.md gets a section \"Stability\"\n"
+            "  --ensemble DIR   the ensemble runner's searches (docs/runs/ensemble): each\n"
+            "                   condition's DIR/RECIPE_sSEED.verified.txt evaluated as the\n"
+            "                   condition; the table \"The spread over independent\n"
+            "                   searches\" and the trend verdicts from them\n"
+            "  --recipe COND=RECIPE  the recipe of condition COND (default: its name)\n"
             "  --exo FILE       build/exo's output (docs/exo_results.txt): a section \"Ankle\n"
             "                   exoskeleton\" with it and the human studies beside it\n"
             "  --list           print the condition names, one a line, and exit\n"
@@ -2266,6 +2588,17 @@ static int parse_args(int argc, char **argv, options *o, condition *c, int *n)
             else if (!strcmp(a, "--stability")) o->stability = argv[++i];
             else if (!strcmp(a, "--exo")) o->exo = argv[++i];
             else if (!strcmp(a, "--summarise-runs")) o->summarise = argv[++i];
+            else if (!strcmp(a, "--ensemble")) o->ensemble = argv[++i];
+            else if (!strcmp(a, "--recipe")) {
+                const char *v = argv[++i], *eq = strchr(v, '=');
+                if (!eq || eq == v || !eq[1] || strlen(eq + 1) >= NAME_CAP || strchr(eq + 1, '/') ||
+                    o->nrecipe == MAX_COND) {
+                    fprintf(stderr, "results: --recipe: need COND=RECIPE (a recipe name of the "
+                            "--ensemble directory), got '%s'\n", v);
+                    return -1;
+                }
+                o->recipe[o->nrecipe++] = v;
+            }
             else if (!strcmp(a, "--duration")) {
                 if (parse_double(argv[++i], &o->duration) || !(o->duration > 0.0)) {
                     fprintf(stderr, "results: --duration: need a positive number\n");
@@ -2303,6 +2636,27 @@ static int parse_args(int argc, char **argv, options *o, condition *c, int *n)
                 fprintf(stderr, "results: condition name '%s' given twice\n", c[i].name);
                 return -1;
             }
+    /* each condition's recipe: its name, or what --recipe says */
+    for (p = 0; p < o->nrecipe; p++) {
+        const char *eq = strchr(o->recipe[p], '=');
+        size_t len = (size_t)(eq - o->recipe[p]);
+        for (i = 0; i < *n; i++)
+            if (strlen(c[i].name) == len && !strncmp(c[i].name, o->recipe[p], len)) break;
+        if (i == *n) {
+            fprintf(stderr, "results: --recipe %s: no condition '%.*s'\n", o->recipe[p],
+                    (int)len, o->recipe[p]);
+            return -1;
+        }
+    }
+    for (i = 0; i < *n; i++) {
+        snprintf(c[i].recipe, sizeof c[i].recipe, "%s", o->ensemble ? c[i].name : "");
+        for (p = 0; p < o->nrecipe && o->ensemble; p++) {
+            const char *eq = strchr(o->recipe[p], '=');
+            if (strlen(c[i].name) == (size_t)(eq - o->recipe[p]) &&
+                !strncmp(c[i].name, o->recipe[p], (size_t)(eq - o->recipe[p])))
+                snprintf(c[i].recipe, sizeof c[i].recipe, "%s", eq + 1);
+        }
+    }
     /* the chains' foot; without chains, that of the first deficit; else the default's */
     basis_foot = -1;
     for (i = 0; i < *n && basis_foot < 0; i++)
@@ -2490,6 +2844,17 @@ int main(int argc, char **argv)
             printf("%-12s incline %5.3g deg, load %5.3g kg: %-16s %.3f m/s, %d strides "
                    "(%.1f s)\n", c[i].name, c[i].incline_deg, c[i].load,
                    end_text(&c[i], e, sizeof e), c[i].res.speed, c[i].s.strides, c[i].wall);
+    }
+    if (o.ensemble) {
+        double t1 = now_s();
+        int searches = 0;
+        for (i = 0; i < n; i++) {
+            if (!c[i].evaluated) continue;
+            if (spread_gather(&c[i], o.ensemble, &o)) bad = 1;
+            searches += c[i].sp_n;
+        }
+        if (!o.quiet) printf("the spread: %d searches of %s read (%.1f s)\n", searches, o.ensemble,
+                             now_s() - t1);
     }
     set_body_phrase(c, n);
     if (write_all(&o, c, n)) bad = 3; /* a file error before a failed condition */
