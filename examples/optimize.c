@@ -122,6 +122,8 @@ typedef struct options {
     int restart_from_best;       /* restart at the best so far (1) or at the start (0) */
     int threads;
     const char *out, *checkpoint, *resume, *log;
+    const char *trace;       /* --trace FILE: the best so far every trace_every generations */
+    long trace_every;
     const char *verify;          /* --verify FILE: the best that walks under gait_env_default's integrator */
     char *saved_out, *saved_log, *saved_verify; /* paths taken from a checkpoint (owned) */
     /* which search options were given (to warn about them on --resume) */
@@ -209,6 +211,8 @@ static void usage(FILE *f)
 "                        exceeds the mu-th best key of the previous\n"
 "                        generation; docs/optimize.md, \"Early rejection\")\n"
 "  --threads T           " THREADS_HELP "\n"
+);
+    fprintf(f,
 "  --out FILE            best vector (gait_params_format), rewritten\n"
 "                        atomically whenever the best improves\n"
 "  --verify FILE         re-evaluate every new best under gait_env_default's\n"
@@ -218,6 +222,11 @@ static void usage(FILE *f)
 "  --checkpoint FILE     state written atomically every generation\n"
 "  --resume FILE         continue a run from its checkpoint\n"
 "  --log FILE            CSV line per generation (appended on --resume)\n"
+"  --trace FILE          append the best vector so far every --trace-every\n"
+"                        generations (default 10) and at the stop, each under a\n"
+"                        '# trace generation G' line (not stored in the\n"
+"                        checkpoint: give it again with --resume)\n"
+"  --trace-every N       generations between --trace entries\n"
 "  --help                this text\n"
 "Outputs are checked before the search (a link, a directory or a fifo is\n"
 "refused; docs/cli.md, \"Output files\").\n"
@@ -287,6 +296,7 @@ static void parse_args(int argc, char **argv, options *o)
     o->sigma_rel = 0.05;
     o->seed = 1;
     o->gens = 1000;
+    o->trace_every = 10;
     o->tolx = 1e-9;
     o->patience_tol = 1e-4;
     o->tol_flat = 5;
@@ -329,7 +339,8 @@ static void parse_args(int argc, char **argv, options *o)
                 "--model", "--out", "--patience",
                 "--patience-tol", "--pop", "--restart-from", "--restarts", "--resume", "--seed",
                 "--sigma-rel", "--speed", "--speed-band", "--start", "--target-objective", "--threads",
-                "--tol-flat", "--tol-x", "--track", "--verify", "--verify-horizon", "--verify-multiplier"};
+                "--tol-flat", "--tol-x", "--trace", "--trace-every", "--track", "--verify", "--verify-horizon",
+                "--verify-multiplier"};
             size_t kk;
             for (kk = 0; kk < sizeof known / sizeof known[0]; kk++)
                 if (!strcmp(name, known[kk])) break;
@@ -477,6 +488,11 @@ static void parse_args(int argc, char **argv, options *o)
             o->resume = val;
         } else if (!strcmp(name, "--log")) {
             o->log = val;
+        } else if (!strcmp(name, "--trace")) {
+            o->trace = val;
+        } else if (!strcmp(name, "--trace-every")) {
+            if (parse_long(val, &l) || l < 1 || l > 1000000) die("bad --trace-every '%s' (need 1..1000000)", val);
+            o->trace_every = l;
         } else {
             die("unknown option '%s' (see --help)", name);
         }
@@ -658,6 +674,25 @@ static void write_best(const state *s, const options *o)
 {
     if (!o->out) return;
     write_params(o->out, "best objective", s->best_x, &s->best_res, s->best_gen, s->best_eval, &o->env);
+}
+
+/* --trace: the best so far at generation gen, appended (issue 30: fidelity
+ * along the search, by evaluating each entry afterwards). */
+static void write_trace(const state *s, const options *o, long gen)
+{
+    char buf[16384];
+    FILE *f;
+    const gait_result *r = &s->best_res;
+    if (!o->trace) return;
+    if (gait_params_format(s->best_x, buf, sizeof buf) >= sizeof buf) die("%s: vector too long", "--trace");
+    f = fopen(o->trace, "a");
+    if (!f) die("cannot open --trace file '%s'", o->trace);
+    fprintf(f, "# trace generation %ld: best objective %.17g (generation %ld, evaluation %ld)\n", gen,
+            r->objective, s->best_gen, s->best_eval);
+    fprintf(f, "# j_fail %.17g j_vel %.17g j_head %.17g j_effort %.17g speed %.17g t_fall %.17g\n", r->j_fail,
+            r->j_vel, r->j_head, r->j_effort, r->speed, r->t_fall);
+    fputs(buf, f);
+    if (fclose(f) != 0) die("writing --trace file '%s' failed", o->trace);
 }
 
 /* ============================================================== checkpoint */
@@ -2233,9 +2268,9 @@ int main(int argc, char **argv)
         if (bad) exit(bad);
     }
     {
-        const char *const opt[4] = {"--out", "--verify", "--checkpoint", "--log"};
-        const char *const path[4] = {o.out, o.verify, o.checkpoint, o.log};
-        check_outputs(opt, path, 4);
+        const char *const opt[5] = {"--out", "--verify", "--checkpoint", "--log", "--trace"};
+        const char *const path[5] = {o.out, o.verify, o.checkpoint, o.log, o.trace};
+        check_outputs(opt, path, 5);
     }
     n = s.n;
     lambda = s.es.lambda;
@@ -2601,6 +2636,7 @@ int main(int argc, char **argv)
             }
         }
         if (improved) write_best(&s, &o);
+        if (o.trace && s.gen % o.trace_every == 0) write_trace(&s, &o, s.gen);
         if (improved && o.verify) verify_best(&o, &s);
         /* --verify-each: also the generation's best, when it ranks (by the
          * search's key) ahead of the verified best's key and is not the
@@ -2612,6 +2648,7 @@ int main(int argc, char **argv)
         write_checkpoint(&s, &o);
     }
 
+    if (o.trace && s.gen % o.trace_every != 0) write_trace(&s, &o, s.gen);
     printf("stop: %s (generation %ld, %ld evaluations, %ld invalid, %.1f s)\n", stop, s.gen, s.nevals,
            s.ninvalid, s.elapsed);
     if (o.restarts > 0)

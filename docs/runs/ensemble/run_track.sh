@@ -1,9 +1,13 @@
 #!/bin/sh
 # Issue 30: a start from human walking. A tracking pre-search (optimize
-# --track, docs/optimize.md "Tracking") from the shipped level gait, then the
-# paper's objective, unchanged, from its best with the level recipe
-# (run_level.sh), three seeds. Run from the repository's top directory:
-#   nohup sh docs/runs/ensemble/run_track.sh [angles|all] &
+# --track, docs/optimize.md "Tracking"), then the paper's objective, unchanged,
+# from its best with the level recipe (run_level.sh), three seeds.
+# Run from the repository's top directory:
+#   nohup sh docs/runs/ensemble/run_track.sh [local|guess] &
+#   local: the tracking pre-search from the shipped level gait (track_angles,
+#          seed 3001; it stopped at once near its start: no predictive searches)
+#   guess: the tracking pre-search from gait_params_guess (track_angles_guess,
+#          seed 3011), then level_v2_track seeds 2921-2923 from its best
 # One search at a time (one core); resumable (run it again).
 set -eu
 OPT=${OPTIMIZE:-build/optimize}
@@ -13,17 +17,17 @@ LEVEL=$D/level_v2_cont_s2904.verified.txt    # the shipped level gait
 REC="--pop 16 --gens 150 --patience 60 --patience-tol 1e-4 --env integrator=rkc --env rtol=1e-4
      --speed-band 1.45:1.55"
 E="sh examples/ensemble.sh -j 1 -o $OPT"
-what=${1:-angles}
-case $what in
-angles) tseed=3001 seeds=2921,2922,2923 ;;
-all) tseed=3002 seeds=2925,2926,2927 ;;
-*) echo "usage: run_track.sh [angles|all]" >&2; exit 2 ;;
-esac
 # shellcheck disable=SC2086
-{
-# the pre-search: its key is the tracking objective (not a prediction)
-$E $T "track_$what" "$tseed" -- --track "$what" --start "$LEVEL" --sigma-rel 0.03 $REC
-# the prediction: the paper's objective from the tracked gait (its RKC best)
-$E $D "level_v2_track_$what" "$seeds" -- --start "$T/track_${what}_s$tseed.txt" --sigma-rel 0.02 \
-    $REC --horizon 30 --verify-horizon 120
-}
+case ${1:-guess} in
+local)
+    $E $T track_angles 3001 -- --track angles --start "$LEVEL" --sigma-rel 0.03 $REC ;;
+guess)
+    # the pre-search from the guess: a longer budget (it must learn to walk first)
+    $E $T track_angles_guess 3011 -- --track angles --from guess --sigma-rel 0.03 --pop 16 \
+        --gens 300 --patience 80 --patience-tol 1e-4 --env integrator=rkc --env rtol=1e-4 \
+        --speed-band 1.45:1.55
+    # the prediction: the paper's objective from the tracked gait (its RKC best)
+    $E $D level_v2_track 2921,2922,2923 -- --start "$T/track_angles_guess_s3011.txt" \
+        --sigma-rel 0.02 $REC --horizon 30 --verify-horizon 120 ;;
+*) echo "usage: run_track.sh [local|guess]" >&2; exit 2 ;;
+esac
