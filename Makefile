@@ -507,6 +507,7 @@ EXAMPLE_SMOKE += sh tests/test_cli.sh $(BUILD);
 # the measures of eval --json (issue 34)
 EXAMPLE_SMOKE += sh tests/test_study.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_track.sh $(BUILD);
+EXAMPLE_SMOKE += sh tests/check_trace.sh $(BUILD);
 ifeq ($(findstring sanitize,$(XCFLAGS)),)
 EXAMPLE_SMOKE += sh tests/test_python.sh $(BUILD);
 test: $(LIB_SO)
