@@ -217,7 +217,7 @@ static const char *deficit_text(const condition *c, int kind, int plain, char *b
  * or another) and whether it differs elsewhere from the default: the series
  * and the comparisons (the paper's trends, the deficits against level) take
  * the conditions of one foot, that of the presets found under it (see
- * basis_foot), so that no trend mixes the two models. */
+ * series_foot), so that no trend mixes the two models. */
 static void set_model_class(condition *c)
 {
     gait_spec d, v;
@@ -238,13 +238,21 @@ static void set_model_class(condition *c)
     c->other_model = memcmp(&v, &d, offsetof(gait_spec, toe_off_debounce) + sizeof(double)) != 0;
 }
 
-/* The foot of the series and comparisons: that of the first condition off
- * level or loaded without another model (the experiment chains), else of the
- * first deficit, else the default's; set once after the conditions are read. */
-static int basis_foot;
+/* The foot of each series and its comparisons (loads, inclines, weakness,
+ * contracture): that of the series' first condition off level (loaded, inclined,
+ * or with the deficit), else the default's; set once after the conditions are
+ * read. Each series takes the level gait of its own foot, so the load trends
+ * can be drawn under one model while the incline chain is still the other's. */
+enum { SER_LOAD, SER_INCLINE, SER_WEAK, SER_CONTRACT, SER_N };
+static int series_foot[SER_N];
+static int series_kind(const char *what)
+{
+    return what[0] == 'l' ? SER_LOAD : what[0] == 'i' ? SER_INCLINE : what[0] == 'w' ? SER_WEAK
+                                                                                     : SER_CONTRACT;
+}
 
 /* c belongs with the chains' conditions: no model beyond the basis foot */
-static int chain_model(const condition *c) { return !c->other_model && c->foot == basis_foot; }
+static int chain_model(const condition *c, int k) { return !c->other_model && c->foot == series_foot[k]; }
 
 /* Adds preset i as a condition. */
 static int add_preset(condition *c, int i)
@@ -558,10 +566,10 @@ static int default_target(const condition *c)
 static int in_series(const char *what, const condition *c)
 {
     if (!usable(c) || !default_target(c)) return 0;
-    if (what[0] == 'l') return chain_model(c) && fabs(c->incline_deg) < 1e-9;
-    if (what[0] == 'i') return chain_model(c) && fabs(c->load) < 1e-9;
+    if (what[0] == 'l') return chain_model(c, SER_LOAD) && fabs(c->incline_deg) < 1e-9;
+    if (what[0] == 'i') return chain_model(c, SER_INCLINE) && fabs(c->load) < 1e-9;
     if (fabs(c->incline_deg) > 1e-9 || fabs(c->load) > 1e-9) return 0;
-    if (c->foot != basis_foot) return 0;
+    if (c->foot != series_foot[series_kind(what)]) return 0;
     if (!c->other_model) return 1; /* level */
     return what[0] == 'w' ? c->weak_pct > 0.0 && c->contract_pct == 0.0
                           : c->contract_pct > 0.0 && c->weak_pct == 0.0;
@@ -583,13 +591,13 @@ static void make_series(series *s, const char *what, const condition *conds, int
         }
 }
 
-/* The first usable condition of model.md's model at (incline, load) and the
+/* The first usable condition of series k's model at (incline, load) and the
  * default target speed, or NULL. */
-static const condition *find(const condition *conds, int n, double incline, double load)
+static const condition *find(const condition *conds, int n, double incline, double load, int k)
 {
     int i;
     for (i = 0; i < n; i++)
-        if (usable(&conds[i]) && chain_model(&conds[i]) && default_target(&conds[i]) &&
+        if (usable(&conds[i]) && chain_model(&conds[i], k) && default_target(&conds[i]) &&
             fabs(conds[i].incline_deg - incline) < 1e-6 &&
             fabs(conds[i].load - load) < 1e-6)
             return &conds[i];
@@ -1378,7 +1386,9 @@ static void table_outcome(FILE *f, const condition *c, int n)
 static int deficit_row(const condition *k)
 {
     if (fabs(k->incline_deg) > 1e-9 || fabs(k->load) > 1e-9) return 0;
-    return k->foot == basis_foot && !(k->other_model && k->weak_pct == 0.0 && k->contract_pct == 0.0);
+    int w = k->weak_pct > 0.0 || (k->contract_pct == 0.0 && !k->other_model);
+    return k->foot == series_foot[w ? SER_WEAK : SER_CONTRACT] &&
+           !(k->other_model && k->weak_pct == 0.0 && k->contract_pct == 0.0);
 }
 
 static void table_deficits(FILE *f, const condition *c, int n)
@@ -1442,7 +1452,19 @@ static void table_gait(FILE *f, const condition *c, int n)
     fprintf(f, "\n");
 }
 
-static void table_kinetics(FILE *f, const condition *c, int n, const condition *level)
+/* The level gait of c's foot (model.md's model otherwise), or NULL. */
+static const condition *level_of(const condition *conds, int n, const condition *c)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (usable(&conds[i]) && !conds[i].other_model && conds[i].foot == c->foot &&
+            default_target(&conds[i]) && fabs(conds[i].incline_deg) < 1e-9 &&
+            fabs(conds[i].load) < 1e-9)
+            return &conds[i];
+    return NULL;
+}
+
+static void table_kinetics(FILE *f, const condition *c, int n)
 {
     int i;
     char b[11][32];
@@ -1455,6 +1477,7 @@ static void table_kinetics(FILE *f, const condition *c, int n, const condition *
     for (i = 0; i < n; i++) {
         const condition *k = &c[i];
         const summary *s = &k->s;
+        const condition *level = level_of(c, n, k);
         double rel = level ? 100.0 * (s->grf_late / level->s.grf_late - 1.0) : NAN;
         row_name(f, k);
         fprintf(f, " %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
@@ -1674,7 +1697,7 @@ static void sentences_load(FILE *f, const series *s)
             "per-load values): with basal, per kg of %s, ", body_phrase);
     list_values(f, s, g_met_basal, 2, " W/kg");
     fprintf(f, "; it %s, %s. ", trend(y, n, b, sizeof b), as_paper(rises(y, n)));
-    fprintf(f, "From level to %s, %+.2f W/kg: %s. ", s->c[n - 1]->name,
+    fprintf(f, "From %s to %s, %+.2f W/kg: %s. ", level->name, s->c[n - 1]->name,
             g_met_basal(s->c[n - 1]) - g_met_basal(level),
             spread_verdict(level, s->c[n - 1], SP_MET, 2, bv, sizeof bv));
     series_values(s, g_met_tot, y);
@@ -1710,8 +1733,8 @@ static void sentences_load(FILE *f, const series *s)
         fprintf(f, ". **%d of these 5 rise** from level to the heaviest load, as the paper "
                 "reports for all 5. Hip extensor moment (paper: not stated for loads): %s. ",
                 up, trend(y, n, b, sizeof b));
-        fprintf(f, "From level to %s the knee extensor moment changes by %+.2f N m/kg: %s; ",
-                s->c[n - 1]->name, g_knee_ext(s->c[n - 1]) - g_knee_ext(level),
+        fprintf(f, "From %s to %s the knee extensor moment changes by %+.2f N m/kg: %s; ",
+                level->name, s->c[n - 1]->name, g_knee_ext(s->c[n - 1]) - g_knee_ext(level),
                 spread_verdict(level, s->c[n - 1], SP_MKNEE, 2, bv, sizeof bv));
         fprintf(f, "the ankle plantarflexor moment by %+.2f N m/kg: %s.\n",
                 g_ankle_pf(s->c[n - 1]) - g_ankle_pf(level),
@@ -1724,7 +1747,7 @@ static void sentences_incline(FILE *f, const series *all, const condition *conds
     double y[MAX_COND];
     char b[128], bv[256];
     int n, k, any = 0;
-    const condition *level = find(conds, nc, 0.0, 0.0);
+    const condition *level = find(conds, nc, 0.0, 0.0, SER_INCLINE);
     series up, *s = &up;
     /* the paper's comparisons are uphill: level and the positive inclines */
     up.what = all->what;
@@ -1788,8 +1811,8 @@ static void sentences_incline(FILE *f, const series *all, const condition *conds
             "with basal, per kg, ");
     list_values(f, s, g_met_basal, 2, " W/kg");
     series_values(s, g_met_basal, y);
-    fprintf(f, "; it %s, %s. From level to %s, %+.2f W/kg: %s.", trend(y, n, b, sizeof b),
-            as_paper(rises(y, n)), s->c[n - 1]->name,
+    fprintf(f, "; it %s, %s. From %s to %s, %+.2f W/kg: %s.", trend(y, n, b, sizeof b),
+            as_paper(rises(y, n)), level->name, s->c[n - 1]->name,
             g_met_basal(s->c[n - 1]) - g_met_basal(level),
             spread_verdict(level, s->c[n - 1], SP_MET, 2, bv, sizeof bv));
     {
@@ -1798,7 +1821,7 @@ static void sentences_incline(FILE *f, const series *all, const condition *conds
         double inc;
         int j;
         for (j = 0; j < 2; j++) {
-            const condition *c = find(conds, nc, deg[j], 0.0);
+            const condition *c = find(conds, nc, deg[j], 0.0, SER_INCLINE);
             if (!c) {
                 fprintf(f, " At %.0f\u00b0: no walking condition among those evaluated.",
                         deg[j]);
@@ -2269,7 +2292,6 @@ static int write_markdown(const char *path, const condition *c, int n, const ser
                           const series *is, const options *o)
 {
     FILE *f = out_open(path);
-    const condition *level = find(c, n, 0.0, 0.0);
     int i, presets = 0, bad = 0;
     if (!f) return -1;
     for (i = 0; i < n; i++) presets += !strcmp(c[i].source, "preset");
@@ -2319,7 +2341,7 @@ static int write_markdown(const char *path, const condition *c, int n, const ser
             DORN_MET_LEVEL_WITH_BASAL_W_PER_KG);
 
     fprintf(f, "## Ground reaction force, joint moments and posture in stance\n\n");
-    table_kinetics(f, c, n, level);
+    table_kinetics(f, c, n);
     fprintf(f, "From the mean cycle; stance is 0 %% to the mean toe-off, its second half from "
             "half the toe-off time. GRF in body weights of %s (the load not "
             "included; \"vs level\" relative to the level gait). Moments: net internal, per kg of "
@@ -2658,12 +2680,17 @@ static int parse_args(int argc, char **argv, options *o, condition *c, int *n)
         }
     }
     /* the chains' foot; without chains, that of the first deficit; else the default's */
-    basis_foot = -1;
-    for (i = 0; i < *n && basis_foot < 0; i++)
-        if (!c[i].other_model && (fabs(c[i].incline_deg) > 1e-9 || fabs(c[i].load) > 1e-9)) basis_foot = c[i].foot;
-    for (i = 0; i < *n && basis_foot < 0; i++)
-        if (c[i].weak_pct != 0.0 || c[i].contract_pct != 0.0) basis_foot = c[i].foot;
-    if (basis_foot < 0) basis_foot = 0;
+    for (p = 0; p < SER_N; p++) {
+        series_foot[p] = -1;
+        for (i = 0; i < *n && series_foot[p] < 0; i++) {
+            const condition *k = &c[i];
+            int off = p == SER_LOAD ? !k->other_model && fabs(k->load) > 1e-9 && fabs(k->incline_deg) < 1e-9
+                      : p == SER_INCLINE ? !k->other_model && fabs(k->incline_deg) > 1e-9 && fabs(k->load) < 1e-9
+                      : p == SER_WEAK ? k->weak_pct > 0.0 : k->contract_pct > 0.0;
+            if (off) series_foot[p] = k->foot;
+        }
+        if (series_foot[p] < 0) series_foot[p] = 0;
+    }
     return 0;
 }
 
