@@ -31,6 +31,7 @@
 #include <string.h>
 #include <time.h>
 #include <sys/stat.h>
+#include <dirent.h>
 
 #include "gait.h"
 #include "env_error.h"
@@ -96,13 +97,22 @@ typedef struct condition {
     gait_result res;
     double wall;                  /* s */
     summary s;
+    /* the spread over independent searches (--ensemble; issue 29): the range of
+       each figure over this gait and its recipe's verified bests */
+    char recipe[NAME_CAP];        /* the recipe in the ensemble directory ('' none) */
+    int sp_n, sp_used;            /* searches found, of them usable (walk) */
+    int sp_self;                  /* this gait is one of them (the same vector) */
+    double sp_lo[16], sp_hi[16];  /* per SP_ figure (spread_value) */
+    char sp_seeds[96];            /* the seeds, comma-separated */
 } condition;
 
 typedef struct options {
-    const char *out, *runs, *notes, *stability, *exo;
+    const char *out, *runs, *notes, *stability, *exo, *ensemble;
     double duration;
     int have_duration, no_presets, quiet, list, study;
     const char *summarise;
+    int nrecipe;                  /* --recipe COND=RECIPE pairs */
+    const char *recipe[MAX_COND];
 } options;
 
 static double now_s(void)
@@ -207,7 +217,7 @@ static const char *deficit_text(const condition *c, int kind, int plain, char *b
  * or another) and whether it differs elsewhere from the default: the series
  * and the comparisons (the paper's trends, the deficits against level) take
  * the conditions of one foot, that of the presets found under it (see
- * basis_foot), so that no trend mixes the two models. */
+ * series_foot), so that no trend mixes the two models. */
 static void set_model_class(condition *c)
 {
     gait_spec d, v;
@@ -228,13 +238,21 @@ static void set_model_class(condition *c)
     c->other_model = memcmp(&v, &d, offsetof(gait_spec, toe_off_debounce) + sizeof(double)) != 0;
 }
 
-/* The foot of the series and comparisons: that of the first condition off
- * level or loaded without another model (the experiment chains), else of the
- * first deficit, else the default's; set once after the conditions are read. */
-static int basis_foot;
+/* The foot of each series and its comparisons (loads, inclines, weakness,
+ * contracture): that of the series' first condition off level (loaded, inclined,
+ * or with the deficit), else the default's; set once after the conditions are
+ * read. Each series takes the level gait of its own foot, so the load trends
+ * can be drawn under one model while the incline chain is still the other's. */
+enum { SER_LOAD, SER_INCLINE, SER_WEAK, SER_CONTRACT, SER_N };
+static int series_foot[SER_N];
+static int series_kind(const char *what)
+{
+    return what[0] == 'l' ? SER_LOAD : what[0] == 'i' ? SER_INCLINE : what[0] == 'w' ? SER_WEAK
+                                                                                     : SER_CONTRACT;
+}
 
 /* c belongs with the chains' conditions: no model beyond the basis foot */
-static int chain_model(const condition *c) { return !c->other_model && c->foot == basis_foot; }
+static int chain_model(const condition *c, int k) { return !c->other_model && c->foot == series_foot[k]; }
 
 /* Adds preset i as a condition. */
 static int add_preset(condition *c, int i)
@@ -548,10 +566,10 @@ static int default_target(const condition *c)
 static int in_series(const char *what, const condition *c)
 {
     if (!usable(c) || !default_target(c)) return 0;
-    if (what[0] == 'l') return chain_model(c) && fabs(c->incline_deg) < 1e-9;
-    if (what[0] == 'i') return chain_model(c) && fabs(c->load) < 1e-9;
+    if (what[0] == 'l') return chain_model(c, SER_LOAD) && fabs(c->incline_deg) < 1e-9;
+    if (what[0] == 'i') return chain_model(c, SER_INCLINE) && fabs(c->load) < 1e-9;
     if (fabs(c->incline_deg) > 1e-9 || fabs(c->load) > 1e-9) return 0;
-    if (c->foot != basis_foot) return 0;
+    if (c->foot != series_foot[series_kind(what)]) return 0;
     if (!c->other_model) return 1; /* level */
     return what[0] == 'w' ? c->weak_pct > 0.0 && c->contract_pct == 0.0
                           : c->contract_pct > 0.0 && c->weak_pct == 0.0;
@@ -573,13 +591,13 @@ static void make_series(series *s, const char *what, const condition *conds, int
         }
 }
 
-/* The first usable condition of model.md's model at (incline, load) and the
+/* The first usable condition of series k's model at (incline, load) and the
  * default target speed, or NULL. */
-static const condition *find(const condition *conds, int n, double incline, double load)
+static const condition *find(const condition *conds, int n, double incline, double load, int k)
 {
     int i;
     for (i = 0; i < n; i++)
-        if (usable(&conds[i]) && chain_model(&conds[i]) && default_target(&conds[i]) &&
+        if (usable(&conds[i]) && chain_model(&conds[i], k) && default_target(&conds[i]) &&
             fabs(conds[i].incline_deg - incline) < 1e-6 &&
             fabs(conds[i].load - load) < 1e-6)
             return &conds[i];
@@ -764,6 +782,254 @@ static double band_angles(const summary *s)
 static double band_moments(const summary *s)
 {
     return (band_pct(s, GC_MHIP) + band_pct(s, GC_MKNEE) + band_pct(s, GC_MANKLE)) / 3.0;
+}
+
+/* ============================================================ the spread */
+
+/* Issue 29: every figure with the spread of its search. A condition's
+ * searches are the ensemble runner's verified bests DIR/RECIPE_sSEED.verified.txt
+ * (examples/ensemble.sh; RECIPE the condition's name, or what --recipe
+ * COND=RECIPE names), each evaluated exactly as the condition (its model and
+ * environment); the range of each figure is taken over them and the
+ * condition's own gait (which is normally one of them: the lowest verified R
+ * ships). */
+enum {
+    SP_R, SP_SPEED, SP_STRIDE, SP_CADENCE, SP_MET, SP_MET_TOT, SP_COT, SP_GRF, SP_MHIP,
+    SP_MKNEE, SP_MANKLE, SP_HIPFLEX, SP_KNEELR, SP_ANKLED, SP_ANGLES, SP_MOMENTS, SP_N
+};
+#define SP_MAX_SEARCHES 16
+
+static const char *num(const condition *c, double x, int dec, char *buf, size_t cap);
+
+static double spread_value(const condition *c, int k)
+{
+    const summary *s = &c->s;
+    switch (k) {
+    case SP_R: return c->res.objective;
+    case SP_SPEED: return s->speed;
+    case SP_STRIDE: return s->stride_len;
+    case SP_CADENCE: return s->cadence;
+    case SP_MET: return s->met_basal_kg;
+    case SP_MET_TOT: return s->met_basal_tot;
+    case SP_COT: return s->cot_basal;
+    case SP_GRF: return s->grf_late;
+    case SP_MHIP: return s->m_hip_ext;
+    case SP_MKNEE: return s->m_knee_ext;
+    case SP_MANKLE: return s->m_ankle_pf;
+    case SP_HIPFLEX: return s->hip_flex;
+    case SP_KNEELR: return s->knee_flex_lr;
+    case SP_ANKLED: return s->ankle_dorsi;
+    case SP_ANGLES: return band_angles(s);
+    default: return band_moments(s);
+    }
+}
+
+static void spread_fold(condition *c, const condition *m)
+{
+    int k;
+    for (k = 0; k < SP_N; k++) {
+        double v = spread_value(m, k);
+        if (c->sp_used == 0 || v < c->sp_lo[k]) c->sp_lo[k] = v;
+        if (c->sp_used == 0 || v > c->sp_hi[k]) c->sp_hi[k] = v;
+    }
+    c->sp_used++;
+}
+
+static int name_cmp(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* The recipe's condition must be c's: the same model (--model, else model.md's),
+ * incline, load and target speed. Returns 0, or -1 (message printed). */
+static int recipe_matches(const condition *c, const char *dir)
+{
+    char path[PATH_CAP], *text, *tok, *model = NULL, *save = NULL;
+    double incline = 0.0, load = 0.0, speed;
+    gait_env e;
+    gait_spec *spec;
+    char *fa, *fb;
+    size_t len;
+    int st = 0, line = 0;
+    gait_env_default(&e);
+    speed = e.target_speed;
+    if (snprintf(path, sizeof path, "%s/%s.recipe", dir, c->recipe) >= (int)sizeof path ||
+        !(text = read_file(path, &len))) {
+        fprintf(stderr, "results: %s: no recipe %s/%s.recipe\n", c->name, dir, c->recipe);
+        return -1;
+    }
+    for (tok = strtok_r(text, " \t\r\n", &save); tok; tok = strtok_r(NULL, " \t\r\n", &save)) {
+        char *v;
+        if (strcmp(tok, "--model") && strcmp(tok, "--incline") && strcmp(tok, "--load") &&
+            strcmp(tok, "--speed"))
+            continue;
+        v = strtok_r(NULL, " \t\r\n", &save);
+        if (!v) break;
+        if (!strcmp(tok, "--model")) model = v;
+        else if (parse_double(v, !strcmp(tok, "--incline") ? &incline
+                              : !strcmp(tok, "--load") ? &load : &speed)) st = -1;
+    }
+    if (st || fabs(incline - c->incline_deg) > 1e-9 || fabs(load - c->load) > 1e-9 ||
+        fabs(speed - c->env.target_speed) > 1e-12) {
+        fprintf(stderr, "results: %s: recipe %s is for incline %g deg, load %g kg, target %g m/s, "
+                "not the condition's %g deg, %g kg, %g m/s\n", c->name, path, incline, load,
+                speed, c->incline_deg, c->load, c->env.target_speed);
+        free(text);
+        return -1;
+    }
+    spec = malloc(sizeof *spec);
+    fa = malloc(1 << 16);
+    fb = malloc(1 << 16);
+    if (!spec || !fa || !fb) st = -1;
+    if (!st) {
+        gait_spec_default(spec);
+        if (model) {
+            size_t ml;
+            char *mt = read_file(model, &ml);
+            if (!mt || gait_spec_parse(mt, ml, spec, &line, NULL) != GAIT_OK) {
+                fprintf(stderr, "results: %s: recipe %s: cannot read its model %s\n", c->name,
+                        path, model);
+                st = -1;
+            }
+            free(mt);
+        }
+    }
+    if (!st && (gait_spec_format(spec, fa, 1 << 16) >= 1 << 16 ||
+                gait_spec_format(&c->spec, fb, 1 << 16) >= 1 << 16)) st = -1;
+    if (!st && strcmp(fa, fb) != 0) {
+        fprintf(stderr, "results: %s: recipe %s runs another model (%s) than the condition's "
+                "(%s)\n", c->name, path, model ? model : "model.md's", c->model);
+        st = -1;
+    }
+    free(spec);
+    free(fa);
+    free(fb);
+    free(text);
+    return st;
+}
+
+/* Reads the searches of c's recipe in dir and folds each, evaluated as c,
+ * into c's range (c already evaluated). Returns 0, or -1 (message printed). */
+static int spread_gather(condition *c, const char *dir, const options *o)
+{
+    DIR *d;
+    struct dirent *e;
+    char *names[SP_MAX_SEARCHES];
+    size_t plen = strlen(c->recipe);
+    int n = 0, i, bad = 0;
+    condition *m;
+    c->sp_n = c->sp_used = c->sp_self = 0;
+    c->sp_seeds[0] = '\0';
+    if (!c->recipe[0]) return 0;
+    d = opendir(dir);
+    if (d) { /* a recipe with no searches is nothing to compare */
+        int found = 0;
+        while ((e = readdir(d)) != NULL)
+            if (!strncmp(e->d_name, c->recipe, plen) && !strncmp(e->d_name + plen, "_s", 2) &&
+                strstr(e->d_name, ".verified.txt")) found = 1;
+        closedir(d);
+        if (!found) return 0;
+        if (recipe_matches(c, dir)) return -1;
+        d = opendir(dir);
+    }
+    if (!d) {
+        fprintf(stderr, "results: --ensemble %s: %s\n", dir, strerror(errno));
+        return -1;
+    }
+    while ((e = readdir(d)) != NULL) {
+        const char *nm = e->d_name, *q;
+        size_t len = strlen(nm);
+        static const char tail[] = ".verified.txt";
+        if (strncmp(nm, c->recipe, plen) != 0 || strncmp(nm + plen, "_s", 2) != 0) continue;
+        if (len < plen + 2 + sizeof tail || strcmp(nm + len - (sizeof tail - 1), tail) != 0)
+            continue;
+        for (q = nm + plen + 2; q < nm + len - (sizeof tail - 1); q++)
+            if (*q < '0' || *q > '9') break;
+        if (q != nm + len - (sizeof tail - 1)) continue;
+        if (n == SP_MAX_SEARCHES) {
+            fprintf(stderr, "results: %s: more than %d searches of %s in %s\n", c->name,
+                    SP_MAX_SEARCHES, c->recipe, dir);
+            bad = 1;
+            break;
+        }
+        names[n] = malloc(len + 1);
+        if (!names[n]) {
+            bad = 1;
+            break;
+        }
+        memcpy(names[n++], nm, len + 1);
+    }
+    closedir(d);
+    qsort(names, (size_t)n, sizeof names[0], name_cmp);
+    m = bad ? NULL : malloc(sizeof *m);
+    if (!bad && !m) bad = 1;
+    if (!bad && usable(c)) spread_fold(c, c);
+    for (i = 0; i < n && !bad; i++) {
+        char path[PATH_CAP], *text;
+        size_t len, sl = strlen(c->sp_seeds);
+        int line = 0, st, same, k;
+        if (snprintf(path, sizeof path, "%s/%s", dir, names[i]) >= (int)sizeof path ||
+            !(text = read_file(path, &len))) {
+            fprintf(stderr, "results: %s: cannot read %s/%s\n", c->name, dir, names[i]);
+            bad = 1;
+            break;
+        }
+        *m = *c;
+        gait_params_default(m->params);
+        st = gait_params_parse(text, len, m->params, &line);
+        free(text);
+        if (st != GAIT_OK) {
+            fprintf(stderr, "results: %s:%d: %s\n", path, line, gait_status_string(st));
+            bad = 1;
+            break;
+        }
+        snprintf(c->sp_seeds + sl, sizeof c->sp_seeds - sl, "%s%.*s", sl ? "," : "",
+                 (int)(strlen(names[i]) - plen - 2 - 13), names[i] + plen + 2);
+        c->sp_n++;
+        for (same = 1, k = 0; k < GAIT_NPARAM; k++)
+            if (m->params[k] != c->params[k]) same = 0;
+        if (same) { /* the condition's own gait: already folded in */
+            c->sp_self = 1;
+            continue;
+        }
+        if (evaluate(m, o)) {
+            bad = 1;
+            break;
+        }
+        if (usable(m)) spread_fold(c, m);
+    }
+    for (i = 0; i < n; i++) free(names[i]);
+    free(m);
+    return bad ? -1 : 0;
+}
+
+/* "1.478 (1.469-1.496)": the condition's value and its range, or the value
+ * alone when there is no range (fewer than two gaits) */
+static const char *spread_cell(const condition *c, int k, int dec, char *buf, size_t cap)
+{
+    char v[32];
+    num(c, spread_value(c, k), dec, v, sizeof v);
+    if (c->sp_used < 2 || !usable(c)) snprintf(buf, cap, "%s", v);
+    else snprintf(buf, cap, "%s (%.*f-%.*f)", v, dec, c->sp_lo[k], dec, c->sp_hi[k]);
+    return buf;
+}
+
+/* Whether the change of figure k from a to b exceeds the spread: the two
+ * ranges over the searches do not overlap. */
+static const char *spread_verdict(const condition *a, const condition *b, int k, int dec,
+                                  char *buf, size_t cap)
+{
+    if (a->sp_used < 2 || b->sp_used < 2) {
+        snprintf(buf, cap, "the spread is not measured (%s has %s)",
+                 a->sp_used < 2 ? a->name : b->name,
+                 (a->sp_used < 2 ? a : b)->sp_n ? "one gait that walks" : "one search");
+        return buf;
+    }
+    snprintf(buf, cap, "%s the spread of the searches (%s %.*f-%.*f, %s %.*f-%.*f over %d and %d "
+             "gaits)", a->sp_hi[k] < b->sp_lo[k] || b->sp_hi[k] < a->sp_lo[k] ? "**larger than**"
+             : "**within**", a->name, dec, a->sp_lo[k], dec, a->sp_hi[k], b->name, dec,
+             b->sp_lo[k], dec, b->sp_hi[k], a->sp_used, b->sp_used);
+    return buf;
 }
 
 /* The output being written (examples/outfile.h: a temporary file renamed
@@ -1120,7 +1386,9 @@ static void table_outcome(FILE *f, const condition *c, int n)
 static int deficit_row(const condition *k)
 {
     if (fabs(k->incline_deg) > 1e-9 || fabs(k->load) > 1e-9) return 0;
-    return k->foot == basis_foot && !(k->other_model && k->weak_pct == 0.0 && k->contract_pct == 0.0);
+    int w = k->weak_pct > 0.0 || (k->contract_pct == 0.0 && !k->other_model);
+    return k->foot == series_foot[w ? SER_WEAK : SER_CONTRACT] &&
+           !(k->other_model && k->weak_pct == 0.0 && k->contract_pct == 0.0);
 }
 
 static void table_deficits(FILE *f, const condition *c, int n)
@@ -1184,7 +1452,19 @@ static void table_gait(FILE *f, const condition *c, int n)
     fprintf(f, "\n");
 }
 
-static void table_kinetics(FILE *f, const condition *c, int n, const condition *level)
+/* The level gait of c's foot (model.md's model otherwise), or NULL. */
+static const condition *level_of(const condition *conds, int n, const condition *c)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (usable(&conds[i]) && !conds[i].other_model && conds[i].foot == c->foot &&
+            default_target(&conds[i]) && fabs(conds[i].incline_deg) < 1e-9 &&
+            fabs(conds[i].load) < 1e-9)
+            return &conds[i];
+    return NULL;
+}
+
+static void table_kinetics(FILE *f, const condition *c, int n)
 {
     int i;
     char b[11][32];
@@ -1197,6 +1477,7 @@ static void table_kinetics(FILE *f, const condition *c, int n, const condition *
     for (i = 0; i < n; i++) {
         const condition *k = &c[i];
         const summary *s = &k->s;
+        const condition *level = level_of(c, n, k);
         double rel = level ? 100.0 * (s->grf_late / level->s.grf_late - 1.0) : NAN;
         row_name(f, k);
         fprintf(f, " %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
@@ -1250,6 +1531,39 @@ static void table_band(FILE *f, const condition *c, int n)
         fprintf(f, "\n");
     }
     fprintf(f, "\n");
+}
+
+
+/* The spread of each condition's figures over its independent searches
+ * (--ensemble): the shipped gait's value and the range over the gaits. */
+static void table_spread(FILE *f, const condition *c, int n, const char *dir)
+{
+    int i, any = 0;
+    char b[12][64];
+    fprintf(f, "<!-- table: spread -->\n| condition | recipe | searches (seeds) | gaits that walk | R | "
+            "speed (m/s) | stride length (m) | cadence (steps/min) | + basal (W/kg body) | angles "
+            "within 1 SD (%%) | moments within 1 SD (%%) | hip extensor (N m/kg) | knee extensor "
+            "(N m/kg) | ankle plantarflexor (N m/kg) |\n|---|---|---|---|---|---|---|---|---|---|---|"
+            "---|---|---|\n");
+    for (i = 0; i < n; i++) {
+        const condition *k = &c[i];
+        if (!k->sp_n) continue;
+        any = 1;
+        row_name(f, k);
+        fprintf(f, " `%s` | %d (%s)%s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+                k->recipe, k->sp_n, k->sp_seeds, k->sp_self ? "" : " + the shipped gait",
+                k->sp_used, spread_cell(k, SP_R, 4, b[0], 64), spread_cell(k, SP_SPEED, 3, b[1], 64),
+                spread_cell(k, SP_STRIDE, 3, b[2], 64), spread_cell(k, SP_CADENCE, 1, b[3], 64),
+                spread_cell(k, SP_MET, 2, b[4], 64), spread_cell(k, SP_ANGLES, 0, b[5], 64),
+                spread_cell(k, SP_MOMENTS, 0, b[6], 64), spread_cell(k, SP_MHIP, 2, b[7], 64),
+                spread_cell(k, SP_MKNEE, 2, b[8], 64), spread_cell(k, SP_MANKLE, 2, b[9], 64));
+    }
+    if (!any) fprintf(f, "| (no condition has searches in `%s`) | | | | | | | | | | | | | |\n", dir);
+    fprintf(f, "\n");
+    fprintf(f, "Conditions with a single search (no spread yet):");
+    for (i = 0, any = 0; i < n; i++)
+        if (!c[i].sp_n) fprintf(f, "%s %s", any++ ? "," : "", c[i].name);
+    fprintf(f, "%s.\n\n", any ? "" : " none");
 }
 
 /* ---------------------------------------------- comparison sentences */
@@ -1352,7 +1666,7 @@ static double stride_spread(const series *s)
 static void sentences_load(FILE *f, const series *s)
 {
     double y[MAX_COND], lo = 1e300, hi = -1e300;
-    char b[128];
+    char b[128], bv[256];
     int n = s->n, k;
     const condition *level = n > 0 && is_level(s, 0) ? s->c[0] : NULL;
     if (!level || !has_nonlevel(s)) {
@@ -1383,6 +1697,9 @@ static void sentences_load(FILE *f, const series *s)
             "per-load values): with basal, per kg of %s, ", body_phrase);
     list_values(f, s, g_met_basal, 2, " W/kg");
     fprintf(f, "; it %s, %s. ", trend(y, n, b, sizeof b), as_paper(rises(y, n)));
+    fprintf(f, "From %s to %s, %+.2f W/kg: %s. ", level->name, s->c[n - 1]->name,
+            g_met_basal(s->c[n - 1]) - g_met_basal(level),
+            spread_verdict(level, s->c[n - 1], SP_MET, 2, bv, sizeof bv));
     series_values(s, g_met_tot, y);
     fprintf(f, "Per kg of body + load it %s.\n", trend(y, n, b, sizeof b));
     /* GRF slope through the level gait */
@@ -1414,17 +1731,23 @@ static void sentences_load(FILE *f, const series *s)
         }
         series_values(s, g_hip_ext, y);
         fprintf(f, ". **%d of these 5 rise** from level to the heaviest load, as the paper "
-                "reports for all 5. Hip extensor moment (paper: not stated for loads): %s.\n",
+                "reports for all 5. Hip extensor moment (paper: not stated for loads): %s. ",
                 up, trend(y, n, b, sizeof b));
+        fprintf(f, "From %s to %s the knee extensor moment changes by %+.2f N m/kg: %s; ",
+                level->name, s->c[n - 1]->name, g_knee_ext(s->c[n - 1]) - g_knee_ext(level),
+                spread_verdict(level, s->c[n - 1], SP_MKNEE, 2, bv, sizeof bv));
+        fprintf(f, "the ankle plantarflexor moment by %+.2f N m/kg: %s.\n",
+                g_ankle_pf(s->c[n - 1]) - g_ankle_pf(level),
+                spread_verdict(level, s->c[n - 1], SP_MANKLE, 2, bv, sizeof bv));
     }
 }
 
 static void sentences_incline(FILE *f, const series *all, const condition *conds, int nc)
 {
     double y[MAX_COND];
-    char b[128];
+    char b[128], bv[256];
     int n, k, any = 0;
-    const condition *level = find(conds, nc, 0.0, 0.0);
+    const condition *level = find(conds, nc, 0.0, 0.0, SER_INCLINE);
     series up, *s = &up;
     /* the paper's comparisons are uphill: level and the positive inclines */
     up.what = all->what;
@@ -1488,14 +1811,17 @@ static void sentences_incline(FILE *f, const series *all, const condition *conds
             "with basal, per kg, ");
     list_values(f, s, g_met_basal, 2, " W/kg");
     series_values(s, g_met_basal, y);
-    fprintf(f, "; it %s, %s.", trend(y, n, b, sizeof b), as_paper(rises(y, n)));
+    fprintf(f, "; it %s, %s. From %s to %s, %+.2f W/kg: %s.", trend(y, n, b, sizeof b),
+            as_paper(rises(y, n)), level->name, s->c[n - 1]->name,
+            g_met_basal(s->c[n - 1]) - g_met_basal(level),
+            spread_verdict(level, s->c[n - 1], SP_MET, 2, bv, sizeof bv));
     {
         static const double deg[2] = {5.0, 10.0};
         static const double paper[2] = {DORN_MET_INCREASE_5DEG_PCT, DORN_MET_INCREASE_10DEG_PCT};
         double inc;
         int j;
         for (j = 0; j < 2; j++) {
-            const condition *c = find(conds, nc, deg[j], 0.0);
+            const condition *c = find(conds, nc, deg[j], 0.0, SER_INCLINE);
             if (!c) {
                 fprintf(f, " At %.0f\u00b0: no walking condition among those evaluated.",
                         deg[j]);
@@ -1966,7 +2292,6 @@ static int write_markdown(const char *path, const condition *c, int n, const ser
                           const series *is, const options *o)
 {
     FILE *f = out_open(path);
-    const condition *level = find(c, n, 0.0, 0.0);
     int i, presets = 0, bad = 0;
     if (!f) return -1;
     for (i = 0; i < n; i++) presets += !strcmp(c[i].source, "preset");
@@ -2016,7 +2341,7 @@ static int write_markdown(const char *path, const condition *c, int n, const ser
             DORN_MET_LEVEL_WITH_BASAL_W_PER_KG);
 
     fprintf(f, "## Ground reaction force, joint moments and posture in stance\n\n");
-    table_kinetics(f, c, n, level);
+    table_kinetics(f, c, n);
     fprintf(f, "From the mean cycle; stance is 0 %% to the mean toe-off, its second half from "
             "half the toe-off time. GRF in body weights of %s (the load not "
             "included; \"vs level\" relative to the level gait). Moments: net internal, per kg of "
@@ -2036,6 +2361,19 @@ static int write_markdown(const char *path, const condition *c, int n, const ser
             "%.0f %%). For loads and inclines this measures how far the gait moves away from "
             "normal walking, not an error.\n\n", DORN_WITHIN_SD_ANGLES_PCT,
             DORN_WITHIN_SD_MOMENTS_PCT);
+
+    if (o->ensemble) {
+        fprintf(f, "## The spread over independent searches\n\n");
+        table_spread(f, c, n, o->ensemble);
+        fprintf(f, "Each condition's shipped gait (first figure) and, in brackets, the range "
+                "over it and its recipe's independent searches: the ensemble runner's verified "
+                "bests `%s/RECIPE_sSEED.verified.txt` (examples/ensemble.sh, "
+                "[ensemble.md](ensemble.md)), each evaluated here exactly as the condition "
+                "(its model, incline, load and target; DOPRI5 at rtol 1e-5, %.3g s). The shipped "
+                "gait is the lowest verified R among them. A trend of the comparison below "
+                "counts as larger than the spread when the two conditions' ranges do not "
+                "overlap.\n\n", o->ensemble, n ? c[0].env.duration : 0.0);
+    }
 
     fprintf(f, "## Peak muscle forces\n\n");
     table_muscles(f, c, n);
@@ -2205,7 +2543,8 @@ static void usage(FILE *out)
 {
     fprintf(out,
             "usage: results [--out DIR] [--duration S] [--no-presets] [--runs FILE]\n"
-            "               [--notes FILE] [--stability FILE] [--quiet]\n"
+            "               [--notes FILE] [--stability FILE] [--ensemble DIR]\n"
+            "               [--recipe COND=RECIPE ...] [--quiet]\n"
             "               [NAME:INCLINE_DEG:LOAD_KG:PARAMFILE[:MODELFILE[:TARGET]] ...]\n"
             "       results --list [CONDITIONS ...]\n"
             "       results --summarise-runs DIR\n"
@@ -2219,6 +2558,11 @@ static void usage(FILE *out)
             "                   {{FIELD}} are replaced by the generated figures\n"
             "  --stability FILE a tab-separated stability table (docs/stability.md); if\n"
             "                   the file exists, results.md gets a section \"Stability\"\n"
+            "  --ensemble DIR   the ensemble runner's searches (docs/runs/ensemble): each\n"
+            "                   condition's DIR/RECIPE_sSEED.verified.txt evaluated as the\n"
+            "                   condition; the table \"The spread over independent\n"
+            "                   searches\" and the trend verdicts from them\n"
+            "  --recipe COND=RECIPE  the recipe of condition COND (default: its name)\n"
             "  --exo FILE       build/exo's output (docs/exo_results.txt): a section \"Ankle\n"
             "                   exoskeleton\" with it and the human studies beside it\n"
             "  --list           print the condition names, one a line, and exit\n"
@@ -2266,6 +2610,17 @@ static int parse_args(int argc, char **argv, options *o, condition *c, int *n)
             else if (!strcmp(a, "--stability")) o->stability = argv[++i];
             else if (!strcmp(a, "--exo")) o->exo = argv[++i];
             else if (!strcmp(a, "--summarise-runs")) o->summarise = argv[++i];
+            else if (!strcmp(a, "--ensemble")) o->ensemble = argv[++i];
+            else if (!strcmp(a, "--recipe")) {
+                const char *v = argv[++i], *eq = strchr(v, '=');
+                if (!eq || eq == v || !eq[1] || strlen(eq + 1) >= NAME_CAP || strchr(eq + 1, '/') ||
+                    o->nrecipe == MAX_COND) {
+                    fprintf(stderr, "results: --recipe: need COND=RECIPE (a recipe name of the "
+                            "--ensemble directory), got '%s'\n", v);
+                    return -1;
+                }
+                o->recipe[o->nrecipe++] = v;
+            }
             else if (!strcmp(a, "--duration")) {
                 if (parse_double(argv[++i], &o->duration) || !(o->duration > 0.0)) {
                     fprintf(stderr, "results: --duration: need a positive number\n");
@@ -2303,13 +2658,39 @@ static int parse_args(int argc, char **argv, options *o, condition *c, int *n)
                 fprintf(stderr, "results: condition name '%s' given twice\n", c[i].name);
                 return -1;
             }
+    /* each condition's recipe: its name, or what --recipe says */
+    for (p = 0; p < o->nrecipe; p++) {
+        const char *eq = strchr(o->recipe[p], '=');
+        size_t len = (size_t)(eq - o->recipe[p]);
+        for (i = 0; i < *n; i++)
+            if (strlen(c[i].name) == len && !strncmp(c[i].name, o->recipe[p], len)) break;
+        if (i == *n) {
+            fprintf(stderr, "results: --recipe %s: no condition '%.*s'\n", o->recipe[p],
+                    (int)len, o->recipe[p]);
+            return -1;
+        }
+    }
+    for (i = 0; i < *n; i++) {
+        snprintf(c[i].recipe, sizeof c[i].recipe, "%s", o->ensemble ? c[i].name : "");
+        for (p = 0; p < o->nrecipe && o->ensemble; p++) {
+            const char *eq = strchr(o->recipe[p], '=');
+            if (strlen(c[i].name) == (size_t)(eq - o->recipe[p]) &&
+                !strncmp(c[i].name, o->recipe[p], (size_t)(eq - o->recipe[p])))
+                snprintf(c[i].recipe, sizeof c[i].recipe, "%s", eq + 1);
+        }
+    }
     /* the chains' foot; without chains, that of the first deficit; else the default's */
-    basis_foot = -1;
-    for (i = 0; i < *n && basis_foot < 0; i++)
-        if (!c[i].other_model && (fabs(c[i].incline_deg) > 1e-9 || fabs(c[i].load) > 1e-9)) basis_foot = c[i].foot;
-    for (i = 0; i < *n && basis_foot < 0; i++)
-        if (c[i].weak_pct != 0.0 || c[i].contract_pct != 0.0) basis_foot = c[i].foot;
-    if (basis_foot < 0) basis_foot = 0;
+    for (p = 0; p < SER_N; p++) {
+        series_foot[p] = -1;
+        for (i = 0; i < *n && series_foot[p] < 0; i++) {
+            const condition *k = &c[i];
+            int off = p == SER_LOAD ? !k->other_model && fabs(k->load) > 1e-9 && fabs(k->incline_deg) < 1e-9
+                      : p == SER_INCLINE ? !k->other_model && fabs(k->incline_deg) > 1e-9 && fabs(k->load) < 1e-9
+                      : p == SER_WEAK ? k->weak_pct > 0.0 : k->contract_pct > 0.0;
+            if (off) series_foot[p] = k->foot;
+        }
+        if (series_foot[p] < 0) series_foot[p] = 0;
+    }
     return 0;
 }
 
@@ -2490,6 +2871,17 @@ int main(int argc, char **argv)
             printf("%-12s incline %5.3g deg, load %5.3g kg: %-16s %.3f m/s, %d strides "
                    "(%.1f s)\n", c[i].name, c[i].incline_deg, c[i].load,
                    end_text(&c[i], e, sizeof e), c[i].res.speed, c[i].s.strides, c[i].wall);
+    }
+    if (o.ensemble) {
+        double t1 = now_s();
+        int searches = 0;
+        for (i = 0; i < n; i++) {
+            if (!c[i].evaluated) continue;
+            if (spread_gather(&c[i], o.ensemble, &o)) bad = 1;
+            searches += c[i].sp_n;
+        }
+        if (!o.quiet) printf("the spread: %d searches of %s read (%.1f s)\n", searches, o.ensemble,
+                             now_s() - t1);
     }
     set_body_phrase(c, n);
     if (write_all(&o, c, n)) bad = 3; /* a file error before a failed condition */
