@@ -288,12 +288,14 @@ static void test_invalid(void)
 }
 
 /* The walker: the shipped gait under RKC at rtol 1e-4 (the optimiser's
- * setting) walks as under DOPRI5, its objective within 1.5 % of DOPRI5 at
- * rtol 1e-9, with at least 3x fewer derivative calls than DOPRI5 at its
- * default tolerance. (1 % until the default became level_v2_cont seed 2904,
- * whose RKC objective is 1.13 % from DOPRI5 at 1e-9; seed 2901's was 0.52 %,
- * where DOPRI5 at its own default 1e-5 was 1.34 % off: near these optima the
- * 10 s objective moves with the integration by about 1 %, docs/integrator.md.) */
+ * setting) walks as under DOPRI5 with at least 3x fewer derivative calls than
+ * DOPRI5 at its default tolerance, and its objective is as close to DOPRI5 at
+ * rtol 1e-9 as DOPRI5's own default is allowed to be. That bound, 1.5 %, is
+ * the objective's sensitivity to the integration measured over the six
+ * version-2 level gaits of docs/runs/ensemble (docs/integrator.md): DOPRI5 at
+ * its default 1e-5 lies up to 1.35 % from its 1e-9 value (seed 2901), RKC at
+ * 1e-7 up to 0.83 %, because the controller's modes switch at step ends; a
+ * broken RKC is far outside it. Both integrators are held to it here. */
 static void test_walker(void)
 {
     double p[GAIT_NPARAM];
@@ -332,6 +334,7 @@ static void test_walker(void)
                rk_l.heel_strikes_leg[1]);
     }
     CHECK_REL(rk.objective, ref.objective, 0.015, 0.0);
+    CHECK_REL(dp.objective, ref.objective, 0.015, 0.0);
     CHECK(rk.evals * 3 < dp.evals);
     printf("info: rkc: default gait: RKC rtol 1e-4 objective %.10g (%ld calls), DOPRI5 rtol 1e-5 %.10g "
            "(%ld calls, %.2fx), DOPRI5 rtol 1e-9 %.10g\n", rk.objective, rk.evals, dp.objective, dp.evals,
