@@ -91,6 +91,29 @@ check() {
                 }
                 next
             }
+            if (t == "spread") {
+                # recipe, searches (seeds), gaits that walk, then "value" or "value (lo-hi)"
+                # with lo <= value <= hi (the value is one of the gaits)
+                name = trim(cell[2])
+                sub(/ \((FELL|IRREGULAR)\)$/, "", name)
+                if (!(name in want)) fail(md ": table spread: unexpected condition " name)
+                if (trim(cell[4]) !~ /^[0-9]+ \([0-9,]+\)( \+ the shipped gait)?$/)
+                    fail(md ": table spread: " name ": searches cell: " trim(cell[4]))
+                if (!isnum(trim(cell[5]))) fail(md ": table spread: " name ": gaits that walk: " trim(cell[5]))
+                for (k = 6; k <= ncol + 1; k++) {
+                    c = trim(cell[k])
+                    if (isnum(c)) continue
+                    if (c !~ /^[-+]?[0-9.]+ \([-+]?[0-9.]+-[-+]?[0-9.]+\)$/ && c !~ /^[-+]?[0-9.]+ \(-[0-9.]+--[0-9.]+\)$/) {
+                        fail(md ": table spread: " name ": cell " (k - 1) " is not a value and range: " c); continue
+                    }
+                    sv = c; sub(/ .*/, "", sv); sr = c; sub(/^[^(]*\(/, "", sr); sub(/\)$/, "", sr)
+                    slo = sr; shi = sr
+                    if (match(sr, /^-?[0-9.]+-/)) { slo = substr(sr, 1, RLENGTH - 1); shi = substr(sr, RLENGTH + 1) }
+                    if (slo + 0 > sv + 0 || sv + 0 > shi + 0)
+                        fail(md ": table spread: " name ": cell " (k - 1) ": " sv " outside its range " slo " to " shi)
+                }
+                next
+            }
             name = trim(cell[2])
             flagged = name ~ / \((FELL|IRREGULAR)\)$/
             sub(/ \((FELL|IRREGULAR)\)$/, "", name)
