@@ -233,6 +233,35 @@ typedef struct gait_spec {
                                          spring on the ankle angle, in [0, 5000] */
     double afo_neutral;               /* deg, ankle dorsiflexion (q_ankle) where the
                                          spring is slack, in [-60, 60] */
+    /* three device kinds of issue 31, each off at 0 (its first field), on
+       both ankles; docs/spec.md, "Devices", has their events and shapes.
+       N m/kg is per kg of the body (the spec's seven body masses, 80 kg;
+       not the load). */
+    double exo_phase_peak;            /* N m/kg, peak plantarflexion torque of a
+                                         profile timed in % of each leg's stride
+                                         (Zhang et al. 2017), in [0, 3] */
+    double exo_phase_peak_time;       /* % of the stride after the leg's heel
+                                         strike, in (0, 100); 50 */
+    double exo_phase_rise;            /* % of the stride from the onset to the
+                                         peak, in (0, 100), onset = peak_time -
+                                         rise >= 0; 25 */
+    double exo_phase_fall;            /* % of the stride from the peak to the
+                                         offset, in (0, 100), offset = peak_time
+                                         + fall <= 100; 10 */
+    double exo_phase_stride0;         /* s, the stride time of each leg's first
+                                         stride (no previous one measured), in
+                                         (0, 5]; 0.9 (the shipped gait's) */
+    double exo_emg_gain;              /* N m/kg per unit of the leg's delayed SOL
+                                         activation (proportional myoelectric),
+                                         in [0, 100] */
+    double exo_emg_max;               /* N m/kg, its cap, in (0, 3]; 1 */
+    double exo_emg_delay;             /* s, the activation's delay, in [0.0005,
+                                         0.03]; 0.01 */
+    double clutch_k;                  /* N m/rad, passive clutch-spring (Collins,
+                                         Wiggin & Sawicki 2015): engaged at foot
+                                         flat, resists dorsiflexion beyond the
+                                         engagement angle, released after toe-off
+                                         once slack; in [0, 5000] */
 } gait_spec;
 
 /* model.md's model (today's results to the bit). A NULL spec does nothing. */
@@ -743,9 +772,11 @@ typedef struct gait_result {
     long rejected;        /* rejected integrator steps */
     long evals;           /* derivative calls */
     double device_power;  /* W, mean mechanical power the devices (gait_spec's
-                             exo and AFO, a gait_sim_set_device callback) put
-                             into the ankles, both legs; 0 without */
-    double device_power_pos; /* W, mean of its positive part */
+                             kinds, a gait_sim_set_device callback) put into
+                             the joints, both legs, over the 100 Hz samples;
+                             0 without; not charged to J_effort */
+    double device_power_pos; /* W, mean of its positive part (the positive
+                             work per second; times t_end: the work, J) */
 } gait_result;
 
 /* Objective value reported with GAIT_EINVAL (larger than any valid one). */
@@ -755,7 +786,7 @@ typedef struct gait_result {
 
 /* Sensor delay history: fixed-rate samples (GAIT_DELAY_DT) of every delayed
  * signal, computed exactly from the integrator's dense output. */
-#define GAIT_NSIGNAL 43
+#define GAIT_NSIGNAL 45
 #define GAIT_DELAY_CAP 64
 #define GAIT_DELAY_DT 0.0005
 
@@ -772,6 +803,23 @@ typedef struct gait_device_state {
     double last_hs[2];           /* s, time of each leg's last heel strike */
 } gait_device_state;
 typedef void (*gait_device_fn)(const gait_device_state *state, void *user, double *tau);
+
+/* The discrete state of gait_spec's device kinds (docs/spec.md, "Devices"),
+ * per leg; like the gait modes it changes at step ends only, and the
+ * right-hand side reads it. Left at its start values by a kind that is off. */
+typedef struct gait_devstate {
+    double stride[2];          /* s, the stride the phase profile is timed by:
+                                  0 before the leg's first heel strike (no
+                                  profile), exo_phase_stride0 in its first
+                                  stride, then the previous stride's duration */
+    double clutch_q0[2];       /* rad, q_ankle at which the clutch engaged */
+    int clutch[2];             /* GAIT_CLUTCH_* */
+} gait_devstate;
+enum gait_clutch {
+    GAIT_CLUTCH_FREE = 0,      /* disengaged, waiting for a heel strike */
+    GAIT_CLUTCH_ARMED,         /* heel strike seen, waiting for foot flat */
+    GAIT_CLUTCH_ENGAGED        /* the spring acts */
+};
 
 /* A running simulation: everything that evolves, pointer-free (about 28 kB;
  * copy it to branch a run). Fields are documented in src/gait_internal.h;
@@ -809,6 +857,8 @@ typedef struct gait_sim {
     int step_mode[2];          /* mode, last_hs, th_to as they were while the */
     double step_last_hs[2];    /* last step was integrated (events change */
     double step_th_to[2];      /* them at its end) */
+    gait_devstate dev;         /* gait_spec's devices' state, and as it was */
+    gait_devstate step_dev;    /* while the last step was integrated */
     /* the J_vel step as it was before a GAIT_END_TIME end closed it, for
        gait_sim_extend */
     double end_step_t0, end_step_x0, end_jvel_sum;

@@ -199,7 +199,8 @@ enum {
     GAIT_SIG_LEAND = 37,
     GAIT_SIG_HIP = 38,       /* 2: hip flexion r, l */
     GAIT_SIG_HIPD = 40,      /* 2 */
-    GAIT_SIG_VCOM = 42       /* forward COM velocity */
+    GAIT_SIG_VCOM = 42,      /* forward COM velocity */
+    GAIT_SIG_ACT_SOL = 43    /* 2: SOL activation r, l (the myoelectric device) */
 };
 
 /* Computes every sensor signal of a state y (GAIT_NSTATE). */
@@ -232,6 +233,30 @@ void gaitR_excitations(const gait_sim *s, double t, double u[GAIT_NMUSCLE]);
  * toe-off): the one that held during the last step, for frames inside it. */
 void gaitR_excitations_in(const gait_sim *s, const int mode[2], const double last_hs[2],
                           const double th_to[2], double t, double u[GAIT_NMUSCLE]);
+
+/* --------------------------------------------------------------- devices */
+
+/* gait_spec's device kinds (device.c; docs/spec.md, "Devices"). The shapes,
+ * pure functions of the spec (N m of plantarflexion, >= 0; mass in kg): */
+double gaitX_phase_shape(const gait_spec *sp, double phase_pct);
+double gaitX_phase_torque(const gait_spec *sp, double mass, double since_hs, double stride);
+double gaitX_emg_torque(const gait_spec *sp, double mass, double act);
+double gaitX_clutch_torque(const gait_spec *sp, int clutch, double q0, double q);
+/* 1 if any kind is on. */
+int gaitX_any(const gait_spec *sp);
+/* Adds every kind's generalized forces at (t, q) with the gait state given
+ * (modes, last heel strikes, the devices' state) to dev[GAIT_NQ]. */
+void gaitX_forces(const gait_sim *s, const int mode[2], const double last_hs[2],
+                  const gait_devstate *ds, double t, const double *q, double dev[GAIT_NQ]);
+/* The devices' state: at the start (after the initial modes), at a heel
+ * strike of leg L at t1 (before the sim records it), and at a step end after
+ * the gait events (cforce: the contact of the end state). */
+void gaitX_init(gait_sim *s);
+void gaitX_heel_strike(gait_sim *s, int L, double t1);
+void gaitX_step_end(gait_sim *s, const double cforce[GAIT_NSPHERE][2]);
+/* The first relation between device fields that fails (the field's name,
+ * *range its allowed values), or NULL; gait_spec_invalid calls it last. */
+const char *gaitX_invalid(const gait_spec *sp, const char **range);
 
 /* -------------------------------------------------------------- the sim */
 

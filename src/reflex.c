@@ -2,7 +2,8 @@
  * reflex.c - sensors with transport delays and the reflex controller
  * (docs/model.md sections 8 and 9).
  *
- * Delays: every sensed signal is sampled every GAIT_DELAY_DT from the
+ * Delays: every sensed signal (and the SOL activations, which the
+ * myoelectric device of device.c reads) is sampled every GAIT_DELAY_DT from the
  * integrator's dense output into a fixed ring (gait_sim.hist), plus the exact
  * value at the last accepted step (gait_sim.head_sig); a delayed read
  * interpolates linearly between the two samples around t - D. With steps no
@@ -24,6 +25,7 @@ double gaitD_delay(const gait_model *m, int sig)
 {
     if (sig < GAIT_SIG_KNEE) return m->spec.mtu[sig % 8].delay;
     if (sig < GAIT_SIG_LEAN) return m->spec.delay_knee;
+    if (sig >= GAIT_SIG_ACT_SOL) return m->spec.exo_emg_delay;
     return m->spec.delay_trunk;
 }
 
@@ -51,6 +53,7 @@ void gaitD_signals(const gait_model *m, const double *y, double sig[GAIT_NSIGNAL
     gaitK_kinematics(m, q, qd, &k);
     gaitK_com(m, &k, NULL, v);
     sig[GAIT_SIG_VCOM] = v[0] * m->ground_t[0] + v[1] * m->ground_t[1];
+    for (L = 0; L < 2; L++) sig[GAIT_SIG_ACT_SOL + L] = y[2 * GAIT_NQ + GAIT_M_SOL + GAIT_MUSCLE_LEFT * L];
 }
 
 /* The two history rows around time t and the weight of the second. */

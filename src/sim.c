@@ -38,28 +38,15 @@ static const double term_cap = 1e100;      /* bound on any accumulated term */
 
 /* ------------------------------------------------------- right-hand side */
 
-/* The devices' generalized forces (gait_spec's exo and AFO, then the
+/* The devices' generalized forces (gait_spec's kinds, device.c, then the
  * caller's callback) into dev[GAIT_NQ]; 1 if there is any device. */
-static int device_forces(const gait_sim *s, const int mode[2], const double last_hs[2], double t,
-                         const double *q, const double *qd, double dev[GAIT_NQ])
+static int device_forces(const gait_sim *s, const int mode[2], const double last_hs[2],
+                         const gait_devstate *dst, double t, const double *q, const double *qd,
+                         double dev[GAIT_NQ])
 {
-    const gait_spec *sp = &s->model.spec;
-    int L, any = 0;
+    int any = gaitX_any(&s->model.spec);
     memset(dev, 0, sizeof(double) * GAIT_NQ);
-    if (sp->exo_peak > 0.0)
-        for (L = 0; L < 2; L++) {
-            double a = t - last_hs[L], f = 0.0;
-            if (mode[L] != GAIT_MODE_STANCE || !(a > sp->exo_onset) || !(a < sp->exo_offset)) continue;
-            if (a <= sp->exo_peak_time)
-                f = sp->exo_peak_time > sp->exo_onset ? (a - sp->exo_onset) / (sp->exo_peak_time - sp->exo_onset) : 1.0;
-            else
-                f = (sp->exo_offset - a) / (sp->exo_offset - sp->exo_peak_time);
-            dev[GAIT_Q_ANKLE_R + 3 * L] -= sp->exo_peak * f; /* plantarflexion: -q_ankle */
-        }
-    if (sp->afo_k > 0.0)
-        for (L = 0; L < 2; L++)
-            dev[GAIT_Q_ANKLE_R + 3 * L] -= sp->afo_k * (q[GAIT_Q_ANKLE_R + 3 * L] - sp->afo_neutral * GAIT_DEG);
-    any = sp->exo_peak > 0.0 || sp->afo_k > 0.0;
+    if (any) gaitX_forces(s, mode, last_hs, dst, t, q, dev);
     if (s->device) {
         gait_device_state ds;
         double extra[GAIT_NQ];
@@ -80,8 +67,8 @@ static int device_forces(const gait_sim *s, const int mode[2], const double last
 /* The right-hand side with the controller's gait state given; the
  * derivative into dy (o->dy, or the integrator's own vector). */
 static void rhs_eval(const gait_sim *s, const int mode[2], const double last_hs[2],
-                     const double th_to[2], double t, const double *y, gait_eval_out *o,
-                     double *dy)
+                     const double th_to[2], const gait_devstate *dst, double t, const double *y,
+                     gait_eval_out *o, double *dy)
 {
     const gait_model *m = &s->model;
     const double *q = y + Y_Q, *qd = y + Y_QD, *act = y + Y_ACT, *lce = y + Y_LCE;
@@ -116,8 +103,8 @@ static void rhs_eval(const gait_sim *s, const int mode[2], const double last_hs[
         for (a = 0; a < GAIT_NJ; a++)
             tau[GAIT_Q_HIP_R + 3 * L + a] = -(o->mus.torque[L][a] + o->limit[L][a]);
 
-    /* devices on the joints (gait_spec's exo and AFO, gait_sim_set_device) */
-    if (device_forces(s, mode, last_hs, t, q, qd, o->dev))
+    /* devices on the joints (gait_spec's kinds, gait_sim_set_device) */
+    if (device_forces(s, mode, last_hs, dst, t, q, qd, o->dev))
         for (i = 0; i < GAIT_NQ; i++) tau[i] += o->dev[i];
 
     /* a push on the trunk through its COM (gait_env.push_*); none by default */
@@ -135,12 +122,12 @@ static void rhs_eval(const gait_sim *s, const int mode[2], const double last_hs[
 
 void gait_rhs_eval(const gait_sim *s, double t, const double *y, gait_eval_out *o)
 {
-    rhs_eval(s, s->mode, s->last_hs, s->th_to, t, y, o, o->dy);
+    rhs_eval(s, s->mode, s->last_hs, s->th_to, &s->dev, t, y, o, o->dy);
 }
 
 void gait_rhs_eval_step(const gait_sim *s, double t, const double *y, gait_eval_out *o)
 {
-    rhs_eval(s, s->step_mode, s->step_last_hs, s->step_th_to, t, y, o, o->dy);
+    rhs_eval(s, s->step_mode, s->step_last_hs, s->step_th_to, &s->step_dev, t, y, o, o->dy);
 }
 
 /* The integrator's derivative: gait_rhs_eval's, written straight into dydt
@@ -149,7 +136,7 @@ static int rhs(double t, const double *y, double *dydt, void *user)
 {
     const gait_sim *s = (const gait_sim *)user;
     gait_eval_out o;
-    rhs_eval(s, s->mode, s->last_hs, s->th_to, t, y, &o, dydt);
+    rhs_eval(s, s->mode, s->last_hs, s->th_to, &s->dev, t, y, &o, dydt);
     return 0;
 }
 
@@ -378,6 +365,7 @@ static void keep_step_state(gait_sim *s)
     memcpy(s->step_mode, s->mode, sizeof s->step_mode);
     memcpy(s->step_last_hs, s->last_hs, sizeof s->step_last_hs);
     memcpy(s->step_th_to, s->th_to, sizeof s->step_th_to);
+    s->step_dev = s->dev;
 }
 
 /* The finished state of a failed init: a valid model and env, so that
@@ -437,6 +425,7 @@ int gait_sim_init_spec(gait_sim *s, const double *params, const gait_env *env,
     s->hist_count = 1;
     s->head_t = 0.0;
     initial_modes(s);
+    gaitX_init(s);
     keep_step_state(s);
     s->x0 = s->step_x0 = com_forward(&s->model, s->ode.y);
     s->end_reason = GAIT_END_NONE;
@@ -544,6 +533,7 @@ static void after_step(gait_sim *s)
         if (s->mode[L] != GAIT_MODE_STANCE) {
             if ((touch[L] && ankle[L] > ankle[a]) || (forced & EV_HS)) {
                 s->mode[L] = GAIT_MODE_STANCE;
+                gaitX_heel_strike(s, L, t1);
                 s->last_hs[L] = t1;
                 s->off_since[L] = -1.0;
                 s->heel_strikes[L]++;
@@ -563,6 +553,7 @@ static void after_step(gait_sim *s)
             }
         }
     }
+    gaitX_step_end(s, (const double(*)[2])o.cforce); /* the clutch-spring's engagement and release */
     if (t1 >= s->env.duration) finish(s, GAIT_END_TIME, GAIT_OK);
 }
 
@@ -649,7 +640,8 @@ static int gait_state_changed(const gait_sim *s)
 {
     return memcmp(s->mode, s->step_mode, sizeof s->mode) != 0 ||
            memcmp(s->last_hs, s->step_last_hs, sizeof s->last_hs) != 0 ||
-           memcmp(s->th_to, s->step_th_to, sizeof s->th_to) != 0;
+           memcmp(s->th_to, s->step_th_to, sizeof s->th_to) != 0 ||
+           memcmp(&s->dev, &s->step_dev, sizeof s->dev) != 0;
 }
 
 /* 1 for a sim that gait_sim_init has set up (not NULL, not zero-filled). */

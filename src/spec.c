@@ -12,7 +12,7 @@
 #include <string.h>
 #include "gait_internal.h"
 
-enum { SF_D, SF_A, SF_I, SF_S };
+enum { SF_D, SF_A, SF_I, SF_S, SF_O };
 
 static const struct spec_field {
     const char *name;
@@ -73,8 +73,12 @@ static const gait_spec default_spec = {
     1059.7, 0.25e6, 40.0, 133.0, 74.0, 111.0, 0.25,
     /* objective weights, dead bands, fall height, toe-off debounce */
     500000.0, 50.0, 25.0, 0.005, 0.05, 0.2, 0.7, 0.010,
-    /* no devices */
+    /* no devices: the fixed-time exo and the AFO off, */
     0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    /* the phase profile off (its timing a mid-range one, the first stride
+     * the shipped gait's 0.900 s), the myoelectric one off (its cap 1 N m/kg,
+     * its delay 10 ms), the clutch-spring off */
+    0.0, 50.0, 25.0, 10.0, 0.9, 0.0, 1.0, 0.01, 0.0,
 };
 
 const gait_spec *gaitS_default(void) { return &default_spec; }
@@ -165,7 +169,7 @@ static int field_ok(const gait_spec *sp, const struct spec_field *f)
     if (f->kind == SF_S) return v == 1.0 || v == -1.0;
     if (f->kind == SF_A && v == -1.0) return 1;
     if (f->lo_open ? !(v > f->lo) : !(v >= f->lo)) return 0;
-    return v <= f->hi;
+    return f->kind == SF_O ? v < f->hi : v <= f->hi;
 }
 
 const char *gait_spec_invalid(const gait_spec *sp, const char **range)
@@ -190,7 +194,7 @@ const char *gait_spec_invalid(const gait_spec *sp, const char **range)
         if (range) *range = "[exo_peak_time, 3] s";
         return "exo_offset";
     }
-    return NULL;
+    return gaitX_invalid(sp, range); /* the device kinds' relations (device.c) */
 }
 
 int gait_spec_check(const gait_spec *sp)

@@ -59,7 +59,9 @@ static void test_delay_table(void)
     CHECK(gaitD_delay(TM, GAIT_SIG_LEAN) == 0.005);
     CHECK(gaitD_delay(TM, GAIT_SIG_LEAND) == 0.005);
     CHECK(gaitD_delay(TM, GAIT_SIG_VCOM) == 0.005);
-    CHECK(GAIT_SIG_VCOM == GAIT_NSIGNAL - 1);
+    /* the SOL activations of the myoelectric device: its own delay */
+    CHECK(gaitD_delay(TM, GAIT_SIG_ACT_SOL) == 0.01 && gaitD_delay(TM, GAIT_SIG_ACT_SOL + 1) == 0.01);
+    CHECK(GAIT_SIG_ACT_SOL + 1 == GAIT_NSIGNAL - 1);
     /* the ring holds more than the longest delay plus the longest step */
     CHECK((GAIT_DELAY_CAP - 2) * GAIT_DELAY_DT >= 0.020 + 0.005);
 }
