@@ -484,6 +484,30 @@ EXAMPLE_SMOKE += $(OPT_RSMOKE) --threads 1 --out $(BUILD)/smoke_rj1.txt --checkp
     [ "$$(grep '^reject' $(BUILD)/smoke_rj1.ckpt)" = "$$(grep '^reject' $(BUILD)/smoke_rj2.ckpt)" ] && \
     [ "$$(grep '^reject' $(BUILD)/smoke_rj1.ckpt)" = "$$(grep '^reject' $(BUILD)/smoke_rj3.ckpt)" ] || \
     { echo 'make test: the optimize early-rejection checks failed' >&2; exit 1; };
+# co-optimisation (--device-vars, docs/optimize.md): the same search with the
+# phase profile's and the clutch-spring's fields in the design vector; early
+# rejection still stops candidates, the search is the same bits on 1 and 2
+# threads and when interrupted and resumed (vector and model), a device
+# acts in the best (its phase peak is not 0), and gait eval of the model
+# and vector it writes repeats the best objective to the bit
+OPT_CSMOKE = $(BUILD)/optimize --gens 4 --pop 8 --duration 1 --horizon 2 --sigma-rel 0.005 \
+    --env integrator=rkc --seed 7 --device-vars phase --device-vars clutch
+OPT_CSMOKE_RUN = $(OPT_CSMOKE) --threads 1 --out $(BUILD)/smoke_co1.txt --checkpoint $(BUILD)/smoke_co1.ckpt \
+        > $(BUILD)/smoke_co1.out && \
+    $(OPT_CSMOKE) --threads 2 --out $(BUILD)/smoke_co2.txt >/dev/null && \
+    $(OPT_CSMOKE) --threads 1 --max-evals 17 --out $(BUILD)/smoke_co3.txt \
+        --checkpoint $(BUILD)/smoke_co3.ckpt >/dev/null && \
+    $(BUILD)/optimize --resume $(BUILD)/smoke_co3.ckpt --max-evals 0 --threads 2 >/dev/null && \
+    grep -q 'stopped early' $(BUILD)/smoke_co1.out && \
+    cmp $(BUILD)/smoke_co1.txt $(BUILD)/smoke_co2.txt && cmp $(BUILD)/smoke_co1.txt $(BUILD)/smoke_co3.txt && \
+    cmp $(BUILD)/smoke_co1.txt.model $(BUILD)/smoke_co2.txt.model && \
+    cmp $(BUILD)/smoke_co1.txt.model $(BUILD)/smoke_co3.txt.model && \
+    ! grep -q '^exo_phase_peak 0$$' $(BUILD)/smoke_co1.txt.model && \
+    [ "$$(sed -n 's/^\# gait optimize: best objective \([^ ]*\) .*/\1/p' $(BUILD)/smoke_co1.txt)" = \
+      "$$($(BUILD)/gait eval --model $(BUILD)/smoke_co1.txt.model --params $(BUILD)/smoke_co1.txt \
+          --duration 1 --integrator rkc | sed -n 's/^objective  *\([^ ]*\) .*/\1/p')" ] || \
+    { echo 'make test: the optimize --co-opt checks failed' >&2; exit 1; };
+EXAMPLE_SMOKE += $(OPT_CSMOKE_RUN)
 # ------------------------------------------------- the gait tool (issue 9)
 # build/gait (examples/gait.c) and its header-only writers (examples/*.h);
 # `make install` also installs it, with the optimiser and the gait-cycle

@@ -35,6 +35,13 @@
  * evaluated from the checkpointed state at the top of each generation, so a
  * resumed search restarts exactly where an uninterrupted one does.
  *
+ * With --co-opt FIELD:LO:HI (or --device-vars KIND for a device's fields)
+ * numeric fields of the model are searched with the design variables
+ * (issue 31): a candidate is the design vector followed by those fields,
+ * each candidate's model the search's with them set; the best's model is
+ * written beside --out (and --verify) as FILE.model, and the checkpoint
+ * (version 11) keeps the fields and bounds.
+ *
  * See docs/optimize.md for the options, the scaling of the variables, the
  * bound handling and example commands.
  *
@@ -79,13 +86,43 @@
 #define QD0_FIRST 65
 #define QD0_LAST 73
 #define CKPT_MAGIC "gait-optimize-checkpoint"
-#define CKPT_VERSION 10 /* 10: --track; 9: early rejection; 8: --verify-horizon by fresh runs; 7: --model; 6: --horizon; 3: the integrator;
-                          4: restarts (IPOP), the speed band; 5: --verify; 1-9 are still read */
+#define CKPT_VERSION 11 /* 11: --co-opt; 10: --track; 9: early rejection; 8: --verify-horizon by fresh runs; 7: --model;
+                          6: --horizon; 3: the integrator; 4: restarts (IPOP), the speed band; 5: --verify;
+                          1-10 are still read */
 #define COND_MAX 1e14  /* stop a run when the condition number of C exceeds this */
 
 /* ================================================================== options */
 
 enum { TRACK_ANGLES = 1, TRACK_ALL = 2 }; /* --track */
+
+/* Co-optimisation (--co-opt, --device-vars; docs/optimize.md,
+ * "Co-optimisation"): numeric fields of the model (gait_spec, by their text
+ * names) appended to the design vector, each searched in [lo, hi]. A
+ * candidate is NX doubles: the GAIT_NPARAM design variables, then the
+ * co.n model fields (the rest unused). Plain data, so that it goes to the
+ * MPI ranks as bytes. */
+#define COOPT_MAX 8
+#define COOPT_NAME 48
+#define NX (GAIT_NPARAM + COOPT_MAX)
+typedef struct coopt {
+    int n;
+    char name[COOPT_MAX][COOPT_NAME];
+    double lo[COOPT_MAX], hi[COOPT_MAX];
+} coopt;
+
+/* --device-vars KIND: each kind's fields with the documented bounds. */
+static const struct device_var {
+    const char *kind, *name;
+    double lo, hi;
+} device_vars[] = {
+    {"phase", "exo_phase_peak", 0.0, 0.8},        /* N m/kg */
+    {"phase", "exo_phase_peak_time", 40.0, 60.0}, /* % of the stride */
+    {"phase", "exo_phase_rise", 10.0, 40.0},      /* % */
+    {"phase", "exo_phase_fall", 5.0, 20.0},       /* % */
+    {"emg", "exo_emg_gain", 0.0, 3.0},            /* N m/kg per unit activation */
+    {"emg", "exo_emg_max", 0.1, 1.0},             /* N m/kg */
+    {"clutch", "clutch_k", 0.0, 400.0},           /* N m/rad */
+};
 
 typedef struct options {
     /* the search (fixed for a run; taken from the checkpoint on --resume) */
@@ -93,6 +130,7 @@ typedef struct options {
     char *start_file;        /* NULL: none */
     char *model_file;        /* --model: NULL for model.md's (gait_spec_default) */
     gait_spec spec;          /* the model, read from model_file */
+    coopt co;                /* --co-opt / --device-vars: model fields searched too */
     int lambda;              /* 0: default 4 + floor(3 ln n) */
     double sigma_rel;
     uint64_t seed;
@@ -123,6 +161,7 @@ typedef struct options {
     int threads;
     const char *out, *checkpoint, *resume, *log;
     const char *verify;          /* --verify FILE: the best that walks under gait_env_default's integrator */
+    char *out_model, *verify_model; /* with --co-opt: the models of --out and --verify (FILE.model) */
     char *saved_out, *saved_log, *saved_verify; /* paths taken from a checkpoint (owned) */
     /* which search options were given (to warn about them on --resume) */
     int search_given;
@@ -145,6 +184,16 @@ static void usage(FILE *f)
 "                        checkpoint by name (re-read on --resume)\n"
 "  --start FILE          parameter file (\"name value\" lines) applied on top\n"
 "                        of the base vector; it is the start of the search\n"
+"  --co-opt FIELD:LO:HI  search the model field FIELD (gait model --show) in\n"
+"                        [LO, HI] with the design variables, from the model's\n"
+"                        value (repeatable, up to 8 fields); --out FILE then\n"
+"                        also writes FILE.model, --verify FILE FILE.model:\n"
+"                        gait eval --model FILE.model --params FILE repeats it\n"
+"  --device-vars KIND    --co-opt for a device kind's fields with the bounds of\n"
+"                        docs/optimize.md: phase (exo_phase_peak 0-0.8 N m/kg,\n"
+"                        _peak_time 40-60 %%, _rise 10-40 %%, _fall 5-20 %%), emg\n"
+"                        (exo_emg_gain 0-3 N m/kg, exo_emg_max 0.1-1 N m/kg),\n"
+"                        clutch (clutch_k 0-400 N m/rad)\n"
 "  --pop N               population size lambda (default 4 + floor(3 ln n))\n"
 "  --sigma-rel S         initial step, relative to each variable's typical\n"
 "                        magnitude (default 0.05)\n"
@@ -280,6 +329,36 @@ static void *xcalloc(size_t n, size_t size)
     return p;
 }
 
+/* Appends a model field to the co-optimised ones (checked against the model
+ * later, coopt_check). */
+static void coopt_add(coopt *co, const char *name, double lo, double hi)
+{
+    int k;
+    if (strlen(name) >= COOPT_NAME || !name[0]) die("--co-opt: bad field name '%s'", name);
+    for (k = 0; k < co->n; k++)
+        if (!strcmp(co->name[k], name)) die("--co-opt: field %s given twice", name);
+    if (co->n >= COOPT_MAX) die("--co-opt: more than 8 fields (at %s)", name);
+    if (!(lo < hi)) die("--co-opt: %s needs LO < HI", name);
+    strcpy(co->name[co->n], name);
+    co->lo[co->n] = lo;
+    co->hi[co->n] = hi;
+    co->n++;
+}
+
+/* --co-opt FIELD:LO:HI */
+static void coopt_add_arg(coopt *co, const char *val)
+{
+    char name[COOPT_NAME], *e;
+    const char *c1 = strchr(val, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+    double lo, hi;
+    if (!c1 || !c2 || (size_t)(c1 - val) >= sizeof name) die("bad --co-opt '%s' (need FIELD:LO:HI)", val);
+    memcpy(name, val, (size_t)(c1 - val));
+    name[c1 - val] = '\0';
+    lo = strtod(c1 + 1, &e);
+    if (e != c2 || !isfinite(lo) || parse_double(c2 + 1, &hi)) die("bad --co-opt '%s' (need FIELD:LO:HI)", val);
+    coopt_add(co, name, lo, hi);
+}
+
 static void parse_args(int argc, char **argv, options *o)
 {
     int i;
@@ -324,7 +403,8 @@ static void parse_args(int argc, char **argv, options *o)
             name = "--env";
         } else {
             static const char *const known[] = {
-                "--checkpoint", "--duration", "--env", "--from", "--gens", "--horizon", "--incline",
+                "--checkpoint", "--co-opt", "--device-vars", "--duration", "--env", "--from", "--gens",
+                "--horizon", "--incline",
                 "--ipop-factor", "--load", "--log", "--max-calls", "--max-evals", "--max-time",
                 "--model", "--out", "--patience",
                 "--patience-tol", "--pop", "--restart-from", "--restarts", "--resume", "--seed",
@@ -346,6 +426,19 @@ static void parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(name, "--model")) {
             free(o->model_file);
             o->model_file = xstrdup(val);
+            o->search_given = 1;
+        } else if (!strcmp(name, "--co-opt")) {
+            coopt_add_arg(&o->co, val);
+            o->search_given = 1;
+        } else if (!strcmp(name, "--device-vars")) {
+            size_t k;
+            int found = 0;
+            for (k = 0; k < sizeof device_vars / sizeof device_vars[0]; k++)
+                if (!strcmp(device_vars[k].kind, val)) {
+                    coopt_add(&o->co, device_vars[k].name, device_vars[k].lo, device_vars[k].hi);
+                    found = 1;
+                }
+            if (!found) die("--device-vars must be phase, emg or clutch, not '%s'", val);
             o->search_given = 1;
         } else if (!strcmp(name, "--start")) {
             free(o->start_file);
@@ -487,10 +580,10 @@ static void parse_args(int argc, char **argv, options *o)
 
 typedef struct state {
     /* problem: the design vector and its normalisation */
-    double lower[GAIT_NPARAM], upper[GAIT_NPARAM];
-    double start[GAIT_NPARAM], scale[GAIT_NPARAM];
+    double lower[NX], upper[NX]; /* the design variables, then the co-optimised */
+    double start[NX], scale[NX]; /* model fields (options.co; the rest unused) */
     int n;                       /* free variables */
-    int free_idx[GAIT_NPARAM];   /* their indices in the design vector */
+    int free_idx[NX];            /* their indices in the candidate vector */
 
     /* the CMA-ES engine (examples/cmaes.h): strategy parameters, the box in
      * normalised coordinates, and its dynamic state (in the checkpoint) */
@@ -512,7 +605,7 @@ typedef struct state {
     double run_best_f;           /* best objective of this run */
     gait_result best_res;
     double best_walked;          /* s it walked with --horizon (version 6) */
-    double best_x[GAIT_NPARAM];
+    double best_x[NX];
     /* --verify (checkpoint version 5): the best of the verified bests */
     int ver_have;                /* 1 once a best has been verified */
     long ver_gen, ver_eval;      /* where the search found it */
@@ -521,7 +614,7 @@ typedef struct state {
     double ver_walked;           /* s it walked there with --horizon */
     int ver_recheck;             /* read from a checkpoint before version 8: verified by the old
                                     --verify-horizon rule (runs continued, not fresh); not saved */
-    double ver_x[GAIT_NPARAM];
+    double ver_x[NX];
     /* early rejection (checkpoint version 9; docs/optimize.md) */
     double rej_thr;              /* threshold of the next generation (HUGE_VAL: none) */
     long rej_stopped;            /* candidates stopped early, all generations */
@@ -568,10 +661,85 @@ static char *read_file(const char *path, size_t *len)
     return buf;
 }
 
-/* The outputs written during a search (--out, --verify, --checkpoint), each
- * with the outcome of its last write: a search whose last write of one
- * failed says so and exits 3, not 0 (note_write, write_failed). */
-#define MAX_WRITTEN 4
+/* ============================================== co-optimised model fields */
+
+/* The model of candidate x: the search's, with x's co-optimised fields
+ * (x[GAIT_NPARAM + k]) set through the text form, so that any numeric field
+ * is reachable by name and gets x's bits (%.17g reads back exactly, as the
+ * model file written for the best does). 0, or -1 if a value is refused
+ * (then *out is the search's model). */
+static int coopt_spec(const gait_spec *base, const coopt *co, const double *x, gait_spec *out)
+{
+    char line[COOPT_NAME + 40];
+    gait_spec sp = *base;
+    int k, n;
+    *out = *base;
+    for (k = 0; co && k < co->n; k++) {
+        n = snprintf(line, sizeof line, "%s %.17g\n", co->name[k], x[GAIT_NPARAM + k]);
+        if (n < 0 || (size_t)n >= sizeof line || gait_spec_parse(line, (size_t)n, &sp, NULL, NULL) != GAIT_OK)
+            return -1;
+    }
+    *out = sp;
+    return 0;
+}
+
+/* The value of the model field `name` in sp (from its text form); 0 if
+ * there is no such field. */
+static int spec_field_value(const gait_spec *sp, const char *name, double *v)
+{
+    size_t n = gait_spec_format(sp, NULL, 0), len = strlen(name);
+    char *buf = xcalloc(n + 1, 1), *p;
+    int found = 0;
+    gait_spec_format(sp, buf, n + 1);
+    for (p = buf; p && *p && !found; p = strchr(p, '\n'), p = p ? p + 1 : NULL)
+        if (!strncmp(p, name, len) && p[len] == ' ') {
+            *v = strtod(p + len + 1, NULL);
+            found = 1;
+        }
+    free(buf);
+    return found;
+}
+
+/* Each co-optimised field against the model: a numeric field of it (not an
+ * integer one), whose bounds are both values the model accepts (exit 2
+ * naming the field and its range otherwise). A combination of values inside
+ * the bounds that breaks a relation between fields (e.g. exo_phase_rise
+ * beyond exo_phase_peak_time) makes that candidate invalid, as a design
+ * vector that does not simulate is. */
+static void coopt_check(const coopt *co, const gait_spec *model)
+{
+    int k, b;
+    char line[COOPT_NAME + 40];
+    for (k = 0; k < co->n; k++) {
+        double v;
+        gait_spec sp = *model;
+        const char *why = NULL;
+        if (!spec_field_value(model, co->name[k], &v))
+            die("--co-opt: no model field '%s' (gait model --show lists them)", co->name[k]);
+        snprintf(line, sizeof line, "%s 0.5\n", co->name[k]);
+        if (gait_spec_parse(line, strlen(line), &sp, NULL, &why) != GAIT_OK)
+            die("--co-opt: %s is an integer field; only numeric fields can be searched", co->name[k]);
+        for (b = 0; b < 2; b++) {
+            const char *range = NULL, *bad;
+            double x = b ? co->hi[k] : co->lo[k];
+            sp = *model;
+            snprintf(line, sizeof line, "%s %.17g\n", co->name[k], x);
+            gait_spec_parse(line, strlen(line), &sp, NULL, NULL);
+            bad = gait_spec_invalid(&sp, &range);
+            if (bad) {
+                fprintf(stderr, "optimize: --co-opt %s:%.17g:%.17g: the model refuses %s = %.17g (%s: allowed %s)\n",
+                        co->name[k], co->lo[k], co->hi[k], co->name[k], x, bad, range ? range : "?");
+                exit(2);
+            }
+        }
+    }
+}
+
+/* The outputs written during a search (--out, --verify, --checkpoint, and
+ * with --co-opt their models), each with the outcome of its last write: a
+ * search whose last write of one failed says so and exits 3, not 0
+ * (note_write, write_failed). */
+#define MAX_WRITTEN 6
 static struct { const char *path; int failed; } written[MAX_WRITTEN];
 
 static void note_write(const char *path, int failed)
@@ -627,7 +795,7 @@ static void check_outputs(const char *const *opt, const char *const *path, int n
 /* A parameter file with a header of comments: what the search scored it
  * (--out), or what gait_env_default's integrator scored it (--verify). */
 static void write_params(const char *path, const char *what, const double *x, const gait_result *r,
-                         long gen, long eval, const gait_env *env)
+                         long gen, long eval, const gait_env *env, const char *model_path)
 {
     char stackbuf[16384], *buf = stackbuf;
     size_t need;
@@ -648,16 +816,50 @@ static void write_params(const char *path, const char *what, const double *x, co
                 r->t_fall, r->distance, r->heel_strikes);
         fprintf(f, "# env: incline %.17g rad, load %.17g kg, duration %.17g s, target_speed %.17g m/s\n",
                 env->incline, env->load, env->duration, env->target_speed);
+        if (model_path) /* its name is this file's + ".model", not written: files of two runs compare */
+            fputs("# model (--co-opt): this file's name + .model, beside it; gait eval --model FILE.model "
+                  "--params FILE repeats the run\n", f);
         fputs(buf, f);
         finish_atomic(&of, path);
     }
     if (buf != stackbuf) free(buf);
 }
 
+/* With --co-opt, the model of vector x (every field, gait_spec_format) with
+ * a header naming the co-optimised fields. */
+static void write_model(const char *path, const char *what, const options *o, const double *x, long gen,
+                        long eval)
+{
+    gait_spec sp;
+    outfile of;
+    FILE *f;
+    char *buf;
+    size_t n;
+    int k;
+    if (!path) return;
+    coopt_spec(&o->spec, &o->co, x, &sp);
+    n = gait_spec_format(&sp, NULL, 0);
+    buf = xcalloc(n + 1, 1);
+    gait_spec_format(&sp, buf, n + 1);
+    f = open_atomic(path, &of);
+    if (f) {
+        fprintf(f, "# gait optimize: the model of the %s (generation %ld, evaluation %ld): %s with the\n"
+                   "# co-optimised fields\n", what, gen, eval, o->model_file ? o->model_file : "model.md's");
+        for (k = 0; k < o->co.n; k++)
+            fprintf(f, "#   %s %.17g (searched in [%.17g, %.17g])\n", o->co.name[k], x[GAIT_NPARAM + k],
+                    o->co.lo[k], o->co.hi[k]);
+        fputs(buf, f);
+        finish_atomic(&of, path);
+    }
+    free(buf);
+}
+
 static void write_best(const state *s, const options *o)
 {
     if (!o->out) return;
-    write_params(o->out, "best objective", s->best_x, &s->best_res, s->best_gen, s->best_eval, &o->env);
+    write_params(o->out, "best objective", s->best_x, &s->best_res, s->best_gen, s->best_eval, &o->env,
+                 o->out_model);
+    write_model(o->out_model, "best vector", o, s->best_x, s->best_gen, s->best_eval);
 }
 
 /* ============================================================== checkpoint */
@@ -683,7 +885,7 @@ static void write_checkpoint(const state *s, const options *o)
 {
     outfile of;
     FILE *f;
-    int i, n = s->n;
+    int i, n = s->n, nx = GAIT_NPARAM + o->co.n;
     const gait_env *e = &o->env;
     if (!o->checkpoint) return;
     f = open_atomic(o->checkpoint, &of);
@@ -714,12 +916,15 @@ static void write_checkpoint(const state *s, const options *o)
     fprintf(f, "speed_band %a %a\n", o->speed_lo, o->speed_hi);
     fprintf(f, "horizon %a %a %a\n", o->horizon, o->verify_horizon, o->verify_mult);
     fprintf(f, "model_file %s\n", o->model_file ? o->model_file : "-");
+    fprintf(f, "coopt %d", o->co.n);
+    for (i = 0; i < o->co.n; i++) fprintf(f, " %s %a %a", o->co.name[i], o->co.lo[i], o->co.hi[i]);
+    fprintf(f, "\n");
     fprintf(f, "out_file %s\n", o->out ? o->out : "-");
     fprintf(f, "log_file %s\n", o->log ? o->log : "-");
-    put_vec(f, "lower", s->lower, GAIT_NPARAM);
-    put_vec(f, "upper", s->upper, GAIT_NPARAM);
-    put_vec(f, "start", s->start, GAIT_NPARAM);
-    put_vec(f, "scale", s->scale, GAIT_NPARAM);
+    put_vec(f, "lower", s->lower, nx);
+    put_vec(f, "upper", s->upper, nx);
+    put_vec(f, "start", s->start, nx);
+    put_vec(f, "scale", s->scale, nx);
     fprintf(f, "gen %ld\n", s->gen);
     fprintf(f, "counteval %ld\n", s->es.counteval);
     fprintf(f, "eigeneval %ld\n", s->es.eigeneval);
@@ -742,12 +947,12 @@ static void write_checkpoint(const state *s, const options *o)
     fprintf(f, "restart %d %d %ld %ld %a %d %a\n", s->restart, s->lambda0, s->run_gen0, s->run_eval0,
             s->run_best_f, s->es.flat_count, s->es.cond);
     put_result(f, "best_result", &s->best_res);
-    put_vec(f, "best_x", s->best_x, GAIT_NPARAM);
+    put_vec(f, "best_x", s->best_x, nx);
     fprintf(f, "best_walked %a\n", s->best_walked);
     fprintf(f, "verify_file %s\n", o->verify ? o->verify : "-");
     fprintf(f, "verified %d %ld %ld %ld\n", s->ver_have, s->ver_gen, s->ver_eval, s->ver_count);
     put_result(f, "verified_result", &s->ver_res);
-    put_vec(f, "verified_x", s->ver_x, GAIT_NPARAM);
+    put_vec(f, "verified_x", s->ver_x, nx);
     fprintf(f, "verified_walked %a\n", s->ver_walked);
     fprintf(f, "track %d\n", o->track);
     fprintf(f, "reject %d %a %ld %ld %ld %ld %a %a %a\n", o->no_reject, s->rej_thr, s->rej_stopped,
@@ -824,6 +1029,23 @@ static uint64_t rd_u64(reader *r)
     return (uint64_t)v;
 }
 
+/* one word (no white space) into buf of size cap */
+static void rd_word(reader *r, char *buf, size_t cap)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    if (r->bad) return;
+    while (*r->p == ' ' || *r->p == '\t') r->p++;
+    while (r->p[n] && r->p[n] != ' ' && r->p[n] != '\t' && r->p[n] != '\n' && r->p[n] != '\r') n++;
+    if (n == 0 || n >= cap) {
+        rd_fail(r, "word");
+        return;
+    }
+    memcpy(buf, r->p, n);
+    buf[n] = '\0';
+    r->p += n;
+}
+
 /* the rest of the line after one space, as a new string */
 static char *rd_rest(reader *r)
 {
@@ -876,7 +1098,7 @@ static int load_checkpoint(const char *path, options *o, state *s)
     size_t len;
     char *buf = read_file(path, &len), *str;
     reader r;
-    int i, n;
+    int i, n, nx;
     long version;
     gait_env *e = &o->env;
     gait_result *b = &s->best_res;
@@ -900,13 +1122,13 @@ static int load_checkpoint(const char *path, options *o, state *s)
     if (rd_l(&r) != GAIT_NPARAM) rd_fail(&r, "nparam");
     rd_key(&r, "nfree");
     n = (int)rd_l(&r);
-    if (!r.bad && (n < 1 || n > GAIT_NPARAM)) rd_fail(&r, "nfree");
+    if (!r.bad && (n < 1 || n > NX)) rd_fail(&r, "nfree");
     if (r.bad) { free(buf); return -1; }
     s->n = n;
     rd_key(&r, "free");
     for (i = 0; i < n; i++) {
         long k = rd_l(&r);
-        if (k < 0 || k >= GAIT_NPARAM || (i > 0 && k <= s->free_idx[i - 1])) rd_fail(&r, "free");
+        if (k < 0 || k >= NX || (i > 0 && k <= s->free_idx[i - 1])) rd_fail(&r, "free");
         s->free_idx[i] = (int)k;
     }
     rd_key(&r, "lambda");
@@ -941,6 +1163,7 @@ static int load_checkpoint(const char *path, options *o, state *s)
     e->h_max = rd_d(&r);
     e->max_steps = rd_l(&r);
     e->max_evals = rd_l(&r);
+    memset(&o->co, 0, sizeof o->co); /* the checkpoint's (version 11), else none */
     if (version >= 3) {
         rd_key(&r, "integrator");
         e->integrator = rd_l(&r);
@@ -1007,6 +1230,18 @@ static int load_checkpoint(const char *path, options *o, state *s)
             if (!strcmp(str, "-")) { free(str); o->model_file = NULL; }
             else o->model_file = str;
         }
+        if (version >= 11) {
+            long nc;
+            rd_key(&r, "coopt");
+            nc = rd_l(&r);
+            if (!r.bad && (nc < 0 || nc > COOPT_MAX)) rd_fail(&r, "coopt");
+            for (i = 0; i < nc && !r.bad; i++) {
+                rd_word(&r, o->co.name[i], COOPT_NAME);
+                o->co.lo[i] = rd_d(&r);
+                o->co.hi[i] = rd_d(&r);
+            }
+            if (!r.bad) o->co.n = (int)nc;
+        }
     } else {
         o->ipop_factor = 2.0;
         o->restart_from_best = 0;
@@ -1020,10 +1255,12 @@ static int load_checkpoint(const char *path, options *o, state *s)
     str = rd_rest(&r);
     if (!o->log && strcmp(str, "-") != 0) o->log = o->saved_log = str;
     else free(str);
-    rd_vec(&r, "lower", s->lower, GAIT_NPARAM);
-    rd_vec(&r, "upper", s->upper, GAIT_NPARAM);
-    rd_vec(&r, "start", s->start, GAIT_NPARAM);
-    rd_vec(&r, "scale", s->scale, GAIT_NPARAM);
+    nx = GAIT_NPARAM + o->co.n;
+    if (!r.bad && s->free_idx[n - 1] >= nx) rd_fail(&r, "free");
+    rd_vec(&r, "lower", s->lower, nx);
+    rd_vec(&r, "upper", s->upper, nx);
+    rd_vec(&r, "start", s->start, nx);
+    rd_vec(&r, "scale", s->scale, nx);
     if (r.bad) { free(buf); return -1; }
 
     engine_init(s, s->es.lambda, 0); /* its random state is read below */
@@ -1087,7 +1324,7 @@ static int load_checkpoint(const char *path, options *o, state *s)
     }
     s->es.gen = s->gen - s->run_gen0; /* the engine's generations of this run */
     rd_result(&r, "best_result", b);
-    rd_vec(&r, "best_x", s->best_x, GAIT_NPARAM);
+    rd_vec(&r, "best_x", s->best_x, nx);
     if (version >= 6) {
         rd_key(&r, "best_walked");
         s->best_walked = rd_d(&r);
@@ -1104,7 +1341,7 @@ static int load_checkpoint(const char *path, options *o, state *s)
         s->ver_eval = rd_l(&r);
         s->ver_count = rd_l(&r);
         rd_result(&r, "verified_result", &s->ver_res);
-        rd_vec(&r, "verified_x", s->ver_x, GAIT_NPARAM);
+        rd_vec(&r, "verified_x", s->ver_x, nx);
         if (version >= 6) {
             rd_key(&r, "verified_walked");
             s->ver_walked = rd_d(&r);
@@ -1168,9 +1405,10 @@ typedef struct outcome {
 static double band_key_lh(double lo, double hi, const gait_result *r, double f);
 
 typedef struct pool {
-    const double *X;        /* count x GAIT_NPARAM candidates */
+    const double *X;        /* count x NX candidates */
     const gait_env *env;
     const gait_spec *spec;  /* the model */
+    const coopt *co;        /* its fields each candidate sets (NULL: none) */
     double horizon;         /* --horizon, s (0: off) */
     const reject *rj;       /* NULL: no rejection */
     gait_sim *sims;         /* per candidate, kept for completing a stopped one (NULL: none) */
@@ -1343,13 +1581,26 @@ static void eval_one(pool *p, int j)
 {
     int i = p->idx ? p->idx[j] : j, st;
     gait_sim *sim = p->sims ? &p->sims[i] : NULL;
+    const double *x = p->X + (size_t)i * NX;
+    const gait_spec *spec = p->spec;
+    gait_spec cs; /* with --co-opt: the candidate's model */
+    if (p->co && p->co->n > 0 && !(p->complete && sim)) {
+        if (coopt_spec(p->spec, p->co, x, &cs) != 0) { /* refused: an invalid candidate */
+            memset(&p->res[i], 0, sizeof p->res[i]);
+            memset(&p->out[i], 0, sizeof p->out[i]);
+            p->res[i].objective = GAIT_OBJECTIVE_INVALID;
+            p->status[i] = GAIT_EINVAL;
+            return;
+        }
+        spec = &cs;
+    }
     if (p->track)
-        st = eval_track(p->X + (size_t)i * GAIT_NPARAM, p->env, p->spec, p->track, &p->res[i], &p->out[i]);
+        st = eval_track(x, p->env, spec, p->track, &p->res[i], &p->out[i]);
     else if (p->complete && sim)
         st = run_on(sim, p->env, p->horizon, NULL, &p->res[i], &p->out[i]);
     else
-        st = eval_horizon(p->X + (size_t)i * GAIT_NPARAM, p->env, p->spec, p->horizon,
-                          p->complete ? NULL : p->rj, sim, &p->res[i], &p->out[i]);
+        st = eval_horizon(x, p->env, spec, p->horizon, p->complete ? NULL : p->rj, sim, &p->res[i],
+                          &p->out[i]);
     p->out[i].kept = sim != NULL;
     if ((st != GAIT_OK && !budget_stop(st)) || !isfinite(p->res[i].objective))
         p->res[i].objective = GAIT_OBJECTIVE_INVALID;
@@ -1405,8 +1656,8 @@ static void run_pool(pool *pp, int nthreads)
 /* Evaluates the count candidates X (sims: storage to keep each one's sim
  * in, or NULL) on up to nthreads threads; see run_pool. */
 static void eval_all(const double *X, int count, const gait_env *env, const gait_spec *spec,
-                     double horizon, int track, const reject *rj, gait_sim *sims, gait_result *res,
-                     outcome *out, int *status, int nthreads)
+                     const coopt *co, double horizon, int track, const reject *rj, gait_sim *sims,
+                     gait_result *res, outcome *out, int *status, int nthreads)
 {
     pool p;
     memset(&p, 0, sizeof p);
@@ -1414,6 +1665,7 @@ static void eval_all(const double *X, int count, const gait_env *env, const gait
     p.X = X;
     p.env = env;
     p.spec = spec;
+    p.co = co;
     p.horizon = horizon;
     p.rj = rj;
     p.sims = sims;
@@ -1429,8 +1681,8 @@ static void eval_all(const double *X, int count, const gait_env *env, const gait
  * start, on this process's nthreads threads: each result is then exactly
  * that of an evaluation without rejection. */
 static void complete_stopped(const double *X, const int *idx, int n, const gait_env *env,
-                             const gait_spec *spec, double horizon, gait_sim *sims, gait_result *res,
-                             outcome *out, int *status, int nthreads)
+                             const gait_spec *spec, const coopt *co, double horizon, gait_sim *sims,
+                             gait_result *res, outcome *out, int *status, int nthreads)
 {
     pool p;
     int j, have = sims != NULL;
@@ -1439,6 +1691,7 @@ static void complete_stopped(const double *X, const int *idx, int n, const gait_
     p.X = X;
     p.env = env;
     p.spec = spec;
+    p.co = co;
     p.horizon = horizon;
     p.sims = have ? sims : NULL;
     p.idx = idx;
@@ -1477,6 +1730,7 @@ typedef struct mpi_job {
     int batch;      /* candidates per batch (= threads per rank) */
     gait_env env;
     gait_spec spec; /* --model */
+    coopt co;       /* --co-opt */
     double horizon; /* --horizon */
     int track;      /* --track */
     int have_rj;    /* early rejection with rj */
@@ -1575,15 +1829,15 @@ static int mpi_take_results(mpi_item *items, int batch, int src, gait_result *re
 /* Rank 0: evaluates the count candidates X on all ranks, nthreads threads
  * each; the same contract as eval_all(). */
 static void mpi_eval_all(const double *X, int count, const gait_env *env, const gait_spec *spec,
-                         double horizon, int track, const reject *rj, gait_sim *sims, gait_result *res,
-                         outcome *out, int *status, int nthreads)
+                         const coopt *co, double horizon, int track, const reject *rj, gait_sim *sims,
+                         gait_result *res, outcome *out, int *status, int nthreads)
 {
     mpi_job job;
     mpi_dispatch d;
     mpi_item *items;
     int w, k, done = 0, flag, nbatch = (count + nthreads - 1) / nthreads;
     if (mpi_size <= 1) {
-        eval_all(X, count, env, spec, horizon, track, rj, sims, res, out, status, nthreads);
+        eval_all(X, count, env, spec, co, horizon, track, rj, sims, res, out, status, nthreads);
         return;
     }
     memset(&job, 0, sizeof job);
@@ -1595,9 +1849,10 @@ static void mpi_eval_all(const double *X, int count, const gait_env *env, const 
     job.have_rj = rj != NULL;
     if (rj) job.rj = *rj;
     job.spec = *spec;
+    job.co = *co;
     mpi_busy = 1;
     mpi_bcast(&job, (int)sizeof job, MPI_BYTE);
-    mpi_bcast((void *)X, count * GAIT_NPARAM, MPI_DOUBLE);
+    mpi_bcast((void *)X, count * NX, MPI_DOUBLE);
     d.count = count;
     d.batch = nthreads;
     d.next = d.nmsg = 0;
@@ -1611,7 +1866,7 @@ static void mpi_eval_all(const double *X, int count, const gait_env *env, const 
         if (d.next < d.count) { /* a batch of rank 0's own, then serve who has finished */
             int first = d.next, len = d.count - d.next < d.batch ? d.count - d.next : d.batch;
             d.next += len;
-            eval_all(X + (size_t)first * GAIT_NPARAM, len, env, spec, horizon, track, rj, sims ? sims + first : NULL,
+            eval_all(X + (size_t)first * NX, len, env, spec, co, horizon, track, rj, sims ? sims + first : NULL,
                      res + first, out + first, status + first, nthreads);
             done += len;
             for (;;) {
@@ -1649,19 +1904,19 @@ static void mpi_worker(void)
             free(X); free(res); free(out); free(status); free(items);
             cap = job.count;
             out = xcalloc((size_t)cap, sizeof *out);
-            X = xcalloc((size_t)cap * GAIT_NPARAM, sizeof *X);
+            X = xcalloc((size_t)cap * NX, sizeof *X);
             res = xcalloc((size_t)cap, sizeof *res);
             status = xcalloc((size_t)cap, sizeof *status);
             items = xcalloc((size_t)cap, sizeof *items);
         }
-        mpi_bcast(X, job.count * GAIT_NPARAM, MPI_DOUBLE);
+        mpi_bcast(X, job.count * NX, MPI_DOUBLE);
         for (;;) {
             int msg[2];
             MPI_Irecv(msg, 2, MPI_INT, 0, TAG_WORK, MPI_COMM_WORLD, &req);
             mpi_wait(&req, NULL);
             if (msg[1] <= 0) break;
             if (msg[0] < 0 || msg[1] > job.count - msg[0]) MPI_Abort(MPI_COMM_WORLD, 2);
-            eval_all(X + (size_t)msg[0] * GAIT_NPARAM, msg[1], &job.env, &job.spec, job.horizon, job.track,
+            eval_all(X + (size_t)msg[0] * NX, msg[1], &job.env, &job.spec, &job.co, job.horizon, job.track,
                      job.have_rj ? &job.rj : NULL, NULL, res + msg[0], out + msg[0], status + msg[0], job.batch);
             for (k = 0; k < msg[1]; k++) {
                 memset(&items[k], 0, sizeof items[k]);
@@ -1793,6 +2048,12 @@ static void print_command(FILE *f, const char *argv0, const options *o, const st
     fprintf(f, " --from %s", o->from_default ? "default" : "guess");
     if (o->start_file) { fputs(" --start ", f); shell_quote(f, o->start_file); }
     if (o->model_file) { fputs(" --model ", f); shell_quote(f, o->model_file); }
+    {
+        int k;
+        for (k = 0; k < o->co.n; k++)
+            fprintf(f, " --co-opt %s:%s:%s", o->co.name[k], fmt_exact(b1, sizeof b1, o->co.lo[k]),
+                    fmt_exact(b2, sizeof b2, o->co.hi[k]));
+    }
     fprintf(f, " --seed %" PRIu64 " --pop %d --sigma-rel %s --gens %ld", o->seed, s->lambda0,
             fmt_exact(b1, sizeof b1, o->sigma_rel), o->gens);
     if (o->restarts > 0)
@@ -1887,7 +2148,7 @@ static void print_terms(const gait_result *r)
 /* Builds the start vector, the box, the scales and the free set (new runs). */
 static void setup_problem(const options *o, state *s)
 {
-    int i, n = 0;
+    int i, j, n = 0;
     if (o->from_default) gait_params_default(s->start);
     else gait_params_guess(s->start);
     if (o->start_file) {
@@ -1928,6 +2189,23 @@ static void setup_problem(const options *o, state *s)
             if (isfinite(hi - lo)) typ = fmax(typ, 0.05 * (hi - lo));
         }
         s->scale[i] = o->sigma_rel * typ;
+        s->free_idx[n++] = i;
+    }
+    /* the co-optimised model fields: from the model's values, the scale a
+     * quarter of the range (a device often starts off, at its bound 0) */
+    for (j = 0; j < o->co.n; j++) {
+        double lo = o->co.lo[j], hi = o->co.hi[j], x = 0.0;
+        i = GAIT_NPARAM + j;
+        spec_field_value(&o->spec, o->co.name[j], &x);
+        if (x < lo || x > hi) {
+            fprintf(stderr, "optimize: note: the model's %s = %.17g is outside the --co-opt range [%g, %g]; "
+                            "the search starts at %g\n", o->co.name[j], x, lo, hi, x < lo ? lo : hi);
+            x = x < lo ? lo : hi;
+        }
+        s->start[i] = x;
+        s->lower[i] = lo;
+        s->upper[i] = hi;
+        s->scale[i] = o->sigma_rel * fmax(fabs(x), 0.25 * (hi - lo));
         s->free_idx[n++] = i;
     }
     if (n == 0) die("%s", "no free variables");
@@ -2037,7 +2315,7 @@ typedef struct buffers {
 
 static void buffers_alloc(buffers *b, int lambda)
 {
-    b->X = xcalloc((size_t)lambda * GAIT_NPARAM, sizeof(double));
+    b->X = xcalloc((size_t)lambda * NX, sizeof(double));
     b->fraw = xcalloc((size_t)lambda, sizeof(double));
     b->fsel = xcalloc((size_t)lambda, sizeof(double));
     b->sorted = xcalloc((size_t)lambda, sizeof(double));
@@ -2075,13 +2353,15 @@ static void verify_vec(const options *o, state *s, const double *x, long gen, lo
 {
     gait_env v;
     gait_result r;
+    gait_spec cs; /* the vector's model (with --co-opt, its fields) */
     int st;
     double key, walked, vh;
     verify_env(o, &v);
+    coopt_spec(&o->spec, &o->co, x, &cs);
     vh = o->verify_horizon > 0 ? o->verify_horizon : o->horizon;
     {
         outcome out;
-        st = eval_horizon(x, &v, &o->spec, vh, NULL, NULL, &r, &out);
+        st = eval_horizon(x, &v, &cs, vh, NULL, NULL, &r, &out);
         walked = out.walked;
     }
     s->ver_count++;
@@ -2103,7 +2383,7 @@ static void verify_vec(const options *o, state *s, const double *x, long gen, lo
                 w.integrator = GAIT_ODE_RKC;
                 w.rtol = 1e-4;
             }
-            wk = walk_fresh(x, &w, &o->spec, vh);
+            wk = walk_fresh(x, &w, &cs, vh);
             if (wk < walked) walked = wk;
         }
     }
@@ -2121,7 +2401,7 @@ static void verify_vec(const options *o, state *s, const double *x, long gen, lo
             gait_env w = v;
             gait_multiplier gm;
             if (k == 2) w.rtol = 1e-7;
-            if (gait_stability_multiplier(x, &w, &o->spec, 20.0, push[k], 8, work, &gm) != GAIT_OK)
+            if (gait_stability_multiplier(x, &w, &cs, 20.0, push[k], 8, work, &gm) != GAIT_OK)
                 ok = 0;
             m[k] = gm.multiplier;
             if (m[k] < lo) lo = m[k];
@@ -2145,7 +2425,9 @@ static void verify_vec(const options *o, state *s, const double *x, long gen, lo
     s->ver_res = r;
     s->ver_walked = walked;
     memcpy(s->ver_x, x, sizeof s->ver_x);
-    write_params(o->verify, "verified objective", s->ver_x, &s->ver_res, s->ver_gen, s->ver_eval, &v);
+    write_params(o->verify, "verified objective", s->ver_x, &s->ver_res, s->ver_gen, s->ver_eval, &v,
+                 o->verify_model);
+    write_model(o->verify_model, "verified vector", o, s->ver_x, s->ver_gen, s->ver_eval);
     printf("verified: the best of generation %ld under DOPRI5 (gait_env_default): objective %.10g, "
            "speed %.4g m/s, t_fall %.4g s", s->ver_gen, r.objective, r.speed, r.t_fall);
     if (vh > v.duration) printf(", walked %.6g of %.6g s", walked, vh);
@@ -2197,15 +2479,6 @@ int main(int argc, char **argv)
         if (load_checkpoint(o.resume, &o, &s) != 0) return 2;
         if (!o.checkpoint) o.checkpoint = o.resume;
         resumed = 1;
-    } else {
-        if (o.lambda == 0) {
-            int nfree = 0;
-            for (i = 0; i < GAIT_NPARAM; i++)
-                if (gait_param_lower(i) < gait_param_upper(i)) nfree++;
-            o.lambda = 4 + (int)floor(3.0 * log((double)(nfree > 0 ? nfree : 1)));
-        }
-        setup_problem(&o, &s);
-        init_search(&o, &s);
     }
     if (env_error(stderr, "optimize", &o.env)) exit(2);
     if (o.track) { /* a pre-search: its key is not the objective (docs/optimize.md, "Tracking") */
@@ -2232,10 +2505,27 @@ int main(int argc, char **argv)
         free(text);
         if (bad) exit(bad);
     }
+    coopt_check(&o.co, &o.spec); /* the co-optimised fields and bounds, against the model */
+    if (!resumed) { /* a new search: the start, its box and scales (after the model: --co-opt's start) */
+        if (o.lambda == 0) {
+            int nfree = o.co.n;
+            for (i = 0; i < GAIT_NPARAM; i++)
+                if (gait_param_lower(i) < gait_param_upper(i)) nfree++;
+            o.lambda = 4 + (int)floor(3.0 * log((double)(nfree > 0 ? nfree : 1)));
+        }
+        setup_problem(&o, &s);
+        init_search(&o, &s);
+    }
+    if (o.co.n > 0) { /* the models written beside --out and --verify */
+        if (o.out) o.out_model = xcalloc(strlen(o.out) + 7, 1), sprintf(o.out_model, "%s.model", o.out);
+        if (o.verify)
+            o.verify_model = xcalloc(strlen(o.verify) + 7, 1), sprintf(o.verify_model, "%s.model", o.verify);
+    }
     {
-        const char *const opt[4] = {"--out", "--verify", "--checkpoint", "--log"};
-        const char *const path[4] = {o.out, o.verify, o.checkpoint, o.log};
-        check_outputs(opt, path, 4);
+        const char *const opt[6] = {"--out", "--verify", "--checkpoint", "--log", "--out (its model)",
+                                    "--verify (its model)"};
+        const char *const path[6] = {o.out, o.verify, o.checkpoint, o.log, o.out_model, o.verify_model};
+        check_outputs(opt, path, 6);
     }
     n = s.n;
     lambda = s.es.lambda;
@@ -2247,7 +2537,7 @@ int main(int argc, char **argv)
 
     printf("gait optimize: library %s, CMA-ES in %d of %d variables, lambda %d, mu %d, "
            "mu_eff %.3f, seed %" PRIu64 ", threads %d",
-           gait_version(), n, GAIT_NPARAM, lambda, s.es.mu, s.es.mueff, o.seed, o.threads);
+           gait_version(), n, GAIT_NPARAM + o.co.n, lambda, s.es.mu, s.es.mueff, o.seed, o.threads);
     if (mpi_size > 0) printf(" per rank, MPI ranks %d", mpi_size);
     printf("\n");
     printf("env: incline %.6g rad (%.6g deg), load %g kg, duration %g s, target speed %g m/s, "
@@ -2257,6 +2547,9 @@ int main(int argc, char **argv)
     printf("start: %s%s%s, sigma-rel %g\n", o.from_default ? "default" : "guess",
            o.start_file ? " + " : "", o.start_file ? o.start_file : "", o.sigma_rel);
     if (o.model_file) printf("model: %s (gait_spec over model.md's)\n", o.model_file);
+    for (k = 0; k < o.co.n; k++)
+        printf("co-opt: model field %s in [%g, %g], from %.6g\n", o.co.name[k], o.co.lo[k], o.co.hi[k],
+               s.start[GAIT_NPARAM + k]);
     if (o.track)
         printf("track: %s of Bovi 2011 medium: the objective below is the tracking objective + 500000 J_fail "
                "+ 50 J_vel (a start, not a prediction)\n", o.track == TRACK_ALL ? "angles, moments and GRF"
@@ -2286,7 +2579,7 @@ int main(int argc, char **argv)
         if (o.verify && s.ver_recheck && o.verify_horizon > o.env.duration) {
             /* verified by continued runs only (before version 8): verified
                again by this version's rule, then the current best too */
-            double x[GAIT_NPARAM];
+            double x[NX];
             memcpy(x, s.ver_x, sizeof x);
             s.ver_have = 0;
             printf("verify: the checkpoint's verified best (generation %ld) is verified again with "
@@ -2300,8 +2593,10 @@ int main(int argc, char **argv)
         int st;
         double t0 = now_s();
         outcome out0;
-        st = o.track ? eval_track(s.start, &o.env, &o.spec, o.track, &s.best_res, &out0)
-                     : eval_horizon(s.start, &o.env, &o.spec, o.horizon, NULL, NULL, &s.best_res, &out0);
+        gait_spec cs0; /* the start's model (with --co-opt, its fields) */
+        coopt_spec(&o.spec, &o.co, s.start, &cs0);
+        st = o.track ? eval_track(s.start, &o.env, &cs0, o.track, &s.best_res, &out0)
+                     : eval_horizon(s.start, &o.env, &cs0, o.horizon, NULL, NULL, &s.best_res, &out0);
         s.best_walked = out0.walked;
         if ((st == GAIT_EMAXEVALS && o.env.max_evals > 0) || (st == GAIT_EMAXSTEPS && o.env.max_steps > 0)) {
             /* the candidates' budget stops the start: it would stop every
@@ -2405,7 +2700,7 @@ int main(int argc, char **argv)
          * engine's X (normalised, unclipped) to design vectors; its dist
          * (weighted squared distance from the box) becomes the penalty below */
         cmaes_ask(&s.es);
-        for (k = 0; k < lambda; k++) to_params(&s, s.es.X + (size_t)k * n, X + (size_t)k * GAIT_NPARAM);
+        for (k = 0; k < lambda; k++) to_params(&s, s.es.X + (size_t)k * n, X + (size_t)k * NX);
 
         /* ---- evaluate in parallel, with early rejection against the
          * threshold fixed by the previous generation (docs/optimize.md) */
@@ -2415,8 +2710,8 @@ int main(int argc, char **argv)
             rj.thr = rej_used;
             rj.speed_lo = o.speed_lo;
             rj.speed_hi = o.speed_hi;
-            eval_population(X, lambda, &o.env, &o.spec, o.horizon, o.track, rj.thr < HUGE_VAL ? &rj : NULL, b.sims,
-                            res, out, status, o.threads);
+            eval_population(X, lambda, &o.env, &o.spec, &o.co, o.horizon, o.track, rj.thr < HUGE_VAL ? &rj : NULL,
+                            b.sims, res, out, status, o.threads);
         }
         for (k = 0, nstop = 0; k < lambda; k++) nstop += out[k].stopped != REJ_NONE;
         s.rej_stopped += nstop;
@@ -2447,7 +2742,7 @@ int main(int argc, char **argv)
                 if (pick < 0) break;
                 b.idx[m] = pick;
             }
-            complete_stopped(X, b.idx, m, &o.env, &o.spec, o.horizon, b.sims, res, out, status, o.threads);
+            complete_stopped(X, b.idx, m, &o.env, &o.spec, &o.co, o.horizon, b.sims, res, out, status, o.threads);
             s.rej_completed += m;
         }
         s.nevals += lambda; /* s.es.counteval: by cmaes_tell */
@@ -2533,7 +2828,7 @@ int main(int argc, char **argv)
             s.best_walked = walked[gbest];
             s.best_gen = s.gen;
             s.best_eval = s.nevals - lambda + gbest + 1;
-            memcpy(s.best_x, X + (size_t)gbest * GAIT_NPARAM, sizeof s.best_x);
+            memcpy(s.best_x, X + (size_t)gbest * NX, sizeof s.best_x);
             improved = 1;
         }
         if (!out[gbest].stopped) {
@@ -2608,7 +2903,7 @@ int main(int argc, char **argv)
         else if (o.verify && o.verify_each && !out[gbest].stopped &&
                  (!s.ver_have || rank_key(&o, &res[gbest], fraw[gbest], walked[gbest]) <
                                      rank_key(&o, &s.ver_res, s.ver_res.objective, s.ver_walked)))
-            verify_vec(&o, &s, X + (size_t)gbest * GAIT_NPARAM, s.gen, s.nevals - lambda + gbest + 1);
+            verify_vec(&o, &s, X + (size_t)gbest * NX, s.gen, s.nevals - lambda + gbest + 1);
         write_checkpoint(&s, &o);
     }
 
@@ -2623,6 +2918,10 @@ int main(int argc, char **argv)
     printf("\n");
     if (o.out && write_failed(o.out)) printf("best vector: NOT written to %s (see the error above)\n", o.out);
     else if (o.out) printf("best vector: %s\n", o.out);
+    if (o.out_model && write_failed(o.out_model))
+        printf("its model: NOT written to %s (see the error above)\n", o.out_model);
+    else if (o.out_model)
+        printf("its model: %s (gait eval --model %s --params %s)\n", o.out_model, o.out_model, o.out);
     {   /* what the candidate runs cost, and what early rejection saved */
         double per_s = s.sim_spent > 0 ? s.calls_spent / s.sim_spent : 0.0;
         printf("simulated: %.1f s in %.0f derivative calls; early rejection %s: %ld candidates stopped in %ld "
@@ -2664,6 +2963,6 @@ int main(int argc, char **argv)
     buffers_free(&b);
     cmaes_free(&s.es);
     free(o.start_file); free(o.model_file); free(o.saved_out); free(o.saved_log);
-    free(o.saved_verify);
+    free(o.saved_verify); free(o.out_model); free(o.verify_model);
     return rc;
 }

@@ -3,10 +3,10 @@
 # docs/cluster.md) against the threaded one, BUILD/optimize: short searches
 # under `mpirun --oversubscribe` with 2 and 3 ranks (populations of 5, 7 and
 # 14, not multiples of the rank count; threads per rank 1 and 2; an IPOP
-# restart) and one interrupted twice and resumed, under MPI and threads, must
-# give the same best-vector file, the same --log lines but for the timing
-# columns, the same checkpoint but for its elapsed time, and the same progress
-# lines but for the timings. A run with another seed must be told apart (the
+# restart; the model fields of --device-vars) and one interrupted twice and
+# resumed, under MPI and threads, must give the same best-vector file, the
+# same --log lines but for the timing columns, the same checkpoint but for
+# its elapsed time, and the same progress lines but for the timings. A run with another seed must be told apart (the
 # comparison can fail), and a bad option must end the job with exit code 2.
 # Skipped (exit 0) with a message when OPTIMIZE_MPI is empty or not given
 # (make gives it where mpicc exists; REASON says why not) or mpirun is
@@ -130,7 +130,16 @@ grep -q '^resumed from' "$tmp/resumed/stdout" && grep -q '^gen    4 ' "$tmp/resu
 [ "$(wc -l <"$tmp/resumed/log.csv")" -eq 5 ] && passes=$((passes + 1)) ||
     fail "resumed log: $(wc -l <"$tmp/resumed/log.csv") lines, expected 5 (header, 4 generations)"
 
-# 5. a bad option ends the whole job with the program's exit code 2
+# 5. co-optimisation (--device-vars): the candidates' model fields go to the
+# ranks with them; the same best vector, its model, log and checkpoint
+C="--gens 2 --pop 5 --duration 0.3 --seed 3 --from guess --device-vars phase --device-vars clutch $files"
+run cothr "$opt" $C --threads 2
+mpi conp2 2 $C
+expect_same cothr conp2 "mpirun -np 2 with --device-vars: not the threaded run's results"
+cmp -s "$tmp/cothr/best.txt.model" "$tmp/conp2/best.txt.model" && passes=$((passes + 1)) ||
+    fail "mpirun -np 2 with --device-vars: not the threaded run's model"
+
+# 6. a bad option ends the whole job with the program's exit code 2
 (cd "$tmp" && $to mpirun -np 2 --oversubscribe "$mpi_opt" --pop 1 >bad.out 2>bad.err)
 rc=$?
 if [ $rc -eq 2 ] && grep -q "bad --pop" "$tmp/bad.err"; then passes=$((passes + 1)); else

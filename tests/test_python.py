@@ -148,9 +148,9 @@ check(golden is not None and rm["objective"].hex() == golden.hex(),
       "the default model gives the golden objective: %r vs %r" % (rm["objective"], golden))
 show = [ln for ln in tool("model", "--show").stdout.splitlines(True) if not ln.startswith("#")]
 check(m.text() == "".join(show), "Model().text() = gait model --show (without its comment line)")
-check(len(m.names()) == 275 and m.get("mtu.SOL.fmax") == 4000.0 and
+check(len(m.names()) == 284 and m.get("mtu.SOL.fmax") == 4000.0 and
       m.get("mtu.SOL.lever0.joint") == 2 and isinstance(m.get("mtu.SOL.lever0.joint"), int),
-      "275 fields, get")
+      "284 fields, get")
 t = m.text()
 check(gait.Model.from_text(t).text() == t and gait.Model.from_text(t) == m, "text round trip")
 check(gait.Model.from_text("").text() == t and gait.Model.from_text(t.encode()) == m,

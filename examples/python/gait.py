@@ -45,7 +45,7 @@ SIM_BYTES = 1 << 20
 # A gait_spec (the model as data, docs/spec.md) is likewise only passed by
 # pointer: Python keeps it as an opaque buffer and reads and writes its
 # fields through the text form (gait_spec_format / gait_spec_parse), so the
-# 275 fields need no ctypes mirror. The library reads and writes exactly
+# 284 fields need no ctypes mirror. The library reads and writes exactly
 # sizeof(gait_spec) bytes of it; the C API has no sizeof for it, but
 # gait_model holds a gait_spec, so sizeof(gait_spec) < sizeof(gait_model)
 # (3360 bytes; `gait version` prints it, tests/test_python.py checks it
