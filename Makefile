@@ -526,6 +526,9 @@ EXAMPLE_SMOKE += sh tests/test_cli.sh $(BUILD);
 # the measures of eval --json (issue 34)
 EXAMPLE_SMOKE += sh tests/test_study.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_track.sh $(BUILD);
+# the device kinds through the tools: fields, refusals, --co-opt's errors,
+# a search with a fixed device (issue 31)
+EXAMPLE_SMOKE += sh tests/check_devices.sh $(BUILD);
 ifeq ($(findstring sanitize,$(XCFLAGS)),)
 EXAMPLE_SMOKE += sh tests/test_python.sh $(BUILD);
 test: $(LIB_SO)
