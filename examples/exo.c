@@ -3,7 +3,7 @@
  * "Devices"): the two ways to attach a device, and what it does to the
  * metabolic power.
  *
- *   exo [--params FILE] [--duration S] [--model FILE] [--base FILE]
+ *   exo [--params FILE] [--duration S] [--model FILE] [--base FILE] [--phase PEAK]
  *
  * --model FILE: the model ("name value" lines over gait_spec_default) the
  * gaits run on, the assist added to it; --base FILE: the gait of 1-3
@@ -24,6 +24,12 @@
  *    vector of `gait optimize --model docs/models/exo_assist.txt ...`,
  *    docs/runs/exo/): the predicted change of metabolic power with the
  *    controller adapted to the device.
+ * 5. With --phase PEAK, another kind of device as data (issue 31): the phase
+ *    profile, PEAK N m/kg (of the 80 kg body) timed in % of each leg's
+ *    stride by the leg's own heel strikes (gait_spec's exo_phase_*: peak at
+ *    50 %, rising over 25 % and falling over 10 % of the previous stride),
+ *    on the gait of 1-3. The other kinds are set the same way
+ *    (exo_emg_gain, clutch_k; docs/spec.md, "Devices").
  *
  * The device's mechanical power is reported (gait_result.device_power) and
  * is not charged to J_effort: the objective scores what the muscles spend.
@@ -103,7 +109,7 @@ int main(int argc, char **argv)
 {
     const profile prof = {20.0, 0.25, 0.45, 0.55};
     const char *params_file = NULL, *model_file = NULL, *base_file = NULL;
-    double p[GAIT_NPARAM], mass = 80.0;
+    double p[GAIT_NPARAM], mass = 80.0, phase_peak = 0.0;
     gait_env env;
     gait_spec spec, base_spec;
     gait_result base, data, cb, reopt;
@@ -116,8 +122,10 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--duration") && i + 1 < argc) env.duration = atof(argv[++i]);
         else if (!strcmp(argv[i], "--model") && i + 1 < argc) model_file = argv[++i];
         else if (!strcmp(argv[i], "--base") && i + 1 < argc) base_file = argv[++i];
+        else if (!strcmp(argv[i], "--phase") && i + 1 < argc) phase_peak = atof(argv[++i]);
         else {
-            fprintf(stderr, "usage: exo [--params FILE] [--duration S] [--model FILE] [--base FILE]\n");
+            fprintf(stderr, "usage: exo [--params FILE] [--duration S] [--model FILE] [--base FILE] "
+                            "[--phase PEAK]\n");
             return 2;
         }
     }
@@ -167,6 +175,23 @@ int main(int argc, char **argv)
            cb.objective == data.objective && cb.device_power == data.device_power ? "yes" : "NO");
     if (base.end_reason != GAIT_END_TIME) ok = 0;
     if (cb.objective != data.objective) ok = 0;
+
+    /* 5: the phase profile, timed by each leg's strides */
+    if (phase_peak > 0.0) {
+        gait_spec ps = base_spec;
+        gait_result ph;
+        ps.exo_phase_peak = phase_peak; /* N m/kg; the timing fields keep their defaults */
+        if (gait_spec_check(&ps) != GAIT_OK) {
+            fprintf(stderr, "exo: invalid --phase (in [0, 3] N m/kg)\n");
+            free(sim);
+            return 2;
+        }
+        gait_eval_spec(p, &env, &ps, &ph);
+        printf("phase profile: %.3f N m/kg (%.1f N m) at %.0f %% of the stride, rise %.0f %%, fall %.0f %%\n",
+               ps.exo_phase_peak, ps.exo_phase_peak * mass, ps.exo_phase_peak_time, ps.exo_phase_rise,
+               ps.exo_phase_fall);
+        report("shipped gait, phase profile", &ph, base.metabolic, mass);
+    }
 
     /* 4: a gait re-optimised with the assist */
     if (params_file) {
