@@ -816,6 +816,8 @@ static void print_result_json(FILE *f, const char *source, const gait_env *env, 
     fprintf(f, " \"metabolic_w\": %.17g, \"metabolic_w_per_kg\": %.17g, \"steps\": %ld, "
                "\"rejected\": %ld, \"evals\": %ld,\n \"body_mass_kg\": %.17g,", r->metabolic,
             r->metabolic / body, r->steps, r->rejected, r->evals, body);
+    fprintf(f, " \"device_power_w\": %.17g, \"device_power_pos_w\": %.17g,", r->device_power,
+            r->device_power_pos);
     print_measures_json(f, r, sd, m, body);
     fprintf(f, "}\n");
 }
@@ -864,6 +866,10 @@ static void print_result_text(FILE *f, const gait_env *env, const gait_result *r
                     m->joints.sum_pos[j] / m->joints.n, m->joints.sum_neg[j] / m->joints.n,
                     m->joints.sum_max[j] / m->joints.n);
     }
+    if (r->device_power != 0.0 || r->device_power_pos != 0.0) /* a device of the model (docs/spec.md) */
+        fprintf(f, "device            %+.2f W mean, %.2f W positive (about %.1f J of positive work), into "
+                   "the joints; not charged to J_effort\n", r->device_power, r->device_power_pos,
+                r->device_power_pos * r->t_end);
     fprintf(f, "integrator        %ld steps (+%ld rejected), %ld derivative calls\n", r->steps,
             r->rejected, r->evals);
     fprintf(f, "wall time         %.3f s (%.3g x real time: simulated s per wall s)\n", wall,

@@ -7,7 +7,8 @@
 # no field, of an integer field, with a bound the model refuses, given twice
 # or with LO >= HI, and an unknown --device-vars kind; a search of the
 # controller alone for a fixed device (--model) reports the device's run,
-# which gait eval of the same model repeats to the bit. Run by `make test`.
+# which gait eval of the same model repeats to the bit; gait eval reports a
+# device's power (text and JSON). Run by `make test`.
 set -u
 build=${1:-build}
 gait="$build/gait"
@@ -70,6 +71,13 @@ check "gait eval without the device" 0 "$gait" eval --params "$tmp/fixed.txt" --
 r_none=$(sed -n 's/^objective  *\([^ ]*\) .*/\1/p' "$tmp/out")
 expect "the device changes the run ($r_eval, $r_none)" "[ '$r_eval' != '$r_none' ]"
 expect "no model file beside --out without --co-opt" "[ ! -e '$tmp/fixed.txt.model' ]"
+# eval reports the device's power (not charged to J_effort), text and JSON
+check "gait eval: the device's power" 0 "$gait" eval --model "$tmp/dev.txt" --duration 2
+expect "gait eval prints a device line" "grep -q '^device  *[-+][0-9.]* W mean, [0-9.]* W positive' '$tmp/out'"
+check "gait eval without a device" 0 "$gait" eval --duration 1
+expect "no device line without a device" "! grep -q '^device' '$tmp/out'"
+check "gait eval --json: the device's power" 0 "$gait" eval --model "$tmp/dev.txt" --duration 2 --json
+expect "JSON device_power_pos_w > 0" "grep -q '\"device_power_pos_w\": [1-9]\|\"device_power_pos_w\": 0\.[0-9]*[1-9]' '$tmp/out'"
 
 echo "check_devices: $passes passed, $fails failed"
 [ $fails -eq 0 ]
