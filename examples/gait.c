@@ -6,6 +6,8 @@
  *   gait presets    list the shipped gaits, show or evaluate them
  *   gait optimize   CMA-ES (runs gait-optimize, the optimiser example)
  *   gait report     gait-cycle comparison and figures (runs gait-walk)
+ *   gait compare    gaits side by side, ensembles with their spread (gait_study.h)
+ *   gait sweep      a gait over a range of a model or environment field (gait_study.h)
  *   gait version    library version and struct sizes
  *
  * Units on the command line: degrees for the incline, kg for the load, m/s
@@ -2131,6 +2133,10 @@ static int cmd_version(void)
     return gait_version_number() == GAIT_VERSION_NUMBER ? 0 : 1;
 }
 
+/* ============================================= compare, sweep (issue 34) */
+
+#include "gait_study.h"
+
 /* =================================================================== main */
 
 static const char main_help[] =
@@ -2140,6 +2146,8 @@ static const char main_help[] =
 "  presets     list, show or evaluate the shipped gaits\n"
 "  stability   how long a gait walks, its Floquet multiplier, push recovery\n"
 "  converge    how R and the events move with the tolerance and integrator\n"
+"  compare     the measures of gaits side by side, ensembles with their spread\n"
+"  sweep       a gait over a range of one model or environment field\n"
 "  model       the model's constants as data: show, check (docs/spec.md)\n"
 "  optimize    CMA-ES optimisation (runs gait-optimize)\n"
 "  report      gait-cycle comparison with experimental data (runs gait-walk)\n"
@@ -2184,6 +2192,8 @@ int main(int argc, char **argv)
     if (!strcmp(verb, "stability")) return cmd_stability(argc - 1, argv + 1);
     if (!strcmp(verb, "converge")) return cmd_converge(argc - 1, argv + 1);
     if (!strcmp(verb, "model")) return cmd_model(argc - 1, argv + 1);
+    if (!strcmp(verb, "compare")) return cmd_compare(argc - 1, argv + 1);
+    if (!strcmp(verb, "sweep")) return cmd_sweep(argc - 1, argv + 1, argv[0]);
     if (!strcmp(verb, "optimize")) return cmd_helper(argc - 1, argv + 1, argv[0], 1);
     if (!strcmp(verb, "report")) return cmd_helper(argc - 1, argv + 1, argv[0], 0);
     if (!strcmp(verb, "version")) return cmd_version();
