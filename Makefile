@@ -508,6 +508,8 @@ EXAMPLE_SMOKE += sh tests/test_cli.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/test_study.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_track.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_trace.sh $(BUILD);
+# gait compare against gait eval --json by hand, ensembles' spread, gait sweep (issue 34)
+EXAMPLE_SMOKE += sh tests/test_compare.sh $(BUILD);
 ifeq ($(findstring sanitize,$(XCFLAGS)),)
 EXAMPLE_SMOKE += sh tests/test_python.sh $(BUILD);
 test: $(LIB_SO)
