@@ -19,7 +19,8 @@
 #   make fuzz             libFuzzer targets (docs/hardening.md); make check-fuzz
 #                         (in make check): each for 10 s, skipped without libFuzzer
 #   make install          PREFIX=/usr/local, DESTDIR honoured (with the man page gait.1)
-#   make check-docs       every command of README.md's and docs/cli.md's sh blocks runs
+#   make check-docs       every command of the sh blocks of README.md, docs/cli.md and
+#                         docs/fair_study.md runs
 #   make amalgamation     the library as one gait.c beside gait.h
 #   make mpi              the optimiser for MPI (where mpicc exists)
 #   make help             this list
@@ -206,14 +207,15 @@ check:
 	$(MAKE) ensemble-check
 	$(MAKE) check-stability
 
-# Every command line of the ```sh blocks of README.md and docs/cli.md, run in
+# Every command line of the ```sh blocks of README.md, docs/cli.md and
+# docs/fair_study.md, run in
 # a temporary directory with build/gait, build/optimize and build/walk on
 # PATH as gait, gait-optimize and gait-walk (tests/check_doc_commands.sh;
 # make lines, installs and chromium/mpirun lines skipped with the reason);
 # then the figures the docs quote against the tools (tests/check_doc_figures.sh).
 check-docs: $(BUILD)/gait $(BUILD)/optimize $(BUILD)/walk $(BUILD)/amalgamation/gait.c \
             $(BUILD)/amalgamation/gait.h
-	sh tests/check_doc_commands.sh $(BUILD)
+	sh tests/check_doc_commands.sh $(BUILD) README.md docs/cli.md docs/fair_study.md
 	sh tests/check_doc_figures.sh $(BUILD)
 
 # The targets, from the list at the top of this file.

@@ -1531,8 +1531,8 @@ static int cmd_sweep(int argc, char **argv, const char *argv0)
     if (st == 0 && !json && !csv) {
         printf("%d of %d points walk the %g s", nwalk, w.n, env.duration);
         if (nfall >= 0)
-            printf("; %d do not (the first at %s = %.*g: %s)", w.n - nwalk, w.field, dvalue, fall_value,
-                   fall_e);
+            printf("; %d do%s not (the first at %s = %.*g: %s)", w.n - nwalk, w.n - nwalk == 1 ? "es" : "",
+                   w.field, dvalue, fall_value, fall_e);
         printf(".\n");
         if (nfall >= 0)
             printf("A point that fell is measured up to its fall: its figures are not those of walking, "

@@ -14,7 +14,9 @@
 # Skipped, with the reason printed: `make ...` lines (targets, run by make
 # itself), install lines (they change the system), lines that need chromium
 # or mpirun, lines that need a make target's output that is not there
-# (build/amalgamation: make amalgamation; `make check-docs` makes it first).
+# (build/amalgamation: make amalgamation; `make check-docs` makes it first),
+# and long runs whose trailing comment says "make check-docs skips it" (a
+# real search of a study; the page gives a short one beside it).
 # Each line is bounded by the docs themselves (short --gens, --duration);
 # a line that runs over DOC_TIMEOUT seconds (default 600) fails.
 #
@@ -42,6 +44,7 @@ ln -s "$abuild/walk" "$tmp/bin/gait-walk"
 ln -s "$abuild" "$tmp/run/build"
 ln -s "$top/docs/models" "$tmp/run/docs/models" # the model files the docs name
 ln -s "$top/docs/runs" "$tmp/run/docs/runs"     # the run files the docs name (version 1's default)
+ln -s "$top/examples" "$tmp/run/examples"       # the scripts the docs run (examples/ensemble.sh)
 have_timeout=0
 command -v timeout >/dev/null 2>&1 && have_timeout=1
 
@@ -80,6 +83,7 @@ while IFS="$(printf '\t')" read -r where cmd; do
         [ -f "$abuild/amalgamation/gait.c" ] && [ -f "$abuild/amalgamation/gait.h" ] ||
             skip="needs make amalgamation first" ;;
     esac
+    case $comment in *"make check-docs skips it"*) skip="a long run (its comment says so)" ;; esac
     if [ -n "$skip" ]; then
         echo "check_doc_commands: skip $where: $bare ($skip)"
         skips=$((skips + 1))
