@@ -2164,7 +2164,11 @@ static const char main_help[] =
 "  5    out of memory\n"
 "  6    stability: walks the cap under all three settings, but a converged\n"
 "       multiplier below 0.95 (or push recovery) is not shown\n"
-"  127  optimize / report: the helper program was not found\n";
+"  127  optimize / report / sweep --reoptimise: the helper program was not\n"
+"       found\n"
+"compare and sweep: 1 if a gait or point fell, 4 if a budget stopped one and\n"
+"  none fell (the table is printed either way); docs/fair_study.md is how to\n"
+"  run a fair study with them.\n";
 
 int main(int argc, char **argv)
 {

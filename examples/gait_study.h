@@ -398,7 +398,11 @@ static int gs_parse_gait(const char *verb, const char *arg, gs_gait *G)
     if (!G->label[0]) snprintf(G->label, sizeof G->label, "%s", s);
     G->n = 1;
     if (gait_preset_index(G->head) >= 0) G->kind = GS_PRESET;
-    else if (!strcmp(G->head, "-") || stat(G->head, &stt) == 0) G->kind = GS_FILE;
+    else if (stat(G->head, &stt) == 0 && S_ISDIR(stt.st_mode)) {
+        fprintf(stderr, "%s %s: %s is a directory: an ensemble is DIR/RECIPE (its searches are "
+                "DIR/RECIPE_sSEED.verified.txt)\n", prog, verb, G->head);
+        return EXIT_FILE;
+    } else if (!strcmp(G->head, "-") || stat(G->head, &stt) == 0) G->kind = GS_FILE;
     else {
         int n = gs_members(verb, G), st;
         if (n < 0) return EXIT_NOMEM;
@@ -445,7 +449,11 @@ static int gs_eval_gait(const char *verb, gs_gait *G, const gaitspec *common)
             g.env_args[g.nenv][0] = G->renv[k][0];
             g.env_args[g.nenv++][1] = G->renv[k][1];
         }
-        for (k = 0; k < common->nenv && g.nenv < 64; k++) {
+        if (G->nrenv + common->nenv > 64) {
+            errmsg(verb, "%s", "too many environment options");
+            return EXIT_USAGE;
+        }
+        for (k = 0; k < common->nenv; k++) {
             g.env_args[g.nenv][0] = common->env_args[k][0];
             g.env_args[g.nenv++][1] = common->env_args[k][1];
         }
@@ -1309,40 +1317,34 @@ static const char sweep_help[] =
 "      budget stopped a point (and none fell), 5 out of memory; with\n"
 "      --reoptimise the optimiser's code if it failed (127: not found)\n";
 
-static int cmd_sweep(int argc, char **argv, const char *argv0)
-{
-    gaitspec g;
+/* A sweep: its gait, field, options and outputs (cmd_sweep). */
+typedef struct gs_sweeper {
+    gaitspec g;                 /* the gait (make_gait: its model in g.spec) */
     gs_sweep w;
-    gs_run *u = calloc(1, sizeof *u);
-    double p[GAIT_NPARAM], cur[GAIT_NPARAM], value;
-    gait_env env, e;
-    gait_spec *sp = malloc(sizeof *sp);
-    gait_result r0;
-    char source[512], out[4096] = "", tmp_out[4096] = "", prev[4096], mfile[4096];
-    const char *save = NULL, *opt[3] = {NULL, NULL, NULL};
-    long gens = 0;
-    int i, k, st = 0, json = 0, csv = 0, have = 0, rc = 0, dscale, dvalue, nwalk = 0, nfall = -1;
-    double fall_value = 0.0;
-    char fall_e[96] = "";
-    memset(&g, 0, sizeof g);
-    memset(&w, 0, sizeof w);
-    if (!u || !sp) {
-        free(u);
-        free(sp);
-        errmsg("sweep", "%s", "out of memory");
-        return EXIT_NOMEM;
-    }
+    double p[GAIT_NPARAM];
+    gait_env env;
+    char source[512];
+    int json, csv, dscale, dvalue;
+    long gens;                  /* --reoptimise (0: none) */
+    const char *save, *opt[3];  /* --save; --pop, --seed, --threads */
+    const char *argv0;
+    char tmp_out[4096];         /* the optimiser's --out without --save */
+} gs_sweeper;
+
+/* The options of cmd_sweep into S. Returns 0, an exit code, or -1 for
+ * --help (printed). */
+static int gs_sweep_args(int argc, char **argv, gs_sweeper *S)
+{
+    int i, st = 0, have = 0;
     for (i = 1; i < argc && st == 0; i++) {
         const char *a = argv[i];
         int c;
         if (is_help(a)) {
             printf(sweep_help, common_help);
-            free(u);
-            free(sp);
-            return 0;
+            return -1;
         }
-        if (!strcmp(a, "--json")) json = 1;
-        else if (!strcmp(a, "--csv")) csv = 1;
+        if (!strcmp(a, "--json")) S->json = 1;
+        else if (!strcmp(a, "--csv")) S->csv = 1;
         else if (!strcmp(a, "--model-field") || !strcmp(a, "--model-value") || !strcmp(a, "--env-field")) {
             if (i + 2 >= argc) {
                 fprintf(stderr, "%s sweep: %s needs FIELD LO:HI:N\n", prog, a);
@@ -1351,27 +1353,29 @@ static int cmd_sweep(int argc, char **argv, const char *argv0)
                 errmsg("sweep", "%s", "one field per sweep (--model-field, --model-value or --env-field)");
                 st = EXIT_USAGE;
             } else {
-                w.kind = a[2] == 'e' ? GS_ENV_FIELD : a[8] == 'f' ? GS_MODEL_SCALE : GS_MODEL_VALUE;
-                st = gs_range("sweep", a, argv[i + 1], argv[i + 2], &w);
+                S->w.kind = a[2] == 'e' ? GS_ENV_FIELD : a[8] == 'f' ? GS_MODEL_SCALE : GS_MODEL_VALUE;
+                st = gs_range("sweep", a, argv[i + 1], argv[i + 2], &S->w);
                 have = 1;
                 i += 2;
             }
         } else if (!strcmp(a, "--reoptimise") || !strcmp(a, "--reoptimize") || !strcmp(a, "--pop") ||
                    !strcmp(a, "--seed") || !strcmp(a, "--threads") || !strcmp(a, "--save")) {
+            /* --reoptimise 1-1000, --seed >= 0, --pop and --threads >= 1 (the
+             * optimiser checks them further) */
+            int reopt = a[2] == 'r', seed = !strcmp(a, "--seed");
             double d;
             if (i + 1 >= argc) {
                 errmsg("sweep", "option %s needs a value", a);
                 st = EXIT_USAGE;
-            } else if (!strcmp(a, "--save")) save = argv[++i];
-            else if (parse_double(argv[i + 1], &d) || d != floor(d) || d < (a[2] == 's' ? 0 : 1) ||
-                     d > (a[2] == 'r' ? 1000 : a[2] == 's' ? 1e15 : 10000)) {
+            } else if (!strcmp(a, "--save")) S->save = argv[++i];
+            else if (parse_double(argv[i + 1], &d) || d != floor(d) || d < (seed ? 0 : 1) ||
+                     d > (reopt ? 1000 : seed ? 1e15 : 10000)) {
                 fprintf(stderr, "%s sweep: %s needs a whole number%s, not '%s'\n", prog, a,
-                        a[2] == 'r' ? " of generations, 1 to 1000" : a[2] == 's' ? " >= 0" : " >= 1",
-                        argv[i + 1]);
+                        reopt ? " of generations, 1 to 1000" : seed ? " >= 0" : " >= 1", argv[i + 1]);
                 st = EXIT_USAGE;
-            } else if (a[2] == 'r') gens = (long)d, i++;
-            else opt[a[2] == 'p' ? 0 : a[3] == 'e' ? 1 : 2] = argv[++i];
-        } else if ((c = common_option("sweep", argc, argv, &i, &g)) != 0) {
+            } else if (reopt) S->gens = (long)d, i++;
+            else S->opt[a[2] == 'p' ? 0 : seed ? 1 : 2] = argv[++i];
+        } else if ((c = common_option("sweep", argc, argv, &i, &S->g)) != 0) {
             if (c < 0) st = EXIT_USAGE;
         } else {
             errmsg("sweep", "unknown option '%s' (see gait sweep --help)", a);
@@ -1383,164 +1387,215 @@ static int cmd_sweep(int argc, char **argv, const char *argv0)
                "(see gait sweep --help)");
         st = EXIT_USAGE;
     }
-    if (st == 0 && json && csv) {
+    if (st == 0 && S->json && S->csv) {
         errmsg("sweep", "%s", "--json or --csv, not both");
         st = EXIT_USAGE;
     }
-    if (st == 0 && !gens && (save || opt[0] || opt[1] || opt[2])) {
+    if (st == 0 && !S->gens && (S->save || S->opt[0] || S->opt[1] || S->opt[2])) {
         errmsg("sweep", "%s", "--pop, --seed, --threads and --save go with --reoptimise GENS");
         st = EXIT_USAGE;
     }
-    if (st == 0) st = make_gait("sweep", &g, p, &env, source, sizeof source);
-    if (st == 0 && w.kind != GS_ENV_FIELD) {
-        int f = gs_model_get(&g.spec, w.field, &w.base);
-        if (f) {
-            if (f > 0) fprintf(stderr, "%s sweep: no model field '%s' (gait model --show lists them; "
-                               "mtu.GAS.fmax is both legs' gastrocnemius)\n", prog, w.field);
-            else errmsg("sweep", "%s", "out of memory");
-            st = f > 0 ? EXIT_USAGE : EXIT_NOMEM;
-        }
+    return st;
+}
+
+/* The gait, the field's base value, and every point's model or environment
+ * and every --save output checked, before anything runs (sp: scratch).
+ * Returns 0 or an exit code (message printed). */
+static int gs_sweep_prepare(gs_sweeper *S, gait_spec *sp)
+{
+    gs_sweep *w = &S->w;
+    gait_env e;
+    double value;
+    int k, st = make_gait("sweep", &S->g, S->p, &S->env, S->source, sizeof S->source);
+    if (st == 0 && w->kind != GS_ENV_FIELD) {
+        int f = gs_model_get(&S->g.spec, w->field, &w->base);
+        if (f > 0) fprintf(stderr, "%s sweep: no model field '%s' (gait model --show lists them; "
+                           "mtu.GAS.fmax is both legs' gastrocnemius)\n", prog, w->field);
+        else if (f < 0) errmsg("sweep", "%s", "out of memory");
+        if (f) st = f > 0 ? EXIT_USAGE : EXIT_NOMEM;
     } else if (st == 0)
-        snprintf(w.key, sizeof w.key, "%s", !strcmp(w.field, "speed") ? "target_speed" : w.field);
-    /* every point checked before anything runs */
-    for (k = 0; k < w.n && st == 0; k++)
-        st = w.kind == GS_ENV_FIELD ? gs_env_point("sweep", &w, &env, k, &e, &value)
-                                    : gs_model_point("sweep", &w, &g.spec, k, sp, &value);
-    if (st == 0 && gens && (has_push(&env) || (w.kind == GS_ENV_FIELD && !strncmp(w.key, "push_", 5)))) {
+        snprintf(w->key, sizeof w->key, "%s", !strcmp(w->field, "speed") ? "target_speed" : w->field);
+    for (k = 0; k < w->n && st == 0; k++)
+        st = w->kind == GS_ENV_FIELD ? gs_env_point("sweep", w, &S->env, k, &e, &value)
+                                     : gs_model_point("sweep", w, &S->g.spec, k, sp, &value);
+    if (st == 0 && S->gens &&
+        (has_push(&S->env) || (w->kind == GS_ENV_FIELD && !strncmp(w->key, "push_", 5)))) {
         errmsg("sweep", "%s", "--reoptimise with a push: a search scores runs without a push (gait "
                "optimize refuses it)");
         st = EXIT_USAGE;
     }
-    for (k = -1; k < 2 * w.n && st == 0 && save; k++) {
-        char why[320];
-        if (k < 0) snprintf(out, sizeof out, "%s_start.txt", save);
-        else snprintf(out, sizeof out, "%s_%d.%s", save, k / 2, k % 2 ? "model.txt" : "txt");
-        if (outfile_check(out, 0, why, sizeof why) != 0) {
-            fprintf(stderr, "%s sweep: cannot write %s: %s (nothing was run)\n", prog, out, why);
+    for (k = -1; k < 2 * w->n && st == 0 && S->save; k++) {
+        char path[4096], why[320];
+        if (k < 0) snprintf(path, sizeof path, "%s_start.txt", S->save);
+        else snprintf(path, sizeof path, "%s_%d.%s", S->save, k / 2, k % 2 ? "model.txt" : "txt");
+        if (outfile_check(path, 0, why, sizeof why) != 0) {
+            fprintf(stderr, "%s sweep: cannot write %s: %s (nothing was run)\n", prog, path, why);
             st = EXIT_FILE;
         }
     }
-    if (st == 0 && gens && !save) st = write_temp("sweep", "", tmp_out, sizeof tmp_out);
-    if (st) {
-        free(u);
-        free(sp);
-        return st;
-    }
-    dscale = gs_digits(&w, 1);
-    dvalue = gs_digits(&w, 0);
-    if (csv) {
-        char key[80];
-        const char *unit;
+    if (st == 0 && S->gens && !S->save) st = write_temp("sweep", "", S->tmp_out, sizeof S->tmp_out);
+    S->dscale = gs_digits(w, 1);
+    S->dvalue = gs_digits(w, 0);
+    return st;
+}
+
+/* The text or CSV header (JSON lines have none). */
+static void gs_sweep_header(const gs_sweeper *S)
+{
+    const gs_sweep *w = &S->w;
+    char key[80];
+    const char *unit;
+    int k, pass;
+    if (S->csv) {
         printf("# gait %s sweep: %s; %s over %.17g:%.17g:%d%s; a point that fell is measured up to its "
-               "fall\n", gait_version(), source, w.field, w.lo, w.hi, w.n,
-               w.kind == GS_MODEL_SCALE ? " (multipliers of the model's value)" : "");
+               "fall\n", gait_version(), S->source, w->field, w->lo, w->hi, w->n,
+               w->kind == GS_MODEL_SCALE ? " (multipliers of the model's value)" : "");
         printf("k,scale,value,end,walked");
         for (k = 0; k < GS_NMEASURE_RUN; k++) printf(",%s", gs_key(k, key, sizeof key, &unit));
-        printf("%s\n-,-,-,-,-", gens ? ",objective_start,end_start,t_end_start" : "");
-        for (k = 0; k < GS_NMEASURE_RUN; k++) gs_key(k, key, sizeof key, &unit), printf(",%s", unit);
-        printf("%s\n", gens ? ",-,-,s" : "");
-    } else if (!json) {
-        printf("gait %s sweep: %s; ", gait_version(), source);
-        print_env(stdout, &env);
-        if (g.has_model)
-            printf("; model %s%s%s", g.preset_model ? "of the preset" : "",
-                   g.preset_model && g.model_file ? " + " : "", g.model_file ? g.model_file : "");
-        printf("\n  %s", w.field);
-        if (w.kind == GS_MODEL_SCALE) printf(" x %.*g ... %.*g of the model's %.17g", dscale, w.lo, dscale, w.hi, w.base);
-        else printf(" = %.*g ... %.*g%s", dvalue, w.lo, dvalue, w.hi,
-                    w.kind == GS_ENV_FIELD && !strcmp(w.key, "incline") ? " deg" : "");
-        printf(", %d point%s%s\n", w.n, w.n == 1 ? "" : "s", gens ? ", each re-optimised from the "
-               "previous point's best" : ", each evaluated as it is (not re-optimised)");
-        printf("%4s", "k");
-        if (w.kind == GS_MODEL_SCALE) printf(" %14s", "scale");
-        printf(" %18s", "value");
-        if (gens) printf(" %12s", "R of start");
-        printf("  %-26s %12s %7s %9s %9s %7s %8s\n", "end", "R", "speed", "met+basal", "CoT+basal",
-               "stride", "cadence");
-        printf("%4s", "");
-        if (w.kind == GS_MODEL_SCALE) printf(" %14s", "");
-        printf(" %18s", "");
-        if (gens) printf(" %12s", "");
-        printf("  %-26s %12s %7s %9s %9s %7s %8s\n", "", "-", "m/s", "W/kg", "J/(kg m)", "m", "steps/min");
+        printf("%s\n-,-,-,-,-", S->gens ? ",objective_start,end_start,t_end_start" : "");
+        for (k = 0; k < GS_NMEASURE_RUN; k++) {
+            gs_key(k, key, sizeof key, &unit);
+            printf(",%s", unit);
+        }
+        printf("%s\n", S->gens ? ",-,-,s" : "");
+        return;
     }
-    fflush(stdout);
-    memcpy(cur, p, sizeof cur);
-    for (k = 0; k < w.n && st == 0; k++) {
-        double wall;
-        int has_spec = w.kind != GS_ENV_FIELD || g.has_model;
-        e = env;
-        *sp = g.spec;
-        st = w.kind == GS_ENV_FIELD ? gs_env_point("sweep", &w, &env, k, &e, &value)
-                                    : gs_model_point("sweep", &w, &g.spec, k, sp, &value);
-        if (st) break;
-        if (gens) {
-            gait_result rr;
-            strides sd;
-            if (run_gait(cur, &e, has_spec ? sp : NULL, &rr, &sd, &u->ms, &wall, 0) < 0) {
-                st = EXIT_NOMEM;
-                break;
-            }
-            r0 = rr;
-            /* with --save, the files the optimiser's reproduce line names stay:
-             * the start is the previous point's PREFIX_K.txt, the model PREFIX_K.model.txt */
-            if (save) {
-                snprintf(out, sizeof out, "%s_%d.txt", save, k);
-                if (k > 0) snprintf(prev, sizeof prev, "%s_%d.txt", save, k - 1);
-                else {
-                    char *t = gs_params_text(cur);
-                    snprintf(prev, sizeof prev, "%s_start.txt", save);
-                    st = t ? gs_write_text("sweep", prev, t) : EXIT_NOMEM;
-                    free(t);
-                    if (st) break;
-                }
-                snprintf(mfile, sizeof mfile, "%s_%d.model.txt", save, k);
-            } else snprintf(out, sizeof out, "%s", tmp_out);
-            fprintf(stderr, "%s sweep: point %d of %d, %s = %.10g: re-optimising (%ld generation%s)\n", prog,
-                    k, w.n, w.field, value, gens, gens == 1 ? "" : "s");
-            if ((st = gs_optimize("sweep", argv0, cur, save ? prev : NULL, &e,
-                                  has_spec ? sp : NULL, save ? mfile : NULL, gens, opt, out, cur)) != 0)
-                break;
-        }
-        u->env = e;
-        st = run_gait(cur, &e, has_spec ? sp : NULL, &u->r, &u->sd, &u->ms, &wall, 1);
-        if (st < 0) {
+    if (S->json) return;
+    printf("gait %s sweep: %s; ", gait_version(), S->source);
+    print_env(stdout, &S->env);
+    if (S->g.has_model)
+        printf("; model %s%s%s", S->g.preset_model ? "of the preset" : "",
+               S->g.preset_model && S->g.model_file ? " + " : "", S->g.model_file ? S->g.model_file : "");
+    printf("\n  %s", w->field);
+    if (w->kind == GS_MODEL_SCALE)
+        printf(" x %.*g ... %.*g of the model's %.17g", S->dscale, w->lo, S->dscale, w->hi, w->base);
+    else printf(" = %.*g ... %.*g%s", S->dvalue, w->lo, S->dvalue, w->hi,
+                w->kind == GS_ENV_FIELD && !strcmp(w->key, "incline") ? " deg" : "");
+    printf(", %d point%s%s\n", w->n, w->n == 1 ? "" : "s", S->gens ? ", each re-optimised from the "
+           "previous point's best" : ", each evaluated as it is (not re-optimised)");
+    for (pass = 0; pass < 2; pass++) { /* the names, then the units */
+        printf("%4s", pass ? "" : "k");
+        if (w->kind == GS_MODEL_SCALE) printf(" %14s", pass ? "" : "scale");
+        printf(" %18s", pass ? "" : "value");
+        if (S->gens) printf(" %12s", pass ? "" : "R of start");
+        if (pass) printf("  %-26s %12s %7s %9s %9s %7s %8s\n", "", "-", "m/s", "W/kg", "J/(kg m)", "m", "steps/min");
+        else printf("  %-26s %12s %7s %9s %9s %7s %8s\n", "end", "R", "speed", "met+basal", "CoT+basal",
+                    "stride", "cadence");
+    }
+}
+
+/* Point k: its model sp or environment, then (--reoptimise) the search
+ * from cur, whose best replaces cur, with the start's result in *r0; then
+ * cur evaluated into u. Returns 0 or an exit code (message printed). */
+static int gs_sweep_point(gs_sweeper *S, int k, double *cur, gait_spec *sp, gs_run *u, double *value,
+                          gait_result *r0)
+{
+    const gs_sweep *w = &S->w;
+    int has_spec = w->kind != GS_ENV_FIELD || S->g.has_model, st;
+    double wall;
+    *sp = S->g.spec;
+    u->env = S->env;
+    st = w->kind == GS_ENV_FIELD ? gs_env_point("sweep", w, &S->env, k, &u->env, value)
+                                 : gs_model_point("sweep", w, &S->g.spec, k, sp, value);
+    if (st) return st;
+    if (S->gens) {
+        char out[4096], prev[4096], mfile[4096];
+        strides sd;
+        if (run_gait(cur, &u->env, has_spec ? sp : NULL, r0, &sd, &u->ms, &wall, 0) < 0) {
             errmsg("sweep", "%s", "out of memory");
-            st = EXIT_NOMEM;
-            break;
+            return EXIT_NOMEM;
         }
-        if (st != GAIT_OK) {
-            errmsg("sweep", "the simulation could not start: %s", gait_status_string(st));
-            st = EXIT_USAGE;
-            break;
-        }
-        u->body = body_mass(sp);
-        for (i = 0; i < GS_NPCT; i++) u->pct[i] = NAN;
+        /* with --save, the files the optimiser's reproduce line names stay:
+         * the start is the previous point's PREFIX_K.txt (the first point's
+         * PREFIX_start.txt), the model PREFIX_K.model.txt */
+        if (S->save) {
+            snprintf(out, sizeof out, "%s_%d.txt", S->save, k);
+            if (k > 0) snprintf(prev, sizeof prev, "%s_%d.txt", S->save, k - 1);
+            else {
+                char *t = gs_params_text(cur);
+                snprintf(prev, sizeof prev, "%s_start.txt", S->save);
+                st = t ? gs_write_text("sweep", prev, t) : EXIT_NOMEM;
+                free(t);
+                if (st) return st;
+            }
+            snprintf(mfile, sizeof mfile, "%s_%d.model.txt", S->save, k);
+        } else snprintf(out, sizeof out, "%s", S->tmp_out);
+        fprintf(stderr, "%s sweep: point %d of %d, %s = %.10g: re-optimising (%ld generation%s)\n", prog,
+                k, w->n, w->field, *value, S->gens, S->gens == 1 ? "" : "s");
+        if ((st = gs_optimize("sweep", S->argv0, cur, S->save ? prev : NULL, &u->env, has_spec ? sp : NULL,
+                              S->save ? mfile : NULL, S->gens, S->opt, out, cur)) != 0)
+            return st;
+    }
+    st = run_gait(cur, &u->env, has_spec ? sp : NULL, &u->r, &u->sd, &u->ms, &wall, 1);
+    if (st < 0) {
+        errmsg("sweep", "%s", "out of memory");
+        return EXIT_NOMEM;
+    }
+    if (st != GAIT_OK) {
+        errmsg("sweep", "the simulation could not start: %s", gait_status_string(st));
+        return EXIT_USAGE;
+    }
+    u->body = body_mass(sp);
+    for (k = 0; k < GS_NPCT; k++) u->pct[k] = NAN;
+    return 0;
+}
+
+static int cmd_sweep(int argc, char **argv, const char *argv0)
+{
+    gs_sweeper *S = calloc(1, sizeof *S);
+    gs_run *u = calloc(1, sizeof *u);
+    gait_spec *sp = malloc(sizeof *sp);
+    double cur[GAIT_NPARAM], value = 0.0, fall_value = 0.0;
+    gait_result r0;
+    char fall_e[96] = "";
+    int k, st, rc = 0, nwalk = 0, nfall = 0;
+    if (!S || !u || !sp) {
+        errmsg("sweep", "%s", "out of memory");
+        st = EXIT_NOMEM;
+    } else {
+        S->argv0 = argv0;
+        st = gs_sweep_args(argc, argv, S);
+        if (st == 0) st = gs_sweep_prepare(S, sp);
+    }
+    if (st == 0) {
+        gs_sweep_header(S);
+        fflush(stdout);
+        memcpy(cur, S->p, sizeof cur);
+    }
+    for (k = 0; st == 0 && k < S->w.n; k++) {
+        if ((st = gs_sweep_point(S, k, cur, sp, u, &value, &r0)) != 0) break;
         rc = gs_fold_exit(rc, &u->r);
         if (walked(&u->r)) nwalk++;
-        else if (nfall < 0) {
-            nfall = k;
+        else if (nfall++ == 0) {
             fall_value = value;
             gs_end_text(&u->r, fall_e, sizeof fall_e);
         }
-        if (json) gs_sweep_row_json(&w, k, value, u, gens ? &r0 : NULL, save ? out : NULL);
-        else if (csv) gs_sweep_row_csv(&w, k, value, u, gens ? &r0 : NULL);
-        else gs_sweep_row_text(&w, k, value, dscale, dvalue, u, gens ? &r0 : NULL);
+        if (S->json) {
+            char saved[4096];
+            if (S->save) snprintf(saved, sizeof saved, "%s_%d.txt", S->save, k);
+            gs_sweep_row_json(&S->w, k, value, u, S->gens ? &r0 : NULL, S->save ? saved : NULL);
+        }
+        else if (S->csv) gs_sweep_row_csv(&S->w, k, value, u, S->gens ? &r0 : NULL);
+        else gs_sweep_row_text(&S->w, k, value, S->dscale, S->dvalue, u, S->gens ? &r0 : NULL);
         fflush(stdout);
     }
-    if (tmp_out[0]) remove(tmp_out);
-    if (st == 0 && !json && !csv) {
-        printf("%d of %d points walk the %g s", nwalk, w.n, env.duration);
-        if (nfall >= 0)
-            printf("; %d do%s not (the first at %s = %.*g: %s)", w.n - nwalk, w.n - nwalk == 1 ? "es" : "",
-                   w.field, dvalue, fall_value, fall_e);
+    if (st == 0 && !S->json && !S->csv) {
+        if (S->w.kind == GS_ENV_FIELD && !strcmp(S->w.key, "duration"))
+            printf("%d of %d points walk their duration", nwalk, S->w.n);
+        else printf("%d of %d points walk the %g s", nwalk, S->w.n, S->env.duration);
+        if (nfall)
+            printf("; %d do%s not (the first at %s = %.*g: %s)", nfall, nfall == 1 ? "es" : "", S->w.field,
+                   S->dvalue, fall_value, fall_e);
         printf(".\n");
-        if (nfall >= 0)
+        if (nfall)
             printf("A point that fell is measured up to its fall: its figures are not those of walking, "
                    "so leave\nit out of any average or trend (docs/fair_study.md).\n");
     }
+    if (S && S->tmp_out[0]) remove(S->tmp_out);
+    free(S);
     free(u);
     free(sp);
-    return st ? st : rc;
+    return st < 0 ? 0 : st ? st : rc;
 }
 
 #endif /* GAIT_STUDY_H */
