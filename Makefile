@@ -508,10 +508,10 @@ EXAMPLE_SMOKE += sh tests/test_cli.sh $(BUILD);
 # what a study reads off the tools follows the model in use; the budgets;
 # the measures of eval --json (issue 34)
 EXAMPLE_SMOKE += sh tests/test_study.sh $(BUILD);
-EXAMPLE_SMOKE += sh tests/check_track.sh $(BUILD);
-EXAMPLE_SMOKE += sh tests/check_trace.sh $(BUILD);
 # gait compare against gait eval --json by hand, ensembles' spread, gait sweep (issue 34)
 EXAMPLE_SMOKE += sh tests/test_compare.sh $(BUILD);
+EXAMPLE_SMOKE += sh tests/check_track.sh $(BUILD);
+EXAMPLE_SMOKE += sh tests/check_trace.sh $(BUILD);
 ifeq ($(findstring sanitize,$(XCFLAGS)),)
 EXAMPLE_SMOKE += sh tests/test_python.sh $(BUILD);
 test: $(LIB_SO)
