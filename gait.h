@@ -575,6 +575,105 @@ int gait_params_parse_why(const char *text, size_t len, double *p, int *line,
  * is '.' whatever the host's locale. */
 size_t gait_params_format(const double *p, char *buf, size_t cap);
 
+/* ---------------------------------------------------------------- terrain */
+
+/* Ground that is not a plane (docs/terrain.md): a piecewise-linear height
+ * profile drawn on the incline's line. In the ground frame (u along the
+ * incline's tangent t = (cos a, sin a), w along its normal n = (-sin a,
+ * cos a), a = gait_env.incline, origin at the world origin) the surface is
+ * w = h(u); at incline 0, u is world x and w world y. The profile is
+ * linear between its vertices and continues flat beyond the first and the
+ * last (the end heights). Kinds:
+ *   GAIT_TERRAIN_FLAT    h = 0: the plane, today's runs bit for bit (a
+ *                        zero-filled terrain, as gait_env_default gives)
+ *   GAIT_TERRAIN_POINTS  vertices (x[i], h[i]), i < count, x strictly
+ *                        increasing (a step and a file of "x h" lines)
+ *   GAIT_TERRAIN_ROUGH   vertices at u_k = start + k cell, h(u_0) = 0 and
+ *                        for 0 < k < GAIT_TERRAIN_ROUGH_CELLS a height
+ *                        uniform in [-amplitude, amplitude) from a hash
+ *                        of (seed, k) (splitmix64; no table, the same on
+ *                        every host); flat h = 0 before u_0 and from
+ *                        u_{GAIT_TERRAIN_ROUGH_CELLS} on
+ * Contact (docs/terrain.md): each sphere meets the nearest point of the
+ * profile to its centre (the signed distance to the polyline, + above),
+ * so the penetration is continuous everywhere, also at kinks and steps;
+ * the normal and the friction direction are those of the nearest segment
+ * (at a convex kink the direction from the kink to the centre). Pointer-
+ * free; fields not used by the kind are ignored. */
+#define GAIT_TERRAIN_FLAT 0
+#define GAIT_TERRAIN_POINTS 1
+#define GAIT_TERRAIN_ROUGH 2
+#define GAIT_TERRAIN_MAXPOINT 128       /* vertices of a POINTS profile */
+#define GAIT_TERRAIN_STEP_WIDTH 0.001   /* m, the ramp of gait_terrain_step */
+#define GAIT_TERRAIN_ROUGH_CELLS 1073741824L /* 2^30 random vertices at most */
+
+typedef struct gait_terrain {
+    long kind;          /* GAIT_TERRAIN_*; 0 (flat) */
+    long count;         /* POINTS: vertices, in [1, GAIT_TERRAIN_MAXPOINT] */
+    double amplitude;   /* ROUGH: m, in [0, 1] */
+    double cell;        /* ROUGH: m, vertex spacing L, in [0.01, 1000] */
+    double start;       /* ROUGH: m, u of the first vertex, in [-1e6, 1e6] */
+    unsigned long seed; /* ROUGH: in [0, 4294967295] */
+    double x[GAIT_TERRAIN_MAXPOINT]; /* POINTS: m along the incline, in
+                                        [-1e6, 1e6], strictly increasing */
+    double h[GAIT_TERRAIN_MAXPOINT]; /* POINTS: m normal to it, in [-10, 10] */
+} gait_terrain;
+
+/* A step of `height` m (negative: down) at x m along the incline: h = 0 up
+ * to x, a ramp over GAIT_TERRAIN_STEP_WIDTH to `height`, flat after (two
+ * vertices). height in [-10, 10] (0: a flat profile by another path, the
+ * same bits as none), x in [-1e6, 1e6 - 0.001]. GAIT_OK, or GAIT_EINVAL for
+ * a NULL t or an argument out of range (t untouched). */
+int gait_terrain_step(gait_terrain *t, double height, double x);
+
+/* Rough ground (GAIT_TERRAIN_ROUGH) with the given fields (ranges above).
+ * GAIT_OK, or GAIT_EINVAL for a NULL t or a value out of range (t
+ * untouched). */
+int gait_terrain_rough(gait_terrain *t, double amplitude, double cell, unsigned long seed,
+                       double start);
+
+/* A terrain from text: "flat", "step:H@X" (gait_terrain_step) or
+ * "rough:A:L:SEED[:X0]" (gait_terrain_rough; X0 = 0 if left out); numbers
+ * as in gait_params_parse, SEED a decimal integer. GAIT_OK; GAIT_EPARSE
+ * (t untouched) with *why (if why is not NULL) a static reason: "unknown
+ * terrain (flat, step:H@X, rough:A:L:SEED[:X0]; file:PATH in the tools)",
+ * a number's reason, "step height out of range ([-10, 10] m)", ...;
+ * GAIT_EINVAL for a NULL t or spec. */
+int gait_terrain_set(gait_terrain *t, const char *spec, const char **why);
+
+/* A POINTS profile from "x h" lines ('#' comments, blank lines; m). Errors
+ * are GAIT_EPARSE with *line (1-based) and *why (static) set, t untouched:
+ * a number's reason (as gait_params_parse_why: not a number, not finite,
+ * out of range), "one number on the line (need x h)", "trailing text
+ * after the height", "x not above the previous point's (the points must
+ * be sorted by x, strictly increasing)", "x out of range ([-1e6, 1e6] m)",
+ * "height out of range ([-10, 10] m)", "more than GAIT_TERRAIN_MAXPOINT
+ * (128) points", "no points (no \"x h\" line)" (line 0) and "a NUL or
+ * control byte". GAIT_EINVAL for a NULL t, or a NULL text with len > 0. */
+int gait_terrain_parse(const char *text, size_t len, gait_terrain *t, int *line,
+                       const char **why);
+
+/* Names the first invalid field of t ("terrain.kind", "terrain.count",
+ * "terrain.x", "terrain.h", "terrain.amplitude", "terrain.cell",
+ * "terrain.start", "terrain.seed"; "terrain" for NULL) with its allowed
+ * range in *range and, for x and h, the vertex in *index (either may be
+ * NULL); NULL if valid. Static strings; thread-safe. */
+const char *gait_terrain_invalid(const gait_terrain *t, int *index, const char **range);
+
+/* The height h(x) (m) of a valid terrain at x m along the incline, and its
+ * slope dh/dx (the right-hand one at a vertex) in *slope if not NULL. NULL
+ * t: 0. A NaN or infinite x gives 0 (slope 0). */
+double gait_terrain_height(const gait_terrain *t, double x, double *slope);
+
+/* gait_contact on a terrain (NULL: the plane, as gait_contact): force[s] =
+ * {along the local surface's tangent, along its normal} N (the normal
+ * force and friction), point[s] the world contact point, normal[s] the
+ * local unit normal in world axes (either may be NULL); qd may be NULL
+ * (zero rates). Pure function; the terrain must be valid. */
+int gait_contact_terrain(const gait_model *model, const gait_terrain *terrain, const double *q,
+                         const double *qd, double force[GAIT_NSPHERE][2],
+                         double point[GAIT_NSPHERE][2], double normal[GAIT_NSPHERE][2]);
+
 /* ------------------------------------------------------------ environment */
 
 /* What the simulation runs in and how it is integrated. */
@@ -612,6 +711,10 @@ typedef struct gait_env {
                             derivative re-evaluated with the new modes
                             (docs/stability.md); with RKC its 1 ms step cap
                             then no longer applies */
+    gait_terrain terrain;/* the ground's profile on the incline (above);
+                            flat (zero-filled, the default) is the plane of
+                            today, bit for bit. Contact uses it, and the
+                            fall test takes the COM's height above it */
 } gait_env;
 
 #define GAIT_RKC_H_MAX 0.001 /* s */
@@ -638,7 +741,9 @@ void gait_env_default(gait_env *env);
 int gait_env_check(const gait_env *env);
 
 /* Names the first invalid field of env in declaration order ("incline",
- * "h_max", ...; "env" for a NULL env), or returns NULL if env is valid. If
+ * "h_max", ...; "env" for a NULL env; for the terrain the name
+ * gait_terrain_invalid gives, "terrain.x", ...), or returns NULL if env is
+ * valid. If
  * range is not NULL, *range is set to a static text of that field's allowed
  * range (e.g. "(0, 0.005] s"), or NULL when valid. Both strings are static;
  * thread-safe. */
@@ -709,7 +814,8 @@ int gait_env_set_why(gait_env *env, const char *key, const char *value, const ch
 enum gait_end {
     GAIT_END_NONE = 0,    /* still running */
     GAIT_END_TIME,        /* reached the duration */
-    GAIT_END_FALL,        /* COM height fell below 0.7 m */
+    GAIT_END_FALL,        /* COM height above the ground under it fell
+                             below 0.7 m (spec.fall_height) */
     GAIT_END_RANGE,       /* a joint left its range (range stop) */
     GAIT_END_INTEGRATOR,  /* the state, its derivative or a derived position
                              was not finite (end_status GAIT_ENONFINITE), or
@@ -840,7 +946,9 @@ typedef struct gait_frame {
     double muscle_len[GAIT_NMUSCLE];   /* l_CE / l_opt */
     double muscle_vel[GAIT_NMUSCLE];   /* m/s, contractile velocity */
     double grf[2][2];                /* N per foot (right, left): forward
-                                        along the ground, normal */
+                                        along the ground, normal (on a
+                                        terrain: the force along the
+                                        incline's t and n) */
     double com[2], com_vel[2];       /* m, m/s (world) */
     double head_vel[2];              /* m/s (world) */
     double metabolic;                /* W, muscles only */

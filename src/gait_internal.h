@@ -3,7 +3,7 @@
  *
  * Internal prefixes: gaitK_ kinematics and dynamics, gaitC_ contact,
  * gaitM_ muscles, gaitR_ reflex controller, gaitP_ parameter table,
- * gaitD_ sensor delays, gaitF_ elementary functions. Nothing here is part
+ * gaitD_ sensor delays, gaitF_ elementary functions, gaitT_ terrain. Nothing here is part
  * of the public API.
  */
 #ifndef GAIT_INTERNAL_H
@@ -108,6 +108,27 @@ void gaitK_aba(const gait_model *m, const gaitK_kin *k, const double *qd,
  * Spheres not touching have zero force. */
 int gaitC_contact(const gait_model *m, const gaitK_kin *k, double force[GAIT_NSPHERE][2],
                   double point[GAIT_NSPHERE][2], double fworld[GAIT_NSPHERE][2]);
+/* The same on a terrain (NULL or flat: the plane, the same bits): force in
+ * the frame of the piece under each sphere, fground the force in the
+ * incline's axes {along t, along n}, normal the local unit normal (world). */
+int gaitC_contact_terrain(const gait_model *m, const gait_terrain *tr, const gaitK_kin *k,
+                          double force[GAIT_NSPHERE][2], double point[GAIT_NSPHERE][2],
+                          double fworld[GAIT_NSPHERE][2], double fground[GAIT_NSPHERE][2],
+                          double normal[GAIT_NSPHERE][2]);
+
+/* --------------------------------------------------------------- terrain */
+
+/* The nearest point of a valid, non-flat terrain's profile to (u, w) in the
+ * ground frame (terrain.c): *d the signed distance (m, + above the ground),
+ * exact where |d| < reach (above the ground, a d >= reach only says that
+ * nothing is nearer than reach), nrm the unit normal there in the ground
+ * frame. Returns 1 if the nearest point lies inside a flat piece (nrm then
+ * exactly (0, 1) and *d exactly w - its height). u, w finite. */
+int gaitT_nearest(const gait_terrain *t, double u, double w, double reach, double *d, double nrm[2]);
+/* h(u) of a valid terrain (NULL or flat: 0), slope in *slope (may be NULL). */
+double gaitT_height(const gait_terrain *t, double u, double *slope);
+/* The range text of a "terrain.*" field name, or NULL. */
+const char *gaitT_range(const char *field);
 
 /* ------------------------------------------------------------------ spec */
 
@@ -242,6 +263,8 @@ typedef struct gait_eval_out {
     gaitM_out mus;
     double limit[2][GAIT_NJ];
     double cforce[GAIT_NSPHERE][2], cpoint[GAIT_NSPHERE][2];
+    double cground[GAIT_NSPHERE][2]; /* cforce in the incline's axes (the
+                                        same on the plane and flat pieces) */
     double u[GAIT_NMUSCLE];
     double dy[GAIT_NSTATE];
     double dev[GAIT_NQ];    /* generalized forces of the devices (0 without) */

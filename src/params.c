@@ -456,7 +456,8 @@ const char *gait_env_invalid(const gait_env *env, const char **range)
         if (range) *range = env_fields[i].range;
         return env_fields[i].name;
     }
-    return NULL;
+    /* the terrain, the last field: its own first invalid field */
+    return gait_terrain_invalid(&env->terrain, NULL, range);
 }
 
 int gait_env_check(const gait_env *e)
@@ -543,7 +544,7 @@ const char *gait_env_range(const char *field)
     if (!field) return NULL;
     for (i = 0; i < NENV_FIELD; i++)
         if (strcmp(field, env_fields[i].name) == 0) return env_fields[i].range;
-    return NULL;
+    return gaitT_range(field);
 }
 
 size_t gaitP_point(char *line, size_t n) { return c_point(line, n); }

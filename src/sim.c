@@ -85,13 +85,14 @@ static void rhs_eval(const gait_sim *s, const int mode[2], const double last_hs[
 {
     const gait_model *m = &s->model;
     const double *q = y + Y_Q, *qd = y + Y_QD, *act = y + Y_ACT, *lce = y + Y_LCE;
-    double fworld[GAIT_NSPHERE][2], fext[GAIT_NBODY][3], tau[GAIT_NQ];
+    double fworld[GAIT_NSPHERE][2], fext[GAIT_NBODY][3], tau[GAIT_NQ], nrm[GAIT_NSPHERE][2];
     int i, L, a;
 
     gaitK_kinematics(m, q, qd, &o->kin);
 
     /* contact: forces on the feet, through their COM plus a couple */
-    o->ntouch = gaitC_contact(m, &o->kin, o->cforce, o->cpoint, fworld);
+    o->ntouch = gaitC_contact_terrain(m, &s->env.terrain, &o->kin, o->cforce, o->cpoint, fworld,
+                                      o->cground, nrm);
     memset(fext, 0, sizeof fext);
     for (i = 0; i < GAIT_NSPHERE; i++) {
         int b = m->point_body[m->sphere_point[i]];
@@ -303,24 +304,40 @@ static void finish(gait_sim *s, int reason, int status)
     close_step(s, s->ode.t, com_forward(&s->model, s->ode.y));
 }
 
+/* Iterations of the start's placement on a terrain (on an incline, moving
+ * the walker up moves its spheres along the profile too). */
+#define PLACE_ITER 4
+
 /* Sets the initial state y from the design vector (model.md sec. 9.1). */
-static void initial_state(const gait_model *m, const double *p, double *y)
+static void initial_state(const gait_model *m, const gait_terrain *tr, const double *p, double *y)
 {
-    double zero[GAIT_NQ] = {0}, lmtu[GAIT_NMUSCLE], lowest = 1e300;
+    double zero[GAIT_NQ] = {0}, lmtu[GAIT_NMUSCLE], lowest = 1e300, c[GAIT_NSPHERE][2];
     gaitM_joints j;
-    int i;
+    int i, it;
     memset(y, 0, sizeof(double) * GAIT_NSTATE);
     y[GAIT_Q_X] = p[P_Q0];
     for (i = 2; i < GAIT_NQ; i++) y[i] = p[P_Q0 + i];
     for (i = 0; i < GAIT_NQ; i++) y[Y_QD + i] = p[P_QD0 + i];
     /* y(0) puts the lowest point of the lowest sphere at the clearance */
     for (i = 0; i < GAIT_NSPHERE; i++) {
-        double c[2];
-        gait_point(m, y, zero, m->sphere_point[i], c, NULL);
-        if (c[0] * m->ground_n[0] + c[1] * m->ground_n[1] < lowest)
-            lowest = c[0] * m->ground_n[0] + c[1] * m->ground_n[1];
+        gait_point(m, y, zero, m->sphere_point[i], c[i], NULL);
+        if (c[i][0] * m->ground_n[0] + c[i][1] * m->ground_n[1] < lowest)
+            lowest = c[i][0] * m->ground_n[0] + c[i][1] * m->ground_n[1];
     }
     y[GAIT_Q_Y] = (p[P_Q0 + 1] + m->sphere_radius - lowest) / m->ground_n[1];
+    /* on a terrain, the gap along n between each centre and the profile
+     * under it (docs/terrain.md): y solves min_i (w_i(y) - h(u_i(y))) =
+     * r + clearance, where raising the walker by y adds y n_y to w_i and
+     * y t_y to u_i (a fixed point; one pass at incline 0) */
+    for (it = 0; tr->kind != GAIT_TERRAIN_FLAT && it < PLACE_ITER; it++) {
+        lowest = 1e300;
+        for (i = 0; i < GAIT_NSPHERE; i++) {
+            double u = c[i][0] * m->ground_t[0] + c[i][1] * m->ground_t[1] + y[GAIT_Q_Y] * m->ground_t[1];
+            double g = c[i][0] * m->ground_n[0] + c[i][1] * m->ground_n[1] - gaitT_height(tr, u, NULL);
+            if (g < lowest) lowest = g;
+        }
+        y[GAIT_Q_Y] = (p[P_Q0 + 1] + m->sphere_radius - lowest) / m->ground_n[1];
+    }
     /* GH2010 muscle start: a = 0.01, tendon at slack length */
     gaitM_joints_from_q(y, y + Y_QD, &j);
     gaitM_lengths(m, &j, lmtu);
@@ -333,11 +350,13 @@ static void initial_state(const gait_model *m, const double *p, double *y)
 
 /* The part of the right-hand side the events need: kinematics, contact and
  * joint angles (o->kin, o->cforce, o->cpoint, o->jnt). */
-static void event_eval(const gait_model *m, const double *y, gait_eval_out *o)
+static void event_eval(const gait_sim *s, const double *y, gait_eval_out *o)
 {
-    double fworld[GAIT_NSPHERE][2];
+    const gait_model *m = &s->model;
+    double fworld[GAIT_NSPHERE][2], nrm[GAIT_NSPHERE][2];
     gaitK_kinematics(m, y + Y_Q, y + Y_QD, &o->kin);
-    o->ntouch = gaitC_contact(m, &o->kin, o->cforce, o->cpoint, fworld);
+    o->ntouch = gaitC_contact_terrain(m, &s->env.terrain, &o->kin, o->cforce, o->cpoint, fworld,
+                                      o->cground, nrm);
     gaitM_joints_from_kin(y + Y_Q, y + Y_QD, &o->kin, &o->jnt);
 }
 
@@ -358,7 +377,7 @@ static void initial_modes(gait_sim *s)
     gait_eval_out o;
     int touch[2], L;
     double ankle[2];
-    event_eval(&s->model, s->ode.y, &o);
+    event_eval(s, s->ode.y, &o);
     foot_state(&s->model, &o, touch, ankle);
     for (L = 0; L < 2; L++) {
         s->mode[L] = touch[L] ? GAIT_MODE_STANCE : GAIT_MODE_EARLY_SWING;
@@ -403,33 +422,36 @@ int gait_sim_init_spec(gait_sim *s, const double *params, const gait_env *env,
                        const gait_spec *spec)
 {
     gait_spec specc;
-    gait_env envc;
     double p[GAIT_NPARAM];
     gait_ode_options opt;
+    size_t env_end = offsetof(gait_sim, env) + sizeof s->env;
     int i, st;
     if (!s) return GAIT_EINVAL;
     if (!params) return init_failed(s);
-    /* copy first: params, env and spec may point into *s (re-initialisation) */
-    if (env) envc = *env;
-    else gait_env_default(&envc);
+    /* copy first: params, env and spec may point into *s (re-initialisation).
+     * The env (4 kB with its terrain) is moved straight into its place, not
+     * copied through the stack (memmove: it may overlap), and the rest of
+     * *s is cleared around it */
     if (spec) specc = *spec;
     else gait_spec_default(&specc);
     memcpy(p, params, sizeof p);
     params = p;
-    env = &envc;
+    if (!env) gait_env_default(&s->env);
+    else if (env != &s->env) memmove(&s->env, env, sizeof s->env);
+    env = &s->env;
     if (gait_env_check(env) != GAIT_OK) return init_failed(s);
     for (i = 0; i < GAIT_NPARAM; i++)
         if (!gait_isfinite(params[i])) return init_failed(s);
-    memset(s, 0, sizeof *s);
+    memset(s, 0, offsetof(gait_sim, env));
+    memset((char *)s + env_end, 0, sizeof *s - env_end);
     if (gait_spec_check(&specc) != GAIT_OK) return init_failed(s);
     if (gait_model_init_spec(&s->model, &specc, env->incline, env->load) != GAIT_OK)
         return init_failed(s);
     s->magic = GAIT_SIM_MAGIC;
-    s->env = *env;
     memcpy(s->param, params, sizeof s->param);
 
     /* initial state and the sensor history at t = 0 */
-    initial_state(&s->model, params, s->ode.y);
+    initial_state(&s->model, &s->env.terrain, params, s->ode.y);
     s->ode.n = GAIT_NSTATE;
     gaitD_signals(&s->model, s->ode.y, s->hist[0]);
     memcpy(s->head_sig, s->hist[0], sizeof s->head_sig);
@@ -472,7 +494,7 @@ int gait_sim_init_spec(gait_sim *s, const double *params, const gait_env *env,
     {
         gait_eval_out o;
         double com[2], comv[2];
-        event_eval(&s->model, s->ode.y, &o);
+        event_eval(s, s->ode.y, &o);
         gaitK_com(&s->model, &o.kin, com, comv);
         if (!derived_finite(&s->model, &o.kin, com, comv, s->head_sig)) {
             s->end_reason = GAIT_END_INTEGRATOR;
@@ -483,6 +505,17 @@ int gait_sim_init_spec(gait_sim *s, const double *params, const gait_env *env,
     }
     take_sample(s, 0.0, s->ode.y);
     return GAIT_OK;
+}
+
+/* The COM's height above the ground under it: above the incline's line,
+ * vertically, less the terrain's height at the COM's distance along the
+ * incline, made vertical (h / cos a; docs/terrain.md). */
+static double com_height(const gait_sim *s, const double com[2])
+{
+    const gait_model *m = &s->model;
+    double above = com[1] - com[0] * gaitF_tan(m->incline);
+    if (s->env.terrain.kind == GAIT_TERRAIN_FLAT) return above;
+    return above - gaitT_height(&s->env.terrain, fwd(m, com), NULL) / m->ground_t[0];
 }
 
 /* Samples, history and events after an accepted step (t0, t1]. */
@@ -513,13 +546,13 @@ static void after_step(gait_sim *s)
 
     /* a state whose derived positions overflow, then the fall and the
      * joint-range stop */
-    event_eval(m, s->ode.y, &o);
+    event_eval(s, s->ode.y, &o);
     gaitK_com(m, &o.kin, com, comv);
     if (!derived_finite(m, &o.kin, com, comv, s->head_sig)) {
         finish(s, GAIT_END_INTEGRATOR, GAIT_ENONFINITE);
         return;
     }
-    if (com[1] - com[0] * gaitF_tan(m->incline) < m->spec.fall_height) {
+    if (com_height(s, com) < m->spec.fall_height) {
         finish(s, GAIT_END_FALL, GAIT_OK);
         return;
     }
@@ -576,7 +609,7 @@ static int leg_events(const gait_sim *s, int L, double t, const double *y)
     gait_eval_out o;
     int touch[2], ev = 0;
     double ankle[2], com[2];
-    event_eval(&s->model, y, &o);
+    event_eval(s, y, &o);
     foot_state(&s->model, &o, touch, ankle);
     if (s->mode[L] != GAIT_MODE_STANCE) {
         if (touch[L] && ankle[L] > ankle[1 - L]) ev |= EV_HS;
@@ -829,8 +862,8 @@ static void frame_of(const gait_sim *s, double t, const double *y, int inside, g
         f->muscle_vel[i] = o.mus.vce[i];
     }
     for (i = 0; i < GAIT_NSPHERE; i++) {
-        f->grf[i / 2][0] += o.cforce[i][0];
-        f->grf[i / 2][1] += o.cforce[i][1];
+        f->grf[i / 2][0] += o.cground[i][0];
+        f->grf[i / 2][1] += o.cground[i][1];
     }
     for (L = 0; L < 2; L++) {
         f->mode[L] = inside ? s->step_mode[L] : s->mode[L];

@@ -12,6 +12,7 @@ this file (a source tree), then on the system's library path.
     r = gait.evaluate()                       # the shipped gait, level, 10 s
     print(r["objective"], r["speed"])
     r = gait.evaluate(env=gait.env(incline=0.05, load=8.0, duration=5.0))
+    r = gait.evaluate(env=gait.env(terrain="step:-0.02@5"))  # docs/terrain.md
     r = gait.evaluate(*gait.preset("weak60"))  # params, env and the preset's model
     rs = gait.evaluate_many([gait.preset(n) for n in ("level", "load8")], threads=2)
     sim = gait.Sim(gait.default_params())
@@ -53,6 +54,21 @@ SIM_BYTES = 1 << 20
 SPEC_BYTES = 1 << 14
 
 
+TERRAIN_FLAT, TERRAIN_POINTS, TERRAIN_ROUGH = 0, 1, 2  # gait_terrain.kind
+TERRAIN_MAXPOINT = 128  # GAIT_TERRAIN_MAXPOINT
+
+
+class Terrain(ctypes.Structure):
+    """struct gait_terrain (gait.h; docs/terrain.md): the ground's height
+    profile on the incline. Make one with terrain("step:-0.05@5"),
+    terrain("rough:0.02:0.5:7"), terrain("file:PATH") or terrain_points()."""
+    _fields_ = [("kind", ctypes.c_long), ("count", ctypes.c_long),
+                ("amplitude", ctypes.c_double), ("cell", ctypes.c_double),
+                ("start", ctypes.c_double), ("seed", ctypes.c_ulong),
+                ("x", ctypes.c_double * TERRAIN_MAXPOINT),
+                ("h", ctypes.c_double * TERRAIN_MAXPOINT)]
+
+
 class Env(ctypes.Structure):
     """struct gait_env (gait.h)."""
     _fields_ = [(n, ctypes.c_double) for n in
@@ -62,7 +78,7 @@ class Env(ctypes.Structure):
                 ("integrator", ctypes.c_long)] + \
                [(n, ctypes.c_double) for n in
                 ("push_fx", "push_fy", "push_start", "push_duration")] + \
-               [("locate_events", ctypes.c_long)]
+               [("locate_events", ctypes.c_long), ("terrain", Terrain)]
 
 
 class Result(ctypes.Structure):
@@ -199,6 +215,11 @@ def _load(path=None):
         "gait_spec_format": (ctypes.c_size_t, [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_size_t]),
         "gait_eval_spec": (I, [P(D), P(Env), ctypes.c_void_p, P(Result)]),
         "gait_sim_init_spec": (I, [ctypes.c_void_p, P(D), P(Env), ctypes.c_void_p]),
+        "gait_terrain_set": (I, [P(Terrain), ctypes.c_char_p, P(ctypes.c_char_p)]),
+        "gait_terrain_parse": (I, [ctypes.c_char_p, ctypes.c_size_t, P(Terrain), P(I),
+                                   P(ctypes.c_char_p)]),
+        "gait_terrain_invalid": (ctypes.c_char_p, [P(Terrain), P(I), P(ctypes.c_char_p)]),
+        "gait_terrain_height": (D, [P(Terrain), D, P(D)]),
     }
     for name, (res, args) in sigs.items():
         fn = getattr(lib, name)
@@ -265,6 +286,15 @@ def _check_env(e):
     if field:
         f = field.decode()
         v = getattr(e, f, None)
+        if f.startswith("terrain"):
+            idx = ctypes.c_int(-1)
+            lib.gait_terrain_invalid(ctypes.byref(e.terrain), ctypes.byref(idx), None)
+            sub = f.split(".", 1)[1] if "." in f else None
+            v = getattr(e.terrain, sub, None) if sub else None
+            if sub in ("x", "h"):
+                f, v = "%s[%d]" % (f, idx.value), v[idx.value]
+            raise GaitError(-1, "invalid environment: %s = %s is outside %s" % (
+                f, "%.10g" % v if isinstance(v, float) else v, rng.value.decode()))
         if f == "incline":
             msg = "invalid environment: incline = %.10g deg (%.4g rad) is outside (-45, 45) deg" % (
                 v * 180.0 / math.pi, v)
@@ -400,14 +430,72 @@ class PresetModelError(GaitError):
 
 
 def env(**fields):
-    """gait_env_default() with fields changed (SI: incline in rad, load in kg)."""
+    """gait_env_default() with fields changed (SI: incline in rad, load in kg;
+    terrain a Terrain or a text for terrain())."""
     e = Env()
     lib.gait_env_default(ctypes.byref(e))
     for k, v in fields.items():
         if k not in dict(Env._fields_):
             raise KeyError(k)
+        if k == "terrain" and not isinstance(v, Terrain):
+            v = terrain(v)
         setattr(e, k, v)
     return e
+
+
+class TerrainError(GaitError):
+    """A terrain text or file the library refused: the reason and, for a
+    file, the line (0 for the whole file); the message says both, as `gait
+    eval --terrain` does."""
+
+    def __init__(self, status, line, reason, message):
+        super().__init__(status, message)
+        self.line, self.reason = line, reason
+
+
+def terrain_points(text):
+    """A Terrain of "x h" lines (m; gait_terrain_parse). A text the library
+    refuses raises TerrainError with the line and the reason."""
+    t = Terrain()
+    data = text.encode() if isinstance(text, str) else bytes(text)
+    line = ctypes.c_int(0)
+    why = ctypes.c_char_p()
+    st = lib.gait_terrain_parse(data, len(data), ctypes.byref(t), ctypes.byref(line),
+                                ctypes.byref(why))
+    if st != 0:
+        reason = why.value.decode() if why.value else lib.gait_status_string(st).decode()
+        where = "line %d: " % line.value if line.value > 0 else ""
+        raise TerrainError(st, line.value, reason, "terrain: %s%s" % (where, reason))
+    return t
+
+
+def terrain(spec="flat"):
+    """A Terrain from the tools' --terrain text: "flat", "step:H@X" (m,
+    negative down), "rough:A:L:SEED[:X0]" or "file:PATH" (a file of "x h"
+    lines, read here). Errors raise TerrainError."""
+    if spec.startswith("file:"):
+        path = spec[5:]
+        with open(path, "rb") as f:
+            data = f.read()
+        try:
+            return terrain_points(data)
+        except TerrainError as e:
+            where = ":%d" % e.line if e.line > 0 else ""
+            raise TerrainError(e.status, e.line, e.reason, "%s%s: %s" % (path, where, e.reason))
+    t = Terrain()
+    why = ctypes.c_char_p()
+    st = lib.gait_terrain_set(ctypes.byref(t), spec.encode(), ctypes.byref(why))
+    if st != 0:
+        reason = why.value.decode() if why.value else lib.gait_status_string(st).decode()
+        raise TerrainError(st, 0, reason, "terrain %s: %s" % (spec, reason))
+    return t
+
+
+def terrain_height(t, x):
+    """(h, slope) of terrain t at x m along the incline (gait_terrain_height)."""
+    s = ctypes.c_double()
+    h = lib.gait_terrain_height(ctypes.byref(t), float(x), ctypes.byref(s))
+    return h, s.value
 
 
 def _dict(struct):
