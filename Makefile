@@ -498,6 +498,8 @@ PYTHONDIR ?= $(PREFIX)/lib/python3/dist-packages
 EXAMPLE_HEADERS := $(wildcard examples/*.h)
 $(EXAMPLES) $(TEST_OBJ): $(EXAMPLE_HEADERS)
 EXAMPLE_SMOKE += sh tests/test_cli.sh $(BUILD);
+# --terrain in every tool (docs/terrain.md)
+EXAMPLE_SMOKE += sh tests/test_terrain_cli.sh $(BUILD);
 # what a study reads off the tools follows the model in use; the budgets;
 # the measures of eval --json (issue 34)
 EXAMPLE_SMOKE += sh tests/test_study.sh $(BUILD);

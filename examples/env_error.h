@@ -82,6 +82,22 @@ static int env_error(FILE *f, const char *prefix, const gait_env *env)
         fprintf(f, "%s: invalid environment: none given\n", prefix);
         return 1;
     }
+    if (!strncmp(field, "terrain", 7)) { /* its own fields (gait_terrain_invalid) */
+        const gait_terrain *t = &env->terrain;
+        int k = -1;
+        gait_terrain_invalid(t, &k, NULL);
+        if (!strcmp(field, "terrain.x") && k >= 0) snprintf(value, sizeof value, "[%d] = %.10g", k, t->x[k]);
+        else if (!strcmp(field, "terrain.h") && k >= 0) snprintf(value, sizeof value, "[%d] = %.10g", k, t->h[k]);
+        else if (!strcmp(field, "terrain.amplitude")) snprintf(value, sizeof value, " = %.10g", t->amplitude);
+        else if (!strcmp(field, "terrain.cell")) snprintf(value, sizeof value, " = %.10g", t->cell);
+        else if (!strcmp(field, "terrain.start")) snprintf(value, sizeof value, " = %.10g", t->start);
+        else if (!strcmp(field, "terrain.seed")) snprintf(value, sizeof value, " = %lu", t->seed);
+        else if (!strcmp(field, "terrain.count")) snprintf(value, sizeof value, " = %ld", t->count);
+        else snprintf(value, sizeof value, " = %ld", t->kind);
+        fprintf(f, "%s: invalid environment: %s%s is outside %s\n", prefix, field, value,
+                range ? range : "its range");
+        return 1;
+    }
     env_error_value(env, field, value, sizeof value);
     fprintf(f, "%s: invalid environment: %s = %s is outside %s\n", prefix, field, value,
             range ? range : "its range");

@@ -37,6 +37,7 @@
 #include "gait_export.h"
 #include "measures.h"
 #include "outfile.h"
+#include "terrain_opt.h"
 
 #define EXIT_FELL 1
 #define EXIT_USAGE 2
@@ -275,6 +276,10 @@ static const char common_help[] =
 "  --push F:T[:D]     push the trunk with F N forward (negative: backward)\n"
 "                     from T s for D s (default 0.1); --env push_fx=...; the\n"
 "                     header records it; a push with no effect is named\n"
+"  --terrain T        the ground's profile on the incline (docs/terrain.md):\n"
+"                     flat, step:H@X (H m, negative down, at X m),\n"
+"                     rough:A:L:SEED[:X0] (heights uniform in [-A, A] every\n"
+"                     L m from X0 m, seeded) or file:PATH (\"x h\" lines, m)\n"
 "  --env KEY=VALUE    any gait_env field in SI units (radians for incline)\n";
 
 /* Takes a common option at argv[*i] (advancing *i past its value). Returns
@@ -283,7 +288,7 @@ static int common_option(const char *verb, int argc, char **argv, int *i, gaitsp
 {
     static const char *const envopt[] = {"--incline", "--load", "--speed", "--duration", "--rtol",
                                          "--atol", "--h-max", "--max-evals", "--max-calls",
-                                         "--integrator", "--env", "--push"};
+                                         "--integrator", "--env", "--push", "--terrain"};
     const char *a = argv[*i];
     size_t k;
     int is_env = 0;
@@ -345,6 +350,10 @@ static int apply_env(const char *verb, const char *opt, const char *val, gait_en
                                          {"--incline", "incline"}};
     char what[256];
     size_t k;
+    if (!strcmp(opt, "--terrain")) {
+        snprintf(what, sizeof what, "%s %s", prog, verb);
+        return terrain_option(stderr, what, val, &env->terrain);
+    }
     if (hex_refused(verb, opt, val)) return EXIT_USAGE;
     if (!strcmp(opt, "--env")) {
         char name[64];
@@ -566,8 +575,11 @@ static void print_push(FILE *f, const gait_env *env)
 
 static void print_env(FILE *f, const gait_env *env)
 {
+    char tb[160];
     fprintf(f, "incline %g deg, load %g kg, duration %g s, target %g m/s", env->incline * GX_DEG,
             env->load, env->duration, env->target_speed);
+    if (env->terrain.kind != GAIT_TERRAIN_FLAT)
+        fprintf(f, "; terrain %s", terrain_describe(&env->terrain, tb, sizeof tb));
     if (has_push(env)) {
         fprintf(f, "; ");
         print_push(f, env);
@@ -806,6 +818,12 @@ static void print_result_json(FILE *f, const char *source, const gait_env *env, 
             env->target_speed);
     fprintf(f, " \"push_fx\": %.17g, \"push_fy\": %.17g, \"push_start\": %.17g, \"push_duration\": %.17g,\n",
             env->push_fx, env->push_fy, env->push_start, env->push_duration);
+    {
+        char tb[160];
+        fprintf(f, " \"terrain\": ");
+        json_str(f, terrain_describe(&env->terrain, tb, sizeof tb));
+        fprintf(f, ",\n");
+    }
     fprintf(f, " \"objective\": %.17g, \"j_fail\": %.17g, \"j_vel\": %.17g, \"j_head\": %.17g, "
                "\"j_effort\": %.17g,\n", r->objective, r->j_fail, r->j_vel, r->j_head, r->j_effort);
     fprintf(f, " \"end\": \"%s\", \"t_end\": %.17g, \"t_fall\": %.17g, \"distance\": %.17g, "
@@ -1565,6 +1583,7 @@ static int cmd_simulate(int argc, char **argv)
     meta.incline = env.incline;
     meta.load = env.load;
     meta.rate = rate;
+    meta.terrain = &env.terrain;
     /* a fall before the window (or too early for the frame asked for):
      * nothing, not an empty file */
     if (tr.n == 0) {
@@ -1958,6 +1977,17 @@ static int translate(const char *verb, int argc, char **argv, int to_optimize, c
              !strcmp(a, "--h-max") || !strcmp(a, "--max-evals") || !strcmp(a, "--env")) &&
             hex_refused(verb, a, argv[i + 1]))
             return EXIT_USAGE;
+        if (i + 1 < argc && !strcmp(a, "--terrain")) { /* checked here, as a file is */
+            gait_terrain t;
+            char prefix[64];
+            snprintf(prefix, sizeof prefix, "%s %s", prog, verb);
+            if (!strcmp(argv[i + 1], "file:-")) {
+                errmsg(verb, "%s", "--terrain file:- (standard input) is not passed on to the helper "
+                       "program: give a file");
+                return EXIT_USAGE;
+            }
+            if ((st = terrain_option(stderr, prefix, argv[i + 1], &t)) != 0) return st;
+        }
         if (i + 1 < argc && !strcmp(a, "--model") && !strcmp(argv[i + 1], "-")) {
             errmsg(verb, "%s", "--model - (standard input) is not passed on to the helper "
                    "program: give a file");
@@ -2051,7 +2081,9 @@ static const char optimize_help[] =
 "                     default: 400000 per simulated second); one too small\n"
 "                     to reach the duration is refused, and so is one that\n"
 "                     stops the start vector before the duration\n"
-"  --incline DEG, --load KG, --speed M/S, --duration S are passed on; so is\n"
+"  --incline DEG, --load KG, --speed M/S, --duration S, --terrain T are\n"
+"  passed on (a --terrain file is checked here, and its profile is stored in\n"
+"  the checkpoint); so is\n"
 "  every other option (--pop, --seed, --gens, --threads, --out, --checkpoint,\n"
 "  --resume, --log, ...: gait-optimize --help lists them; --push and --env\n"
 "  push_... are refused: a search scores runs without a push). Without --gens a\n"
@@ -2077,6 +2109,7 @@ static const char report_help[] =
 "                     --incline DEG --load KG, and a deficit preset's\n"
 "                     --model FILE)\n"
 "  --params FILE, --model FILE, --incline DEG, --load KG, --duration S,\n"
+"  --terrain T,\n"
 "  --csv FILE, --svg FILE, --quiet and any other option are passed on to gait-walk\n"
 "  (gait-walk --help lists what it accepts; --push is refused: the report\n"
 "  compares unperturbed strides). The --params, --model and\n"

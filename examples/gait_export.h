@@ -51,6 +51,7 @@ typedef struct gx_meta {
     const char *source;    /* e.g. "preset level" or a parameter file name */
     double incline, load;  /* rad, kg */
     double rate;           /* Hz, sample rate */
+    const gait_terrain *terrain; /* the ground's profile (NULL: the plane) */
 } gx_meta;
 
 /* A growing array of samples. */
@@ -107,22 +108,24 @@ static void gx_fill(const gait_sim *s, gx_sample *out)
 {
     const gait_model *m = &s->model;
     const double *q = s->ode.y;
-    double force[GAIT_NSPHERE][2], point[GAIT_NSPHERE][2], fn[2] = {0, 0};
+    double force[GAIT_NSPHERE][2], point[GAIT_NSPHERE][2], nrm[GAIT_NSPHERE][2], fn[2] = {0, 0};
     int i, L;
 
     gait_sim_frame(s, &out->f);
     for (i = 0; i < GAIT_NPOINT; i++) gait_point(m, q, NULL, i, out->pt[i], NULL);
     for (i = 0; i < GAIT_NMUSCLE; i++) out->lce[i] = s->ode.y[GX_Y_LCE + i];
     /* GRF per foot in world axes and its centre of pressure (spheres heel_r,
-     * ball_r, heel_l, ball_l; force = forward along the ground, normal) */
-    gait_contact(m, q, s->ode.y + GAIT_NQ, force, point);
+     * ball_r, heel_l, ball_l; force = along the local ground's tangent, along
+     * its normal nrm; on the plane and on flat pieces the incline's t, n) */
+    gait_contact_terrain(m, &s->env.terrain, q, s->ode.y + GAIT_NQ, force, point, nrm);
     memset(out->grf_world, 0, sizeof out->grf_world);
     memset(out->cop, 0, sizeof out->cop);
     for (i = 0; i < GAIT_NSPHERE; i++) {
         L = i / 2;
         if (force[i][1] <= 0.0) continue;
-        out->grf_world[L][0] += force[i][0] * m->ground_t[0] + force[i][1] * m->ground_n[0];
-        out->grf_world[L][1] += force[i][0] * m->ground_t[1] + force[i][1] * m->ground_n[1];
+        /* the tangent is the normal turned clockwise: (n_y, -n_x) */
+        out->grf_world[L][0] += force[i][0] * nrm[i][1] + force[i][1] * nrm[i][0];
+        out->grf_world[L][1] += force[i][0] * -nrm[i][0] + force[i][1] * nrm[i][1];
         out->cop[L][0] += force[i][1] * point[i][0];
         out->cop[L][1] += force[i][1] * point[i][1];
         fn[L] += force[i][1];
@@ -648,6 +651,44 @@ static void gx_svg_clock(FILE *f, const gx_svg_opts *o, double t0, double tf, do
     }
 }
 
+/* The ground's surface in world coordinates at u m along the incline
+ * (sine sn, cosine cs): the point u t + h(u) n. */
+static void gx_ground_point(const gait_terrain *tr, double sn, double cs, double u, double p[2])
+{
+    double h = tr ? gait_terrain_height(tr, u, NULL) : 0.0;
+    p[0] = u * cs - h * sn;
+    p[1] = u * sn + h * cs;
+}
+
+/* The ground's surface from u0 to u1 along the incline as SVG points "x,y
+ * ...": both ends and every vertex of the terrain between (at most 20,000;
+ * the plane is its two ends). */
+static void gx_svg_ground(FILE *f, const gait_terrain *tr, double sn, double cs, double u0, double u1)
+{
+    double p[2];
+    long k, k0 = 0, k1 = -1;
+    gx_ground_point(tr, sn, cs, u0, p);
+    fprintf(f, "%.4f,%.4f", p[0], p[1]);
+    if (tr && tr->kind == GAIT_TERRAIN_POINTS) {
+        for (k = 0; k < tr->count && k < GAIT_TERRAIN_MAXPOINT; k++)
+            if (tr->x[k] > u0 && tr->x[k] < u1) {
+                gx_ground_point(tr, sn, cs, tr->x[k], p);
+                fprintf(f, " %.4f,%.4f", p[0], p[1]);
+            }
+    } else if (tr && tr->kind == GAIT_TERRAIN_ROUGH && tr->cell > 0.0) {
+        double a = ceil((u0 - tr->start) / tr->cell), b = floor((u1 - tr->start) / tr->cell);
+        if (a < 0.0) a = 0.0;
+        if (b > a + 20000.0) b = a + 20000.0;
+        if (b >= a) k0 = (long)a, k1 = (long)b;
+        for (k = k0; k <= k1; k++) {
+            gx_ground_point(tr, sn, cs, tr->start + (double)k * tr->cell, p);
+            fprintf(f, " %.4f,%.4f", p[0], p[1]);
+        }
+    }
+    gx_ground_point(tr, sn, cs, u1, p);
+    fprintf(f, " %.4f,%.4f", p[0], p[1]);
+}
+
 /* Writes the animation of the samples in tr: frames at o->fps over the time
  * the samples span, played in real time and looped (SMIL animation, which
  * browsers play; o->static_frame draws one frame without it). The camera
@@ -707,17 +748,33 @@ static int gx_write_svg(FILE *f, const gx_track *tr, const gx_meta *meta, const 
     }
     fputc('\n', f);
     /* ground: the slope through the origin (the model's ground), a tick every
-     * 0.5 m along it, over the whole path shown */
+     * 0.5 m along it, over the whole path shown; with a terrain, its profile
+     * drawn on the slope (docs/terrain.md) */
     xmin = x0 - 3.0;
     xmax = x0 + vx * dur + 3.0;
-    fprintf(f, "<polygon fill='#d9d4c7' points='%.3f,%.3f %.3f,%.3f %.3f,%.3f %.3f,%.3f'/>\n", xmin,
-            xmin * ci, xmax, xmax * ci, xmax, xmax * ci - 1.0, xmin, xmin * ci - 1.0);
-    fprintf(f, "<line x1='%.3f' y1='%.3f' x2='%.3f' y2='%.3f' stroke='#6d6552' stroke-width='0.012'/>\n",
-            xmin, xmin * ci, xmax, xmax * ci);
-    fprintf(f, "<path stroke='#6d6552' stroke-width='0.008' d='");
-    for (x = ceil(xmin / cs / 0.5) * 0.5; x * cs <= xmax; x += 0.5)
-        fprintf(f, "M%.3f,%.3fl%.3f,%.3f", x * cs, x * sn, 0.06 * sn, -0.06 * cs);
-    fprintf(f, "'/>\n");
+    if (meta->terrain && meta->terrain->kind != GAIT_TERRAIN_FLAT) {
+        double u0 = xmin / cs, u1 = xmax / cs, p[2];
+        fprintf(f, "<polygon fill='#d9d4c7' points='");
+        gx_svg_ground(f, meta->terrain, sn, cs, u0, u1);
+        fprintf(f, " %.3f,%.3f %.3f,%.3f'/>\n", xmax, xmax * ci - 1.5, xmin, xmin * ci - 1.5);
+        fprintf(f, "<polyline fill='none' stroke='#6d6552' stroke-width='0.012' points='");
+        gx_svg_ground(f, meta->terrain, sn, cs, u0, u1);
+        fprintf(f, "'/>\n<path stroke='#6d6552' stroke-width='0.008' d='");
+        for (x = ceil(u0 / 0.5) * 0.5; x <= u1; x += 0.5) {
+            gx_ground_point(meta->terrain, sn, cs, x, p);
+            fprintf(f, "M%.3f,%.3fl%.3f,%.3f", p[0], p[1], 0.06 * sn, -0.06 * cs);
+        }
+        fprintf(f, "'/>\n");
+    } else {
+        fprintf(f, "<polygon fill='#d9d4c7' points='%.3f,%.3f %.3f,%.3f %.3f,%.3f %.3f,%.3f'/>\n", xmin,
+                xmin * ci, xmax, xmax * ci, xmax, xmax * ci - 1.0, xmin, xmin * ci - 1.0);
+        fprintf(f, "<line x1='%.3f' y1='%.3f' x2='%.3f' y2='%.3f' stroke='#6d6552' stroke-width='0.012'/>\n",
+                xmin, xmin * ci, xmax, xmax * ci);
+        fprintf(f, "<path stroke='#6d6552' stroke-width='0.008' d='");
+        for (x = ceil(xmin / cs / 0.5) * 0.5; x * cs <= xmax; x += 0.5)
+            fprintf(f, "M%.3f,%.3fl%.3f,%.3f", x * cs, x * sn, 0.06 * sn, -0.06 * cs);
+        fprintf(f, "'/>\n");
+    }
 
     /* the figure, far leg first; each shape's points animated frame by frame */
     for (i = 0; i < GX_NSHAPE; i++) {

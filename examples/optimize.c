@@ -63,6 +63,7 @@
 #include "gaitcycle.h"       /* --track: the mean gait cycle of a candidate */
 #include "bovi2011_medium.h" /* --track: the experimental means and SDs it tracks */
 #include "outfile.h"
+#include "terrain_opt.h"     /* --terrain */
 
 #ifdef GAIT_MPI
 #include <mpi.h>
@@ -99,6 +100,8 @@ typedef struct options {
     int have_incline_deg;
     double incline_deg;      /* as given by --incline */
     gait_env env;
+    char *terrain_arg;       /* --terrain as given (NULL: flat); its profile is
+                                env.terrain, stored whole in the checkpoint */
     /* stopping and I/O (may be changed on --resume) */
     long gens;
     int have_target;
@@ -154,6 +157,9 @@ static void usage(FILE *f)
 "  --load KG             backpack mass, kg (default 0)\n"
 "  --speed V             target speed of J_vel, m/s (default 1.5)\n"
 "  --env KEY=VALUE       set any gait_env field (gait_env_set; SI units)\n"
+"  --terrain T           the ground's profile: flat, step:H@X, rough:A:L:SEED[:X0]\n"
+"                        or file:PATH (docs/terrain.md); the profile itself is\n"
+"                        stored in the checkpoint (a file is not read again)\n"
 "stopping and output:\n"
 "  --gens G              maximum generation number (default 1000)\n"
 "  --target-objective X  stop once the best objective is <= X\n"
@@ -328,7 +334,7 @@ static void parse_args(int argc, char **argv, options *o)
                 "--ipop-factor", "--load", "--log", "--max-calls", "--max-evals", "--max-time",
                 "--model", "--out", "--patience",
                 "--patience-tol", "--pop", "--restart-from", "--restarts", "--resume", "--seed",
-                "--sigma-rel", "--speed", "--speed-band", "--start", "--target-objective", "--threads",
+                "--sigma-rel", "--speed", "--speed-band", "--start", "--target-objective", "--terrain", "--threads",
                 "--tol-flat", "--tol-x", "--track", "--verify", "--verify-horizon", "--verify-multiplier"};
             size_t kk;
             for (kk = 0; kk < sizeof known / sizeof known[0]; kk++)
@@ -390,6 +396,12 @@ static void parse_args(int argc, char **argv, options *o)
             st = gait_env_set(&o->env, key, e + 1);
             if (st != GAIT_OK) die("--env: cannot set '%s'", val);
             if (!strcmp(key, "incline")) o->have_incline_deg = 0;
+            o->search_given = 1;
+        } else if (!strcmp(name, "--terrain")) {
+            int st = terrain_option(stderr, "optimize", val, &o->env.terrain);
+            if (st != 0) exit(st);
+            free(o->terrain_arg);
+            o->terrain_arg = o->env.terrain.kind != GAIT_TERRAIN_FLAT ? xstrdup(val) : NULL;
             o->search_given = 1;
         } else if (!strcmp(name, "--gens")) {
             if (parse_long(val, &l) || l < 0) die("bad --gens '%s'", val);
@@ -648,6 +660,10 @@ static void write_params(const char *path, const char *what, const double *x, co
                 r->t_fall, r->distance, r->heel_strikes);
         fprintf(f, "# env: incline %.17g rad, load %.17g kg, duration %.17g s, target_speed %.17g m/s\n",
                 env->incline, env->load, env->duration, env->target_speed);
+        if (env->terrain.kind != GAIT_TERRAIN_FLAT) {
+            char tb[160];
+            fprintf(f, "# terrain: %s\n", terrain_describe(&env->terrain, tb, sizeof tb));
+        }
         fputs(buf, f);
         finish_atomic(&of, path);
     }
@@ -677,6 +693,22 @@ static void put_result(FILE *f, const char *key, const gait_result *r)
             r->end_reason, r->end_status, r->distance, r->speed, r->heel_strikes,
             r->heel_strikes_leg[0], r->heel_strikes_leg[1], r->metabolic, r->hpe, r->steps,
             r->rejected, r->evals);
+}
+
+/* The terrain, when not flat: its --terrain text and the profile itself, so
+ * that --resume needs no file (a reader before terrain refuses these lines
+ * where it expects "end"). */
+static void put_terrain(FILE *f, const options *o)
+{
+    const gait_terrain *t = &o->env.terrain;
+    if (t->kind == GAIT_TERRAIN_FLAT) return;
+    fprintf(f, "terrain_arg %s\n", o->terrain_arg ? o->terrain_arg : "-");
+    fprintf(f, "terrain %ld %ld %a %a %a %lu\n", t->kind, t->count, t->amplitude, t->cell, t->start,
+            t->seed);
+    if (t->kind == GAIT_TERRAIN_POINTS) {
+        put_vec(f, "terrain_x", t->x, (int)t->count);
+        put_vec(f, "terrain_h", t->h, (int)t->count);
+    }
 }
 
 static void write_checkpoint(const state *s, const options *o)
@@ -752,6 +784,7 @@ static void write_checkpoint(const state *s, const options *o)
     fprintf(f, "track %d\n", o->track);
     fprintf(f, "reject %d %a %ld %ld %ld %ld %a %a %a\n", o->no_reject, s->rej_thr, s->rej_stopped,
             s->rej_gens, s->rej_inexact, s->rej_completed, s->sim_spent, s->sim_saved, s->calls_spent);
+    put_terrain(f, o);
     fprintf(f, "end\n");
     finish_atomic(&of, o->checkpoint);
 }
@@ -868,6 +901,37 @@ static void rd_result(reader *r, const char *key, gait_result *b)
     b->steps = rd_l(r);
     b->rejected = rd_l(r);
     b->evals = rd_l(r);
+}
+
+/* The terrain lines of put_terrain, if there (else the terrain is flat: the
+ * checkpoint's, not the command line's, as for every search option). */
+static void rd_terrain(reader *r, options *o)
+{
+    gait_terrain *t = &o->env.terrain;
+    char *str;
+    memset(t, 0, sizeof *t);
+    free(o->terrain_arg);
+    o->terrain_arg = NULL;
+    while (*r->p == ' ' || *r->p == '\n' || *r->p == '\t' || *r->p == '\r') r->p++;
+    if (r->bad || strncmp(r->p, "terrain_arg ", 12) != 0) return;
+    rd_key(r, "terrain_arg");
+    str = rd_rest(r);
+    if (strcmp(str, "-")) o->terrain_arg = str;
+    else free(str);
+    rd_key(r, "terrain");
+    t->kind = rd_l(r);
+    t->count = rd_l(r);
+    t->amplitude = rd_d(r);
+    t->cell = rd_d(r);
+    t->start = rd_d(r);
+    t->seed = (unsigned long)rd_u64(r);
+    if (!r->bad && t->kind == GAIT_TERRAIN_POINTS && (t->count < 1 || t->count > GAIT_TERRAIN_MAXPOINT))
+        rd_fail(r, "terrain");
+    if (!r->bad && t->kind == GAIT_TERRAIN_POINTS) {
+        rd_vec(r, "terrain_x", t->x, (int)t->count);
+        rd_vec(r, "terrain_h", t->h, (int)t->count);
+    }
+    if (!r->bad && gait_terrain_invalid(t, NULL, NULL)) rd_fail(r, "terrain");
 }
 
 /* Loads a checkpoint into o (search options) and s (everything else). */
@@ -1134,6 +1198,7 @@ static int load_checkpoint(const char *path, options *o, state *s)
         o->no_reject = 1;
         s->rej_thr = HUGE_VAL;
     }
+    rd_terrain(&r, o);
     rd_key(&r, "end");
     free(buf);
     return r.bad ? -1 : 0;
@@ -1793,6 +1858,7 @@ static void print_command(FILE *f, const char *argv0, const options *o, const st
     fprintf(f, " --from %s", o->from_default ? "default" : "guess");
     if (o->start_file) { fputs(" --start ", f); shell_quote(f, o->start_file); }
     if (o->model_file) { fputs(" --model ", f); shell_quote(f, o->model_file); }
+    if (o->terrain_arg) { fputs(" --terrain ", f); shell_quote(f, o->terrain_arg); }
     fprintf(f, " --seed %" PRIu64 " --pop %d --sigma-rel %s --gens %ld", o->seed, s->lambda0,
             fmt_exact(b1, sizeof b1, o->sigma_rel), o->gens);
     if (o->restarts > 0)
@@ -2064,6 +2130,7 @@ static void verify_env(const options *o, gait_env *v)
     v->load = o->env.load;
     v->duration = o->env.duration;
     v->target_speed = o->env.target_speed;
+    v->terrain = o->env.terrain;
 }
 
 /* Re-evaluates the new best under the verifying env; it becomes the verified
@@ -2257,6 +2324,11 @@ int main(int argc, char **argv)
     printf("start: %s%s%s, sigma-rel %g\n", o.from_default ? "default" : "guess",
            o.start_file ? " + " : "", o.start_file ? o.start_file : "", o.sigma_rel);
     if (o.model_file) printf("model: %s (gait_spec over model.md's)\n", o.model_file);
+    if (o.env.terrain.kind != GAIT_TERRAIN_FLAT) {
+        char tb[160];
+        printf("terrain: %s (%s)\n", terrain_describe(&o.env.terrain, tb, sizeof tb),
+               o.terrain_arg ? o.terrain_arg : "from the checkpoint");
+    }
     if (o.track)
         printf("track: %s of Bovi 2011 medium: the objective below is the tracking objective + 500000 J_fail "
                "+ 50 J_vel (a start, not a prediction)\n", o.track == TRACK_ALL ? "angles, moments and GRF"
@@ -2663,7 +2735,7 @@ int main(int argc, char **argv)
 
     buffers_free(&b);
     cmaes_free(&s.es);
-    free(o.start_file); free(o.model_file); free(o.saved_out); free(o.saved_log);
+    free(o.start_file); free(o.model_file); free(o.terrain_arg); free(o.saved_out); free(o.saved_log);
     free(o.saved_verify);
     return rc;
 }

@@ -45,6 +45,7 @@
 #include "bovi2011_speeds.h" /* and bovi2011_medium.h */
 #include "emg_onoff.h"
 #include "outfile.h"
+#include "terrain_opt.h"
 
 #define BASAL_W_PER_KG 1.51     /* model.md sec. 10 */
 #define PAPER_MET_W_PER_KG 3.91 /* the paper's normal walking, incl. basal */
@@ -139,6 +140,7 @@ typedef struct options {
     const char *csv, *svg, *timing_svg;
     char *timing_default;    /* owned: --svg with _timing.svg */
     const bovi_band *band;   /* the reference data (--band) */
+    const char *terrain;     /* --terrain (NULL: flat; terrain_opt.h) */
     double duration, incline_deg, load, speed, force_threshold;
     int have_duration, have_speed, quiet;
 } options;
@@ -147,7 +149,7 @@ static void usage(FILE *out)
 {
     fprintf(out,
             "usage: walk [--params FILE] [--model FILE] [--duration S] [--incline DEG] [--load KG]\n"
-            "            [--speed M/S] [--band NAME] [--csv FILE] [--svg FILE]\n"
+            "            [--speed M/S] [--terrain T] [--band NAME] [--csv FILE] [--svg FILE]\n"
             "            [--timing-svg FILE] [--force-threshold F] [--quiet]\n"
             "  --params FILE  \"name value\" lines over gait_params_default()\n"
             "  --model FILE   \"name value\" lines over gait_spec_default() (the\n"
@@ -155,6 +157,8 @@ static void usage(FILE *out)
             "  --duration S   simulated time (default: gait_env_default, 10 s)\n"
             "  --incline DEG  ground slope, uphill + (default 0)\n"
             "  --load KG      backpack mass (default 0)\n"
+            "  --terrain T    the ground's profile: flat, step:H@X, rough:A:L:SEED[:X0]\n"
+            "                 or file:PATH (docs/terrain.md)\n"
             "  --speed M/S    target speed of the objective's J_vel\n"
             "                 (default: gait_env_default, 1.5 m/s)\n"
             "  --band NAME    the Bovi et al. 2011 speed to compare with: very_slow\n"
@@ -217,6 +221,7 @@ static int parse_args(int argc, char **argv, options *o)
         }
         if (!strcmp(a, "--params")) o->params_file = argv[++i];
         else if (!strcmp(a, "--model")) o->model_file = argv[++i];
+        else if (!strcmp(a, "--terrain")) o->terrain = argv[++i];
         else if (!strcmp(a, "--csv")) o->csv = argv[++i];
         else if (!strcmp(a, "--svg")) o->svg = argv[++i];
         else if (!strcmp(a, "--timing-svg")) o->timing_svg = argv[++i];
@@ -546,11 +551,14 @@ static const char *end_reason_text(const gait_result *res)
 static void print_run(const options *o, const gait_env *env, const gait_result *res,
                       double wall)
 {
+    char tb[160];
     printf("gait %s walk: %s, incline %.3g deg, load %.3g kg, duration %.3g s, "
-           "target %.3g m/s%s%s\n",
+           "target %.3g m/s%s%s%s%s\n",
            gait_version(), o->params_file ? o->params_file : "gait_params_default()",
            env->incline * GC_RAD2DEG, env->load, env->duration, env->target_speed,
-           o->model_file ? ", model " : "", o->model_file ? o->model_file : "");
+           o->model_file ? ", model " : "", o->model_file ? o->model_file : "",
+           env->terrain.kind != GAIT_TERRAIN_FLAT ? ", terrain " : "",
+           env->terrain.kind != GAIT_TERRAIN_FLAT ? terrain_describe(&env->terrain, tb, sizeof tb) : "");
     printf("\nrun\n");
     printf("  end               %s at t = %.4f s", end_reason_text(res), res->t_end);
     if (res->end_reason == GAIT_END_INTEGRATOR || res->end_reason == GAIT_END_BUDGET)
@@ -1156,14 +1164,19 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* Returns 0, EXIT_USAGE (a bad option or environment) or EXIT_FILE (a
+ * --terrain file that cannot be read or parsed); message printed. */
 static int make_env(const options *o, gait_env *env)
 {
+    int st;
     gait_env_default(env);
     if (o->have_duration) env->duration = o->duration;
     if (o->have_speed) env->target_speed = o->speed;
     env->incline = o->incline_deg / GC_RAD2DEG;
     env->load = o->load;
-    if (env_error(stderr, "walk", env)) return -1;
+    if (o->terrain && (st = terrain_option(stderr, "walk", o->terrain, &env->terrain)) != 0)
+        return st == 3 ? EXIT_FILE : EXIT_USAGE;
+    if (env_error(stderr, "walk", env)) return EXIT_USAGE;
     return 0;
 }
 
@@ -1196,7 +1209,7 @@ int main(int argc, char **argv)
     st = parse_args(argc, argv, &o);
     if (st) return st > 0 ? 0 : EXIT_USAGE;
     if ((st = load_params(&o, params)) != 0 || (st = load_model(&o, &spec, &has_model)) != 0 ||
-        (st = make_env(&o, &env) ? EXIT_USAGE : 0) != 0) {
+        (st = make_env(&o, &env)) != 0) {
         free(o.timing_default);
         return st;
     }

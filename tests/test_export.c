@@ -348,7 +348,7 @@ static long count(const char *s, const char *what)
 
 static void check_svg(const gx_track *tr)
 {
-    gx_meta meta = {"test \"gait\"", 0.05, 8.0, 100.0};
+    gx_meta meta = {"test \"gait\"", 0.05, 8.0, 100.0, NULL};
     gx_svg_opts o;
     FILE *f = tmpfile();
     char *s, *v;

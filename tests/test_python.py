@@ -378,6 +378,41 @@ check(set(frames[0]) == set(gait.FRAME_KEYS), "FRAME_KEYS documents every frame 
 check(gait.Model().body_mass() == 80.0 and gait.Model().set("body.trunk.mass", 63.5).body_mass() == 90.0,
       "Model.body_mass")
 
+# terrain (docs/terrain.md): the layout, the same bits as the tool, named errors
+check(ctypes.sizeof(gait.Terrain) * 1 < ctypes.sizeof(gait.Env), "Env holds a Terrain")
+e_t = gait.env(duration=3.0, terrain="step:0@1.5")
+check(e_t.terrain.kind == gait.TERRAIN_POINTS and e_t.terrain.count == 2, "terrain('step:0@1.5')")
+check(gait.evaluate(env=e_t)["objective"] == gait.evaluate(env=gait.env(duration=3.0))["objective"],
+      "a step of 0: the level bits")
+rt = gait.evaluate(env=gait.env(terrain="step:-0.1@5"))
+jt = json.loads(tool("eval", "--terrain", "step:-0.1@5", "--json").stdout)
+check(rt["objective"].hex() == float(jt["objective"]).hex() and rt["end"] == "fall",
+      "a 10 cm step-down: the tool's bits, a fall")
+with open(os.path.join(build, "tmp_terrain.txt"), "w") as tf:
+    tf.write("0 0\n1 0.02\n0.5 0\n")
+try:
+    gait.terrain("file:" + os.path.join(build, "tmp_terrain.txt"))
+    check(False, "an unsorted terrain file raises")
+except gait.TerrainError as err:
+    check(err.line == 3 and err.reason.startswith("x not above") and "tmp_terrain.txt:3:" in str(err),
+          "TerrainError: the file, the line and the reason: %s" % err)
+os.remove(os.path.join(build, "tmp_terrain.txt"))
+for bad in ("step:1", "rough:0.1:0:3", "hills"):
+    try:
+        gait.terrain(bad)
+        check(False, "terrain(%r) raises" % bad)
+    except gait.TerrainError as err:
+        check(err.line == 0 and err.reason, "TerrainError for %r: %s" % (bad, err))
+h, sl = gait.terrain_height(gait.terrain_points("0 0\n2 0.05\n"), 0.5)
+check(abs(h - 0.0125) < 1e-15 and abs(sl - 0.025) < 1e-15, "terrain_height between points")
+bad_env = gait.env(terrain="step:-0.1@5")
+bad_env.terrain.x[1] = 4.0
+try:
+    gait.evaluate(env=bad_env)
+    check(False, "an invalid terrain raises")
+except gait.GaitError as err:
+    check("terrain.x[1] = 4 is outside" in str(err), "the invalid terrain field is named: %s" % err)
+
 # lists, or NumPy arrays when NumPy is installed
 arr = gait.frames_to_arrays(frames)
 try:
