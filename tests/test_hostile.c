@@ -32,6 +32,7 @@
 #include "fuzz/check_eval.h"
 #include "fuzz/check_parse.h"
 #include "fuzz/check_spec.h"
+#include "fuzz/check_terrain.h"
 
 /* Size of the gait_eval sweep (random part) and of the step-level sweep. */
 #define SWEEP_RUNS 12000
@@ -1675,7 +1676,8 @@ static long replay_dir(const char *dir, int which, failure_log *fl)
         if (de->d_name[0] == '.') continue;
         if (!w) w = strncmp(de->d_name, "eval", 4) == 0 ? 'e'
                     : strncmp(de->d_name, "parse", 5) == 0 ? 'p'
-                    : strncmp(de->d_name, "spec", 4) == 0 ? 's' : 0;
+                    : strncmp(de->d_name, "spec", 4) == 0 ? 's'
+                    : strncmp(de->d_name, "terrain", 7) == 0 ? 't' : 0;
         if (!w) continue;
         snprintf(path, sizeof path, "%s/%s", dir, de->d_name);
         f = fopen(path, "rb");
@@ -1688,6 +1690,7 @@ static long replay_dir(const char *dir, int which, failure_log *fl)
         if (data && fread(data, 1, (size_t)len, f) == (size_t)len) {
             why = w == 'e' ? check_eval_input(data, (size_t)len)
                   : w == 's' ? check_spec_input(data, (size_t)len)
+                  : w == 't' ? check_terrain_input(data, (size_t)len)
                              : check_parse_input(data, (size_t)len);
             if (why && failure_add(fl, why)) printf("  replay %s: %s\n", path, why);
             files++;
@@ -1707,12 +1710,13 @@ static void test_fuzz_replay(void)
     } dirs[] = {{"tests/fuzz/regress", 0},
                 {"tests/fuzz/corpus/eval", 'e'},
                 {"tests/fuzz/corpus/parse", 'p'},
-                {"tests/fuzz/corpus/spec", 's'}};
+                {"tests/fuzz/corpus/spec", 's'},
+                {"tests/fuzz/corpus/terrain", 't'}};
     failure_log fl;
-    long n[4];
+    long n[5];
     int i;
     memset(&fl, 0, sizeof fl);
-    for (i = 0; i < 4; i++) {
+    for (i = 0; i < 5; i++) {
         char path[256];
         n[i] = replay_dir(dirs[i].dir, dirs[i].which, &fl);
         if (n[i] < 0) { /* run from build/ or tests/? */
@@ -1722,11 +1726,11 @@ static void test_fuzz_replay(void)
     }
     failure_report(&fl, "fuzz replay");
     CHECK(failure_total(&fl) == 0);
-    if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[3] < 0)
+    if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[3] < 0 || n[4] < 0)
         printf("info: fuzz replay: tests/fuzz not found from the working directory, skipped\n");
     else
-        printf("info: fuzz replay: %ld regression inputs, %ld + %ld + %ld seed inputs (eval, parse, "
-               "spec), %ld failures\n", n[0], n[1], n[2], n[3], failure_total(&fl));
+        printf("info: fuzz replay: %ld regression inputs, %ld + %ld + %ld + %ld seed inputs (eval, parse, "
+               "spec, terrain), %ld failures\n", n[0], n[1], n[2], n[3], n[4], failure_total(&fl));
 }
 
 /* ------------------------------------------------------------- suite */

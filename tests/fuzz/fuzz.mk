@@ -1,7 +1,7 @@
 # tests/fuzz/fuzz.mk - the libFuzzer targets (docs/hardening.md); included
 # from the Makefile (GNU make).
 #
-#   make fuzz-build       $(BUILD)/fuzz/fuzz_eval, fuzz_parse and fuzz_spec
+#   make fuzz-build       $(BUILD)/fuzz/fuzz_eval, fuzz_parse, fuzz_spec and fuzz_terrain
 #   make fuzz             builds them, then runs each for FUZZ_SECONDS (60) s
 #   make fuzz FUZZ_SECONDS=600 FUZZ_OPTIONS='-rss_limit_mb=4096'
 #   make check-fuzz       each for FUZZ_CHECK_SECONDS (10) s, part of make
@@ -23,7 +23,7 @@ FUZZ_CFLAGS ?= -g -O2
 FUZZ_SANITIZE ?= -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 FUZZ_OPTIONS ?=
 FUZZ_DIR = $(BUILD)/fuzz
-FUZZ_TARGETS := eval parse spec
+FUZZ_TARGETS := eval parse spec terrain
 FUZZ_CHECK_SECONDS ?= 10
 FUZZ_LIB_SRC := $(sort $(wildcard src/*.c))
 FUZZ_DEPS := gait.h $(wildcard src/*.h src/*.def) $(wildcard tests/fuzz/*.h)
@@ -43,6 +43,9 @@ $(FUZZ_DIR)/parse.dict: tests/fuzz/parse.dict src/params.def src/env_fields.def
 	{ cat tests/fuzz/parse.dict; \
 	  sed -n 's/^X(\([A-Za-z0-9_]*\),.*/"\1 "/p' src/params.def; \
 	  sed -n 's/^E(\([a-z_0-9]*\),.*/"\1="/p' src/env_fields.def; } > $@
+$(FUZZ_DIR)/terrain.dict: tests/fuzz/terrain.dict
+	@mkdir -p $(@D)
+	cp tests/fuzz/terrain.dict $@
 $(FUZZ_DIR)/spec.dict: tests/fuzz/spec.dict src/spec_fields.def
 	@mkdir -p $(@D)
 	{ cat tests/fuzz/spec.dict; sed -n 's/^F("\([^"]*\)".*/"\1 "/p' src/spec_fields.def; } > $@
