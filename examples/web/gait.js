@@ -160,6 +160,21 @@
       }
     }
     const preset = Number($('preset').value);
+    /* the terrain first, through the same text buffer: a --terrain form, or
+     * "x h" pairs separated by ';' (the lines of a file) */
+    const tval = $('terrain') ? $('terrain').value.trim() : '';
+    const ttext = new TextEncoder().encode(tval === 'flat' ? '' : tval.replace(/;/g, '\n'));
+    if (ttext.length > ex.web_text_cap()) {
+      setStatus('Bad input: the terrain is longer than ' + ex.web_text_cap() + ' bytes.', 'bad');
+      return;
+    }
+    new Uint8Array(ex.memory.buffer, ex.web_text(), ttext.length).set(ttext);
+    if (ex.web_terrain(ttext.length) !== ST.OK) {
+      const line = ex.web_terrain_line();
+      setStatus('Bad input: the terrain' + (line > 0 ? ', point ' + line : '') + ': ' +
+        cstr(ex.web_terrain_why()) + '. Nothing was run.', 'bad');
+      return;
+    }
     const text = new TextEncoder().encode($('paramtext').value);
     if (text.length > ex.web_text_cap()) {
       setStatus('Bad input: the parameter file is longer than ' + ex.web_text_cap() + ' bytes.', 'bad');
@@ -199,10 +214,11 @@
       return;
     }
     run = {
-      isDefault: preset === 0 && text.length === 0 && modelIsDefault(mv) &&
+      isDefault: preset === 0 && text.length === 0 && modelIsDefault(mv) && ttext.length === 0 &&
         [incline, v.load, v.speed, v.duration, integrator].every((x, k) => x === defaultEnv[k]),
       simTarget: 0, lastTs: null, computeMs: 0, done: false,
       label: cstr(ex.web_preset_name(preset)) + (text.length ? ' + parameter file' : '') +
+        (ttext.length ? ' on terrain ' + (tval.includes(';') ? '(points)' : tval) : '') +
         (modelIsDefault(mv) ? '' : ' (model: ' + modelLabel(mv) + ')')
     };
     drawCycle();
@@ -325,12 +341,26 @@
     g.clearRect(0, 0, W, H);
     g.fillStyle = '#fbfbf8';
     g.fillRect(0, 0, W, H);
-    /* ground: the line through the origin along (cos, sin), ticks every 0.5 m */
+    /* ground: the line through the origin along (cos, sin), ticks every 0.5 m;
+     * on a terrain its profile h(u) drawn on that line (u t + h n), sampled
+     * every pixel (docs/terrain.md) */
     const half = W / s;
     const a0 = along - half, a1 = along + half;
+    const terr = ex.web_has_terrain();
+    const gp = (u) => {
+      const h = terr ? ex.web_ground(u) : 0;
+      return [u * ct - h * st, u * st + h * ct];
+    };
+    const profile = () => {
+      const n = terr ? Math.ceil((a1 - a0) * s) : 1;
+      for (let i = 0; i <= n; i++) {
+        const p = gp(a0 + (a1 - a0) * i / n);
+        if (i === 0) g.moveTo(X(p[0]), Y(p[1]));
+        else g.lineTo(X(p[0]), Y(p[1]));
+      }
+    };
     g.beginPath();
-    g.moveTo(X(a0 * ct), Y(a0 * st));
-    g.lineTo(X(a1 * ct), Y(a1 * st));
+    profile();
     g.lineTo(X(a1 * ct), H + 10);
     g.lineTo(X(a0 * ct), H + 10);
     g.closePath();
@@ -339,13 +369,12 @@
     g.strokeStyle = '#8a7f6a';
     g.lineWidth = 2;
     g.beginPath();
-    g.moveTo(X(a0 * ct), Y(a0 * st));
-    g.lineTo(X(a1 * ct), Y(a1 * st));
+    profile();
     g.stroke();
     g.fillStyle = '#6b624f';
     g.font = '11px Helvetica, Arial, sans-serif';
     for (let m = Math.ceil(a0 * 2) / 2; m <= a1; m += 0.5) {
-      const x = m * ct, y = m * st;
+      const [x, y] = gp(m);
       g.beginPath();
       g.moveTo(X(x), Y(y));
       g.lineTo(X(x + 0.04 * st), Y(y - 0.04 * ct));

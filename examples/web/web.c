@@ -2,8 +2,9 @@
  * web.c - the WebAssembly face of gait for the browser page (examples/web/).
  *
  * A thin shim over the step API: set a run up (preset or pasted parameter
- * file, incline, load, target speed, duration, integrator, and the model's
- * sliders: a gait_spec built from gait_spec_default with a few edits, run by
+ * file, incline, load, target speed, duration, integrator, the terrain
+ * (web_terrain: a --terrain form or "x h" lines, docs/terrain.md), and the
+ * model's sliders: a gait_spec built from gait_spec_default with a few edits, run by
  * gait_sim_init_spec), advance it by a
  * chunk of simulated time, and read one flat array of doubles (the "frame")
  * with what the page draws and prints. While it advances it records the
@@ -285,8 +286,9 @@ static void fill_frame(const gait_frame *f)
         frame_out[F_MODE_R + L] = f->mode[L];
     }
 
-    /* GRF per foot, drawn from the force-weighted mean of its contact points */
-    gait_contact(m, f->q, f->qd, force, point);
+    /* GRF per foot, drawn from the force-weighted mean of its contact points
+     * (on the run's terrain) */
+    gait_contact_terrain(m, &sim.env.terrain, f->q, f->qd, force, point, NULL);
     for (L = 0; L < 2; L++) {
         double w0 = force[2 * L][1], w1 = force[2 * L + 1][1], w = w0 + w1;
         double *g = frame_out + F_GRF + 4 * L;
@@ -304,6 +306,54 @@ static void fill_frame(const gait_frame *f)
     memcpy(frame_out + F_Q, f->q, sizeof f->q);
     memcpy(frame_out + F_MOMENT, f->moment, sizeof f->moment);
 }
+
+/* ------------------------------------------------------------- terrain */
+
+static gait_terrain terrain_next; /* the terrain of the next web_setup */
+static const char *terrain_why;
+static int terrain_line;
+
+/* 1 if [s, s + n) starts with the word w. */
+static int starts(const char *s, int n, const char *w)
+{
+    int k = (int)strlen(w);
+    return n >= k && !memcmp(s, w, (size_t)k);
+}
+
+/* The terrain of the next web_setup from text_len bytes of web_text(): a
+ * --terrain form (flat, step:H@X, rough:A:L:SEED[:X0]) or "x h" lines (what
+ * a file holds); empty = flat. Returns GAIT_OK, or GAIT_EPARSE with the
+ * reason in web_terrain_why() and, for lines, the line in
+ * web_terrain_line(); on error the next terrain is left as it was. */
+WEB_EXPORT(web_terrain) int web_terrain(int text_len)
+{
+    char form[256];
+    int n = text_len;
+    terrain_why = NULL;
+    terrain_line = 0;
+    if (n < 0 || n > TEXT_CAP) return GAIT_EINVAL;
+    while (n > 0 && (text_in[n - 1] == '\n' || text_in[n - 1] == ' ' || text_in[n - 1] == '\r')) n--;
+    if (n == 0) {
+        memset(&terrain_next, 0, sizeof terrain_next);
+        return GAIT_OK;
+    }
+    if (starts(text_in, n, "flat") || starts(text_in, n, "step:") || starts(text_in, n, "rough:")) {
+        if (n >= (int)sizeof form) {
+            terrain_why = "a terrain form is one short line";
+            return GAIT_EPARSE;
+        }
+        memcpy(form, text_in, (size_t)n);
+        form[n] = '\0';
+        return gait_terrain_set(&terrain_next, form, &terrain_why);
+    }
+    return gait_terrain_parse(text_in, (size_t)n, &terrain_next, &terrain_line, &terrain_why);
+}
+WEB_EXPORT(web_terrain_why) const char *web_terrain_why(void) { return terrain_why ? terrain_why : ""; }
+WEB_EXPORT(web_terrain_line) int web_terrain_line(void) { return terrain_line; }
+/* The ground's height (m) at u m along the incline under the run set up. */
+WEB_EXPORT(web_ground) double web_ground(double u) { return gait_terrain_height(&sim.env.terrain, u, NULL); }
+/* 1 if the run set up is on a terrain (not the plane). */
+WEB_EXPORT(web_has_terrain) int web_has_terrain(void) { return sim.env.terrain.kind != GAIT_TERRAIN_FLAT; }
 
 /* ------------------------------------------------------------- exports */
 
@@ -397,7 +447,7 @@ WEB_EXPORT(web_set_model) int web_set_model(double plantar, double dorsi, double
 /* Sets a run up: preset i's design vector, then text_len bytes of web_text()
  * parsed over it (0 = none), in preset i's environment with incline (rad),
  * load (kg), target speed (m/s), duration (s) and integrator (GAIT_ODE_DOPRI5
- * or GAIT_ODE_RKC) replaced. Returns GAIT_OK, GAIT_EPARSE (line in
+ * or GAIT_ODE_RKC) replaced, on the terrain of the last web_terrain. Returns GAIT_OK, GAIT_EPARSE (line in
  * web_parse_line(), the reason in web_parse_why()) or GAIT_EINVAL (an invalid
  * environment names its field in web_env_field(), with web_env_range(); an
  * invalid model in web_model_field(), with web_model_range()), with the model
@@ -425,6 +475,7 @@ WEB_EXPORT(web_setup) int web_setup(int preset, int text_len, double incline, do
     env.target_speed = target_speed;
     env.duration = duration;
     env.integrator = integrator;
+    env.terrain = terrain_next;
     env_field = gait_env_invalid(&env, &env_range);
     gait_preset_spec(preset, &spec); /* model.md's, or the deficit preset's */
     spec.mtu[GAIT_M_SOL].fmax *= model_set[MS_PLANTAR];

@@ -8,7 +8,9 @@
  *     native build's bits (objective_hex of NATIVE_TXT, tests/web/native.c),
  *     the model sliders moved (web_set_model 0.6, 0.8, 30) native's
  *     model_objective_hex, and back at the defaults the default bits again;
- *     sliders out of range are refused; no WASI import is called.
+ *     sliders out of range are refused; on the terrain "step:-0.1@5"
+ *     (web_terrain) native's terrain_objective_hex, a fall; a bad terrain
+ *     refused with its reason; no WASI import is called.
  *  2. The page's own script (gait.js, inline in the page) against a stub DOM
  *     (elements that hold value and textContent, a canvas context that
  *     accepts every call): opened as gait.html#fast it runs the default gait
@@ -71,6 +73,26 @@ async function moduleTests() {
   check(runOnce(defaults).hex === d.hex, 'back at the defaults: the default bits');
   check(ex.web_set_model(0.1, 1, 20) === -1 && ex.web_set_model(1, 1, 9) === -1 &&
         ex.web_set_model(NaN, 1, 20) === -1, 'sliders out of range refused');
+  const cstr = (ptr) => {
+    const b = new Uint8Array(ex.memory.buffer, ptr);
+    let n = 0;
+    while (b[n]) n++;
+    return new TextDecoder().decode(b.subarray(0, n));
+  };
+  const putText = (t) => {
+    const u = new TextEncoder().encode(t);
+    new Uint8Array(ex.memory.buffer, ex.web_text(), u.length).set(u);
+    return u.length;
+  };
+  check(ex.web_terrain(putText('step:-0.1@5')) === 0, 'web_terrain step:-0.1@5');
+  const t = runOnce(defaults);
+  check(t.hex === native.terrain_objective_hex && frame()[2] === 2,
+    'terrain run: wasm ' + t.hex + ', native ' + native.terrain_objective_hex + ', end ' + frame()[2]);
+  check(ex.web_terrain(putText('step:1')) === -7 && /a step is/.test(cstr(ex.web_terrain_why())),
+    'a bad terrain form refused: ' + cstr(ex.web_terrain_why()));
+  check(ex.web_terrain(putText('0 0\n1 0.01\n0.5 0')) === -7 && ex.web_terrain_line() === 3,
+    'unsorted points refused at line 3');
+  check(ex.web_terrain(0) === 0 && runOnce(defaults).hex === d.hex, 'flat again: the default bits');
   check(calls.length === 0, 'no WASI calls: ' + calls.join());
 }
 
@@ -134,8 +156,20 @@ function pageTests() {
         console.log('check_web_node: model run: ' + status());
         el('m-reset').listeners.click();
         check(el('m-plantar').value === '100' && el('m-limit').value === '20', 'reset to model.md\'s');
-        check(errors.length === 0, 'no exceptions: ' + errors.join('; '));
-        resolve();
+        /* a terrain: labelled, drawn (no exception), the default gait falls */
+        check(el('terrain').value === 'flat', 'the terrain input starts flat');
+        el('terrain').value = 'step:1';
+        el('run').listeners.click();
+        check(/^Bad input: the terrain: a step is step:H@X/.test(status()), 'a bad terrain: ' + status());
+        el('terrain').value = 'step:-0.1@5';
+        el('run').listeners.click();
+        check(/on terrain step:-0.1@5/.test(status()), 'the terrain in the status line: ' + status());
+        waitFor(ended, () => {
+          check(/^Fell/.test(status()), 'on a 10 cm step-down the default gait falls: ' + status());
+          el('terrain').value = 'flat';
+          check(errors.length === 0, 'no exceptions: ' + errors.join('; '));
+          resolve();
+        });
       });
     });
   });

@@ -15,6 +15,11 @@
  *                   dorsiflexion); gait_eval_spec of that spec must give the
  *                   same bits (exit 1 if not) and they must differ from the
  *                   default's
+ *   terrain_objective_hex, terrain_end_reason  the default gait on a 10 cm
+ *                   step down at 5 m (web_terrain "step:-0.1@5"): gait_eval
+ *                   on that terrain must give the same bits (exit 1 if not),
+ *                   and it falls; a bad terrain form and an unsorted "x h"
+ *                   text are refused with their reason (and line)
  *   rebound_*       a gait whose right heel lands again before the left one
  *                   lands (docs/runs/decline5.txt at -5 deg, a gait of model
  *                   version 1 run on incline5's preset model, read from the
@@ -47,6 +52,9 @@ double web_eval_default(void);
 int web_preset_env(int i);
 int web_set_model(double plantar, double dorsi, double dorsi_limit);
 double web_model_default(int k);
+int web_terrain(int text_len);
+const char *web_terrain_why(void);
+int web_terrain_line(void);
 
 enum { F_END_REASON = 2, F_OBJ = 4, F_HS_R = 11, F_HS_L = 12, F_INCLINE = 19, F_LOAD,
        F_TARGET, F_DURATION, F_INTEGRATOR = 30 };
@@ -227,6 +235,34 @@ int main(void)
         if (bits(r.objective) != bits(mobj) || bits(mobj) == bits(obj)) {
             fprintf(stderr, "native: the model run %016llx, gait_eval_spec %016llx, default %016llx\n",
                     bits(mobj), bits(r.objective), bits(obj));
+            return 1;
+        }
+    }
+    /* the terrain: a form, the run on it against gait_eval, errors */
+    {
+        static const char step[] = "step:-0.1@5", bad[] = "step:1", unsorted[] = "0 0\n1 0.01\n0.5 0\n";
+        double p[GAIT_NPARAM], tobj;
+        gait_env env;
+        gait_result r;
+        int ok;
+        web_preset_env(0);
+        memcpy(web_text(), step, sizeof step - 1);
+        ok = web_terrain((int)sizeof step - 1) == GAIT_OK &&
+             web_setup(0, 0, f[F_INCLINE], f[F_LOAD], f[F_TARGET], f[F_DURATION], (int)f[F_INTEGRATOR]) == GAIT_OK;
+        while (ok && !web_advance(0.05)) {}
+        tobj = f[F_OBJ];
+        printf("terrain_objective_hex %016llx\nterrain_end_reason %d\n", bits(tobj), (int)f[F_END_REASON]);
+        gait_preset(0, p, &env);
+        gait_terrain_step(&env.terrain, -0.1, 5.0);
+        gait_eval(p, &env, &r);
+        memcpy(web_text(), bad, sizeof bad - 1);
+        ok = ok && web_terrain((int)sizeof bad - 1) == GAIT_EPARSE && !strncmp(web_terrain_why(), "a step is", 9);
+        memcpy(web_text(), unsorted, sizeof unsorted - 1);
+        ok = ok && web_terrain((int)sizeof unsorted - 1) == GAIT_EPARSE && web_terrain_line() == 3;
+        ok = ok && web_terrain(0) == GAIT_OK; /* back to flat */
+        if (!ok || bits(r.objective) != bits(tobj) || r.end_reason != GAIT_END_FALL) {
+            fprintf(stderr, "native: the terrain run %016llx, gait_eval %016llx (end %d), or its errors\n",
+                    bits(tobj), bits(r.objective), r.end_reason);
             return 1;
         }
     }
