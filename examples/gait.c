@@ -4,6 +4,8 @@
  *   gait eval       objective, its terms and the gait summary of a gait
  *   gait simulate   a trajectory: CSV, OpenSim .mot / .sto, animated SVG
  *   gait presets    list the shipped gaits, show or evaluate them
+ *   gait robustness the largest step, rough ground, strength change and push
+ *                   a gait walks through (examples/robustness.h)
  *   gait optimize   CMA-ES (runs gait-optimize, the optimiser example)
  *   gait report     gait-cycle comparison and figures (runs gait-walk)
  *   gait version    library version and struct sizes
@@ -38,6 +40,7 @@
 #include "measures.h"
 #include "outfile.h"
 #include "terrain_opt.h"
+#include "robustness.h"
 
 #define EXIT_FELL 1
 #define EXIT_USAGE 2
@@ -988,6 +991,223 @@ static const char stability_help[] =
 #define STABLE_MULT 0.95
 #define STABLE_SPREAD 0.10
 #define EXIT_NOT_SHOWN 6 /* walks the cap, but the multiplier is not shown converged below STABLE_MULT */
+
+/* ============================================================= robustness */
+
+static const char robustness_help[] =
+"usage: gait robustness [options]\n"
+"  How much a gait takes off the plane before it falls (docs/terrain.md,\n"
+"  examples/robustness.h), each by doubling the size until a run falls, then\n"
+"  bisection: the largest step down and up it walks --past s beyond, met by\n"
+"  one leg and by the other (its edge just before where the level run's next\n"
+"  heel lands, 3/4 of the way from the stance foot's ball, for the first step\n"
+"  after --settle s and the one after it); the largest rough-ground amplitude\n"
+"  A (heights in [-A, A] every --cell m\n"
+"  from that heel strike) walked --rough-walk s, for --seeds seeds (smallest,\n"
+"  median); the largest change of every F_max by one factor, down and up,\n"
+"  walked --settle + --past s; and the largest 0.1 s forward and backward push\n"
+"  at mid-stance (as gait stability). Walking is not monotone in a\n"
+"  perturbation's size: each figure is one boundary, with the smallest size\n"
+"  found to fail beside it. About a minute for a shipped gait.\n"
+"  --settle S         level walking first (default 5)\n"
+"  --past S           walked after a step or with a strength change (30)\n"
+"  --rough-walk S     walked on rough ground (60)\n"
+"  --cell M           rough ground's vertex spacing (0.25)\n"
+"  --seeds N          rough ground's seeds 1..N, N <= 16 (5)\n"
+"  --tol-step M       step bisection (0.005); --tol-rough M (0.0005);\n"
+"  --tol-fmax X       F_max scale bisection (0.0025); --tol-push N (2)\n"
+"  --no-push          leave the pushes out\n"
+"  --quick            coarse and short: tolerances 1 cm, 2 mm, 1 %%, 10 N,\n"
+"                     2 seeds, 10 s past, 20 s on rough ground, no pushes\n"
+"  --json             one JSON object\n"
+"%s"
+"  (--terrain is refused: the measures put their own terrain down)\n"
+"exit: 0 measured, 1 the level run falls before the measures' end, 2 bad\n"
+"      option or environment, 3 file unreadable or invalid, 5 out of memory\n";
+
+static void rb_print_bound(FILE *f, const char *what, const rb_bound *b, double scale, const char *unit)
+{
+    fprintf(f, "  %-34s %9.4g %-3s", what, b->walked * scale, unit);
+    if (b->failed > 0.0) fprintf(f, "  (fails at %.4g %s)", b->failed * scale, unit);
+    else fprintf(f, "  (none failed)");
+    fprintf(f, "  %d runs\n", b->runs);
+}
+
+static void rb_json_bound(FILE *f, const char *key, const rb_bound *b, int comma)
+{
+    fprintf(f, "\"%s\": {\"walked\": %.17g, \"failed\": %.17g, \"runs\": %d}%s", key, b->walked,
+            b->failed, b->runs, comma ? ", " : "");
+}
+
+static int cmd_robustness(int argc, char **argv)
+{
+    gaitspec g;
+    rb_options o;
+    rb_result res;
+    gait_env env;
+    gait_sim *work;
+    double p[GAIT_NPARAM], t0;
+    char source[512];
+    int i, k, st, json = 0;
+    memset(&g, 0, sizeof g);
+    rb_options_default(&o);
+    for (i = 1; i < argc; i++) {
+        static const char *const num_opt[] = {"--settle", "--past", "--rough-walk", "--cell", "--seeds",
+                                              "--tol-step", "--tol-rough", "--tol-fmax", "--tol-push"};
+        size_t n;
+        if (is_help(argv[i])) {
+            printf(robustness_help, common_help);
+            return 0;
+        }
+        if (!strcmp(argv[i], "--json")) { json = 1; continue; }
+        if (!strcmp(argv[i], "--no-push")) { o.pushes = 0; continue; }
+        if (!strcmp(argv[i], "--quick")) {
+            o.tol_step = 0.01, o.tol_rough = 0.002, o.tol_fmax = 0.01, o.tol_push = 10.0;
+            o.seeds = 2, o.past = 10.0, o.rough_walk = 20.0, o.pushes = 0;
+            continue;
+        }
+        if (!strcmp(argv[i], "--terrain")) {
+            errmsg("robustness", "%s", "--terrain is not an option of robustness: its measures put their "
+                   "own terrain down (gait eval --terrain runs one)");
+            return EXIT_USAGE;
+        }
+        for (n = 0; n < sizeof num_opt / sizeof num_opt[0]; n++)
+            if (!strcmp(argv[i], num_opt[n])) break;
+        if (n < sizeof num_opt / sizeof num_opt[0]) {
+            double d;
+            const char *a = argv[i];
+            if (i + 1 >= argc || parse_double(argv[i + 1], &d)) {
+                errmsg("robustness", "option %s needs a number", a);
+                return EXIT_USAGE;
+            }
+            i++;
+            if (!strcmp(a, "--seeds")) {
+                if (!(d >= 1 && d <= RB_MAXSEED && d == (double)(int)d)) {
+                    errmsg("robustness", "--seeds must be an integer in [1, 16], not %s", argv[i]);
+                    return EXIT_USAGE;
+                }
+                o.seeds = (int)d;
+            } else if (!(d > 0.0 && d <= 3000.0) && strcmp(a, "--settle")) {
+                errmsg("robustness", "%s must be in (0, 3000]", a);
+                return EXIT_USAGE;
+            } else if (!strcmp(a, "--settle")) {
+                if (!(d >= 0.0 && d <= 3000.0)) {
+                    errmsg("robustness", "%s must be in [0, 3000]", a);
+                    return EXIT_USAGE;
+                }
+                o.settle = d;
+            } else if (!strcmp(a, "--past")) o.past = d;
+            else if (!strcmp(a, "--rough-walk")) o.rough_walk = d;
+            else if (!strcmp(a, "--cell")) {
+                if (!(d >= 0.01 && d <= 1000.0)) {
+                    errmsg("robustness", "%s", "--cell must be in [0.01, 1000] m");
+                    return EXIT_USAGE;
+                }
+                o.cell = d;
+            } else if (!strcmp(a, "--tol-step")) o.tol_step = d;
+            else if (!strcmp(a, "--tol-rough")) o.tol_rough = d;
+            else if (!strcmp(a, "--tol-fmax")) o.tol_fmax = d;
+            else o.tol_push = d;
+            continue;
+        }
+        st = common_option("robustness", argc, argv, &i, &g);
+        if (st < 0) return EXIT_USAGE;
+        if (st == 0) {
+            errmsg("robustness", "unknown option '%s' (see gait robustness --help)", argv[i]);
+            return EXIT_USAGE;
+        }
+    }
+    if ((st = make_gait("robustness", &g, p, &env, source, sizeof source)) != 0) return st;
+    if (o.settle + (o.past > o.rough_walk ? o.past : o.rough_walk) + 10.0 > 3600.0) {
+        errmsg("robustness", "%s", "--settle plus --past or --rough-walk must stay below 3590 s");
+        return EXIT_USAGE;
+    }
+    if (o.pushes && !(o.tol_push >= 2000.0 * 2.220446049250313e-16)) {
+        errmsg("robustness", "%s", "--tol-push is too fine");
+        return EXIT_USAGE;
+    }
+    work = malloc(2 * sizeof *work);
+    if (!work) {
+        errmsg("robustness", "%s", "out of memory");
+        return EXIT_NOMEM;
+    }
+    t0 = now_s();
+    rb_measure(p, &env, &g.spec, &o, work, &res);
+    free(work);
+    if (json) {
+        printf("{\"source\": ");
+        json_str(stdout, source);
+        printf(", \"incline_deg\": %.17g, \"load_kg\": %.17g, \"ok\": %s, \"settle\": %.17g, \"past\": %.17g, "
+               "\"rough_walk\": %.17g, \"cell\": %.17g, \"t_edge\": %.17g, \"edge\": [%.17g, %.17g], "
+               "\"edge_leg\": [\"%s\", \"%s\"],\n ",
+               env.incline * GX_DEG, env.load, res.ok ? "true" : "false", o.settle, o.past, o.rough_walk,
+               o.cell, res.t_edge, res.edge[0], res.edge[1], res.edge_leg[0] ? "left" : "right",
+               res.edge_leg[1] ? "left" : "right");
+        rb_json_bound(stdout, "step_down_0", &res.down[0], 1);
+        rb_json_bound(stdout, "step_down_1", &res.down[1], 1);
+        rb_json_bound(stdout, "step_up_0", &res.up[0], 1);
+        rb_json_bound(stdout, "step_up_1", &res.up[1], 0);
+        printf(",\n \"rough_start\": %.17g, \"rough\": [", res.rough_start);
+        for (k = 0; k < o.seeds; k++) {
+            printf("%s{\"seed\": %d, ", k ? ", " : "", k + 1);
+            rb_json_bound(stdout, "amplitude", &res.rough[k], 0);
+            printf("}");
+        }
+        printf("], \"rough_min\": %.17g, \"rough_median\": %.17g,\n ", res.rough_min, res.rough_median);
+        rb_json_bound(stdout, "fmax_weaker", &res.weaker, 1);
+        rb_json_bound(stdout, "fmax_stronger", &res.stronger, 0);
+        printf(",\n \"push_forward\": %.17g, \"push_forward_fail\": %.17g, \"push_backward\": %.17g, "
+               "\"push_backward_fail\": %.17g, \"runs\": %d, \"wall_s\": %.3f}\n", res.push.forward,
+               res.push.forward_fail, res.push.backward, res.push.backward_fail, res.runs, now_s() - t0);
+        return res.ok ? 0 : EXIT_FELL;
+    }
+    printf("gait %s robustness: %s; incline %g deg, load %g kg\n", gait_version(), source,
+           env.incline * GX_DEG, env.load);
+    if (!res.ok) {
+        printf("the level run falls before %g s: nothing measured\n",
+               o.settle + (o.past > o.rough_walk ? o.past : o.rough_walk));
+        return EXIT_FELL;
+    }
+    printf("level run: walks %g s; the step measured begins with the heel strike at %.3f s\n",
+           res.level_walked, res.t_edge);
+    printf("steps (walked %g s past that heel strike), edge at %.3f m (met by the %s leg) and %.3f m "
+           "(the %s):\n", o.past, res.edge[0], res.edge_leg[0] ? "left" : "right", res.edge[1],
+           res.edge_leg[1] ? "left" : "right");
+    {
+        char w[4][64];
+        for (k = 0; k < 2; k++) {
+            snprintf(w[k], sizeof w[k], "step down, met by the %s leg", res.edge_leg[k] ? "left" : "right");
+            snprintf(w[2 + k], sizeof w[2 + k], "step up, met by the %s leg", res.edge_leg[k] ? "left" : "right");
+        }
+        rb_print_bound(stdout, w[0], &res.down[0], 100.0, "cm");
+        rb_print_bound(stdout, w[1], &res.down[1], 100.0, "cm");
+        rb_print_bound(stdout, w[2], &res.up[0], 100.0, "cm");
+        rb_print_bound(stdout, w[3], &res.up[1], 100.0, "cm");
+    }
+    printf("rough ground (heights in [-A, A] every %g m from %.3f m, walked %g s):\n", o.cell,
+           res.rough_start, o.rough_walk);
+    for (k = 0; k < o.seeds; k++) {
+        char what[64];
+        snprintf(what, sizeof what, "amplitude A, seed %d", k + 1);
+        rb_print_bound(stdout, what, &res.rough[k], 1000.0, "mm");
+    }
+    printf("  %-34s %9.4g mm, median %.4g mm (peak to peak 2A: %.4g, %.4g mm)\n", "smallest over the seeds",
+           1000.0 * res.rough_min, 1000.0 * res.rough_median, 2000.0 * res.rough_min,
+           2000.0 * res.rough_median);
+    printf("muscle strength (every F_max by one factor, walked %g s):\n", o.settle + o.past);
+    rb_print_bound(stdout, "weaker by", &res.weaker, 100.0, "%");
+    rb_print_bound(stdout, "stronger by", &res.stronger, 100.0, "%");
+    if (o.pushes && res.push.forward >= 0.0) {
+        printf("pushes (0.1 s on the trunk at right mid-stance, %.3f s; recovered within 20 s):\n",
+               res.push.t_push);
+        printf("  %-34s %9.4g N    (fails at %.4g N)\n", "forward", res.push.forward, res.push.forward_fail);
+        printf("  %-34s %9.4g N    (fails at %.4g N)\n", "backward", res.push.backward, res.push.backward_fail);
+    } else if (o.pushes) {
+        printf("pushes: the reference run fell before the push\n");
+    }
+    printf("%d runs, %.1f s wall\n", res.runs, now_s() - t0);
+    return 0;
+}
 
 /* The three integrator settings of the walk-time check. */
 static void walk_env(const gait_env *base, int k, double cap, gait_env *e)
@@ -2172,6 +2392,7 @@ static const char main_help[] =
 "  simulate    trajectory: CSV, OpenSim .mot and .sto, animated SVG\n"
 "  presets     list, show or evaluate the shipped gaits\n"
 "  stability   how long a gait walks, its Floquet multiplier, push recovery\n"
+"  robustness  the largest step, rough ground, strength change and push it walks\n"
 "  converge    how R and the events move with the tolerance and integrator\n"
 "  model       the model's constants as data: show, check (docs/spec.md)\n"
 "  optimize    CMA-ES optimisation (runs gait-optimize)\n"
@@ -2215,6 +2436,7 @@ int main(int argc, char **argv)
     if (!strcmp(verb, "simulate")) return cmd_simulate(argc - 1, argv + 1);
     if (!strcmp(verb, "presets")) return cmd_presets(argc - 1, argv + 1);
     if (!strcmp(verb, "stability")) return cmd_stability(argc - 1, argv + 1);
+    if (!strcmp(verb, "robustness")) return cmd_robustness(argc - 1, argv + 1);
     if (!strcmp(verb, "converge")) return cmd_converge(argc - 1, argv + 1);
     if (!strcmp(verb, "model")) return cmd_model(argc - 1, argv + 1);
     if (!strcmp(verb, "optimize")) return cmd_helper(argc - 1, argv + 1, argv[0], 1);

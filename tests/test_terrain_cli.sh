@@ -6,7 +6,7 @@
 # with the file's line, bad forms are exit 2 with the reason; simulate --svg
 # draws the profile; optimize stores the terrain in its checkpoint and keeps
 # it on --resume (and in its reproduce line), report and optimize check a
-# terrain before running their helper. Run by `make test`.
+# terrain before running their helper; gait robustness, short. Run by `make test`.
 set -u
 build=${1:-build}
 gait="$build/gait"
@@ -99,6 +99,17 @@ check "optimize, level" 0 "$build/optimize" --from default --gens 1 --pop 4 --th
 expect "a level checkpoint has no terrain" "! grep -q '^terrain' '$tmp/ck0.txt'"
 check "resume level" 0 "$build/optimize" --resume "$tmp/ck0.txt" --gens 2 --threads 1
 expect "resumed level" "! grep -q '^terrain:' '$tmp/out'"
+
+# gait robustness, short: every measure is printed, each bracketed
+check "robustness, short" 0 "$gait" robustness --quick --seeds 1 --settle 3 --past 2 --rough-walk 2
+expect "the step measures" "[ \$(grep -c '^  step \(down\|up\), met by the \(right\|left\) leg .*(fails at' '$tmp/out') -eq 4 ]"
+expect "rough ground" "grep -q '^  amplitude A, seed 1 ' '$tmp/out' && grep -q '^  smallest over the seeds' '$tmp/out'"
+expect "strength, both ways" "grep -q '^  weaker by ' '$tmp/out' && grep -q '^  stronger by ' '$tmp/out'"
+check "robustness --json" 0 "$gait" robustness --quick --seeds 1 --settle 3 --past 2 --rough-walk 2 --json
+expect "JSON" "grep -q '\"step_down_0\": {\"walked\": ' '$tmp/out' && grep -q '\"rough_min\": ' '$tmp/out'"
+check "robustness refuses --terrain" 2 "$gait" robustness --terrain flat
+check "robustness: a bad --seeds" 2 "$gait" robustness --seeds 17
+check "robustness of a gait that falls" 1 "$gait" robustness --quick --incline 12
 
 echo "$suite: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
