@@ -669,7 +669,8 @@ double gait_terrain_height(const gait_terrain *t, double x, double *slope);
  * {along the local surface's tangent, along its normal} N (the normal
  * force and friction), point[s] the world contact point, normal[s] the
  * local unit normal in world axes (either may be NULL); qd may be NULL
- * (zero rates). Pure function; the terrain must be valid. */
+ * (zero rates). Pure function; an invalid terrain (gait_terrain_invalid)
+ * is taken as the plane. */
 int gait_contact_terrain(const gait_model *model, const gait_terrain *terrain, const double *q,
                          const double *qd, double force[GAIT_NSPHERE][2],
                          double point[GAIT_NSPHERE][2], double normal[GAIT_NSPHERE][2]);

@@ -159,6 +159,9 @@ int gait_contact_terrain(const gait_model *m, const gait_terrain *terrain, const
     double pt[GAIT_NSPHERE][2], fw[GAIT_NSPHERE][2], fg[GAIT_NSPHERE][2], nr[GAIT_NSPHERE][2];
     double zero[GAIT_NQ] = {0};
     gaitK_kinematics(m, q, qd ? qd : zero, &k);
+    /* a caller's terrain is checked (the sim's is, by gait_env_check): an
+     * invalid one meets the plane rather than reading outside its table */
+    if (terrain && gait_terrain_invalid(terrain, NULL, NULL)) terrain = NULL;
     return gaitC_contact_terrain(m, terrain, &k, force, point ? point : pt, fw, fg,
                                  normal ? normal : nr);
 }

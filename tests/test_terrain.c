@@ -247,6 +247,15 @@ static void check_slope(double a, double th, double pen)
     /* the contact point: the midpoint of the overlap along that normal */
     gait_point(&m, q, NULL, m.sphere_point[0], c, NULL);
     for (i = 0; i < 2; i++) CHECK_NEAR(pt[0][i], c[i] - (m.sphere_radius - pen / 2) * N[i], 1e-12);
+    /* an invalid terrain is taken as the plane, not read out of its table */
+    {
+        double f2[GAIT_NSPHERE][2], f3[GAIT_NSPHERE][2];
+        gait_terrain bad = t;
+        bad.count = 0;
+        gait_contact_terrain(&m, &bad, q, NULL, f2, NULL, NULL);
+        gait_contact_terrain(&m, NULL, q, NULL, f3, NULL, NULL);
+        CHECK(memcmp(f2, f3, sizeof f2) == 0);
+    }
     /* the plane (NULL terrain) is gait_contact */
     {
         double f2[GAIT_NSPHERE][2], f3[GAIT_NSPHERE][2], zero[GAIT_NQ] = {0};
