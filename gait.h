@@ -1156,14 +1156,14 @@ int gait_stability_push(const double *params, const gait_env *env, const gait_sp
  * with pthread_attr_setstacksize(attr, size) to run the call to its end
  * (glibc's thread descriptor and TLS at the top of the stack included).
  * Measured on x86-64 (examples/stack.c, `make stack-sizes`), gcc 12 and
- * clang 14 at -O0, -O2, -O3: gait_eval needs at most 47,168 B (clang -O2;
- * gcc 44,288-44,480 B), 41.5 kB of it below the caller's frame;
- * gait_eval_sim and the gait_sim_* calls at most 17,920 B (12.2 kB below the
- * caller); the skeleton fits in PTHREAD_STACK_MIN (16,384 B; 9.1 kB below the
- * caller). Sanitizer builds need more (ASan -O1: 47.0, 17.4 and 15.6 kB
- * below the caller) and are not covered. docs/embedding.md has the table;
+ * clang 14 at -O0, -O2, -O3 (with the 128-point terrain in gait_env):
+ * gait_eval needs at most 60,288 B (clang -O2; gcc 58,560-58,880 B), 54.8 kB
+ * of it below the caller's frame; gait_eval_sim and the gait_sim_* calls at
+ * most 21,440 B (16.0 kB below the caller); the skeleton fits in
+ * PTHREAD_STACK_MIN (16,384 B; 11.3 kB below the caller). Sanitizer builds
+ * need more and are not covered. docs/embedding.md has the table;
  * tests/test_stack.c runs each in a thread of exactly this size.
- *   GAIT_EVAL_STACK_SIZE  gait_eval (its 29 kB gait_sim on the stack)
+ *   GAIT_EVAL_STACK_SIZE  gait_eval (its 38.8 kB gait_sim on the stack)
  *   GAIT_SIM_STACK_SIZE   gait_eval_sim, and each gait_sim_* call, with the
  *                         gait_sim in static or heap storage
  *   GAIT_SKEL_STACK_SIZE  gait_skeleton_init and gait_skeleton_advance */

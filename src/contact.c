@@ -102,7 +102,7 @@ int gaitC_contact_terrain(const gait_model *m, const gait_terrain *tr, const gai
         count = contact_plane(m, k, force, point, fworld);
         for (i = 0; i < GAIT_NSPHERE; i++) {
             fground[i][0] = force[i][0], fground[i][1] = force[i][1];
-            normal[i][0] = n[0], normal[i][1] = n[1];
+            if (normal) normal[i][0] = n[0], normal[i][1] = n[1];
         }
         return count;
     }
@@ -115,7 +115,7 @@ int gaitC_contact_terrain(const gait_model *m, const gait_terrain *tr, const gai
         fworld[i][0] = fworld[i][1] = 0.0;
         fground[i][0] = fground[i][1] = 0.0;
         point[i][0] = c[0], point[i][1] = c[1];
-        normal[i][0] = n[0], normal[i][1] = n[1];
+        if (normal) normal[i][0] = n[0], normal[i][1] = n[1];
         u = c[0] * t[0] + c[1] * t[1];
         w = c[0] * n[0] + c[1] * n[1];
         if (!gait_isfinite(u) || !gait_isfinite(w)) continue;
@@ -129,7 +129,7 @@ int gaitC_contact_terrain(const gait_model *m, const gait_terrain *tr, const gai
             T[1] = nl[1] * t[1] - nl[0] * n[1];
             pn = N, pt_ = T;
         }
-        normal[i][0] = pn[0], normal[i][1] = pn[1];
+        if (normal) normal[i][0] = pn[0], normal[i][1] = pn[1];
         if (!sphere_force(m, k, b, c, h, pn, pt_, force[i], point[i], fworld[i])) continue;
         count++;
         if (flat) {

@@ -110,7 +110,8 @@ int gaitC_contact(const gait_model *m, const gaitK_kin *k, double force[GAIT_NSP
                   double point[GAIT_NSPHERE][2], double fworld[GAIT_NSPHERE][2]);
 /* The same on a terrain (NULL or flat: the plane, the same bits): force in
  * the frame of the piece under each sphere, fground the force in the
- * incline's axes {along t, along n}, normal the local unit normal (world). */
+ * incline's axes {along t, along n}, normal the local unit normal (world;
+ * NULL: not wanted). */
 int gaitC_contact_terrain(const gait_model *m, const gait_terrain *tr, const gaitK_kin *k,
                           double force[GAIT_NSPHERE][2], double point[GAIT_NSPHERE][2],
                           double fworld[GAIT_NSPHERE][2], double fground[GAIT_NSPHERE][2],

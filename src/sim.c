@@ -85,14 +85,14 @@ static void rhs_eval(const gait_sim *s, const int mode[2], const double last_hs[
 {
     const gait_model *m = &s->model;
     const double *q = y + Y_Q, *qd = y + Y_QD, *act = y + Y_ACT, *lce = y + Y_LCE;
-    double fworld[GAIT_NSPHERE][2], fext[GAIT_NBODY][3], tau[GAIT_NQ], nrm[GAIT_NSPHERE][2];
+    double fworld[GAIT_NSPHERE][2], fext[GAIT_NBODY][3], tau[GAIT_NQ];
     int i, L, a;
 
     gaitK_kinematics(m, q, qd, &o->kin);
 
     /* contact: forces on the feet, through their COM plus a couple */
     o->ntouch = gaitC_contact_terrain(m, &s->env.terrain, &o->kin, o->cforce, o->cpoint, fworld,
-                                      o->cground, nrm);
+                                      o->cground, NULL);
     memset(fext, 0, sizeof fext);
     for (i = 0; i < GAIT_NSPHERE; i++) {
         int b = m->point_body[m->sphere_point[i]];
@@ -353,10 +353,10 @@ static void initial_state(const gait_model *m, const gait_terrain *tr, const dou
 static void event_eval(const gait_sim *s, const double *y, gait_eval_out *o)
 {
     const gait_model *m = &s->model;
-    double fworld[GAIT_NSPHERE][2], nrm[GAIT_NSPHERE][2];
+    double fworld[GAIT_NSPHERE][2];
     gaitK_kinematics(m, y + Y_Q, y + Y_QD, &o->kin);
     o->ntouch = gaitC_contact_terrain(m, &s->env.terrain, &o->kin, o->cforce, o->cpoint, fworld,
-                                      o->cground, nrm);
+                                      o->cground, NULL);
     gaitM_joints_from_kin(y + Y_Q, y + Y_QD, &o->kin, &o->jnt);
 }
 
@@ -429,7 +429,7 @@ int gait_sim_init_spec(gait_sim *s, const double *params, const gait_env *env,
     if (!s) return GAIT_EINVAL;
     if (!params) return init_failed(s);
     /* copy first: params, env and spec may point into *s (re-initialisation).
-     * The env (4 kB with its terrain) is moved straight into its place, not
+     * The env (2 kB with its terrain) is moved straight into its place, not
      * copied through the stack (memmove: it may overlap), and the rest of
      * *s is cleared around it */
     if (spec) specc = *spec;
