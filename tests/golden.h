@@ -18,5 +18,12 @@
 /* Model version 1 (docs/models/v1.txt) with its shipped default
  * (docs/runs/v1/level.txt): the default before model version 2 (issue 29) */
 #define GOLDEN_V1_DEFAULT_OBJECTIVE 0x1.6ea3de6982647p+1 /* 2.8643758788282727 */
+/* Off the plane (issue 32, docs/terrain.md): the shipped default on a 4.3 mm
+ * step down at 5 m (it walks), and the guess at an incline of 0.0873 rad on
+ * rough ground of 3 mm every 0.37 m from -0.5 m, seed 5, under its start
+ * (it falls at 1.44 s): the terrain's contact, its hash and the start's
+ * placement on it, on every configuration of make check-bits */
+#define GOLDEN_STEP_OBJECTIVE 0x1.6734a38d266dcp+1   /* 2.8062939109048397 */
+#define GOLDEN_ROUGH_OBJECTIVE 0x1.6b23ed7f6fa94p+21 /* 2974845.6872246955 */
 
 #endif

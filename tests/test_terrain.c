@@ -54,6 +54,20 @@ static void test_same_bits(void)
     CHECK(gait_terrain_set(&env.terrain, "step:0@1.5", NULL) == GAIT_OK);
     eval_env(&env, &r);
     CHECK(same_result(&r, &flat));
+    /* the golden runs off the plane (tests/golden.h; make check-bits) */
+    CHECK(gait_terrain_step(&env.terrain, -0.0043, 5.0) == GAIT_OK);
+    eval_env(&env, &r);
+    CHECK(r.objective == GOLDEN_STEP_OBJECTIVE && r.end_reason == GAIT_END_TIME);
+    {
+        double p[GAIT_NPARAM];
+        gait_env e2;
+        gait_env_default(&e2);
+        e2.incline = 0.0873;
+        CHECK(gait_terrain_rough(&e2.terrain, 0.003, 0.37, 5, -0.5) == GAIT_OK);
+        gait_params_guess(p);
+        CHECK(gait_eval(p, &e2, &r) == GAIT_OK);
+        CHECK(r.objective == GOLDEN_ROUGH_OBJECTIVE && r.end_reason == GAIT_END_FALL);
+    }
     /* rough ground of amplitude 0: every vertex at 0 */
     CHECK(gait_terrain_rough(&env.terrain, 0.0, 0.437, 7, 0.0) == GAIT_OK);
     eval_env(&env, &r);
