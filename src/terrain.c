@@ -223,7 +223,7 @@ static const char R_START[] = "[-1e6, 1e6] m";
 static const char R_SEED[] = "[0, 4294967295]";
 
 /* 1 if v is finite and in [lo, hi] (finite first: no NaN is compared). */
-static int in_range(double v, double lo, double hi)
+static int terrain_in_range(double v, double lo, double hi)
 {
     GAIT_STRICT_FP
     if (!gait_isfinite(v)) return 0;
@@ -243,17 +243,17 @@ const char *gait_terrain_invalid(const gait_terrain *t, int *index, const char *
             name = "terrain.count", r = R_COUNT;
         } else {
             for (i = 0; i < t->count && !name; i++) {
-                if (!in_range(t->x[i], -x_lim, x_lim) || (i > 0 && !(t->x[i] > t->x[i - 1])))
+                if (!terrain_in_range(t->x[i], -x_lim, x_lim) || (i > 0 && !(t->x[i] > t->x[i - 1])))
                     name = "terrain.x", r = R_X;
-                else if (!in_range(t->h[i], -h_lim, h_lim))
+                else if (!terrain_in_range(t->h[i], -h_lim, h_lim))
                     name = "terrain.h", r = R_H;
                 if (name && index) *index = (int)i;
             }
         }
     } else if (t->kind == GAIT_TERRAIN_ROUGH) {
-        if (!in_range(t->amplitude, 0.0, amp_lim)) name = "terrain.amplitude", r = R_AMP;
-        else if (!in_range(t->cell, cell_lo, cell_hi)) name = "terrain.cell", r = R_CELL;
-        else if (!in_range(t->start, -x_lim, x_lim)) name = "terrain.start", r = R_START;
+        if (!terrain_in_range(t->amplitude, 0.0, amp_lim)) name = "terrain.amplitude", r = R_AMP;
+        else if (!terrain_in_range(t->cell, cell_lo, cell_hi)) name = "terrain.cell", r = R_CELL;
+        else if (!terrain_in_range(t->start, -x_lim, x_lim)) name = "terrain.start", r = R_START;
         else if (t->seed > seed_max) name = "terrain.seed", r = R_SEED;
     } else if (t->kind != GAIT_TERRAIN_FLAT) {
         name = "terrain.kind", r = R_KIND;
@@ -278,7 +278,7 @@ const char *gaitT_range(const char *field)
 
 int gait_terrain_step(gait_terrain *t, double height, double x)
 {
-    if (!t || !in_range(height, -h_lim, h_lim) || !in_range(x, -x_lim, step_x_hi)) return GAIT_EINVAL;
+    if (!t || !terrain_in_range(height, -h_lim, h_lim) || !terrain_in_range(x, -x_lim, step_x_hi)) return GAIT_EINVAL;
     memset(t, 0, sizeof *t);
     t->kind = GAIT_TERRAIN_POINTS;
     t->count = 2;
@@ -292,8 +292,8 @@ int gait_terrain_step(gait_terrain *t, double height, double x)
 int gait_terrain_rough(gait_terrain *t, double amplitude, double cell, unsigned long seed,
                        double start)
 {
-    if (!t || !in_range(amplitude, 0.0, amp_lim) || !in_range(cell, cell_lo, cell_hi) ||
-        seed > seed_max || !in_range(start, -x_lim, x_lim))
+    if (!t || !terrain_in_range(amplitude, 0.0, amp_lim) || !terrain_in_range(cell, cell_lo, cell_hi) ||
+        seed > seed_max || !terrain_in_range(start, -x_lim, x_lim))
         return GAIT_EINVAL;
     memset(t, 0, sizeof *t);
     t->kind = GAIT_TERRAIN_ROUGH;
@@ -346,8 +346,8 @@ int gait_terrain_set(gait_terrain *t, const char *spec, const char **why)
         p = strchr(spec + 5, '@');
         if (!p) w = "a step is step:H@X (H m, negative down, at X m)";
         else if (number(spec + 5, p, &hgt, &w) && number(p + 1, e, &x, &w)) {
-            if (!in_range(hgt, -h_lim, h_lim)) w = "step height out of range ([-10, 10] m)";
-            else if (!in_range(x, -x_lim, step_x_hi)) w = "step position out of range ([-1e6, 1e6 - 0.001] m)";
+            if (!terrain_in_range(hgt, -h_lim, h_lim)) w = "step height out of range ([-10, 10] m)";
+            else if (!terrain_in_range(x, -x_lim, step_x_hi)) w = "step position out of range ([-1e6, 1e6 - 0.001] m)";
             else st = gait_terrain_step(t, hgt, x);
         }
     } else if (!strncmp(spec, "rough:", 6)) {
@@ -363,9 +363,9 @@ int gait_terrain_set(gait_terrain *t, const char *spec, const char **why)
         else if (number(f[0], f[1] - 1, &a, &w) && number(f[1], f[2] - 1, &l, &w) &&
                  seed_of(f[2], n == 4 ? f[3] - 1 : e, &seed, &w) &&
                  (n < 4 || number(f[3], e, &x0, &w))) {
-            if (!in_range(a, 0.0, amp_lim)) w = "rough amplitude out of range ([0, 1] m)";
-            else if (!in_range(l, cell_lo, cell_hi)) w = "rough cell length out of range ([0.01, 1000] m)";
-            else if (!in_range(x0, -x_lim, x_lim)) w = "rough start out of range ([-1e6, 1e6] m)";
+            if (!terrain_in_range(a, 0.0, amp_lim)) w = "rough amplitude out of range ([0, 1] m)";
+            else if (!terrain_in_range(l, cell_lo, cell_hi)) w = "rough cell length out of range ([0.01, 1000] m)";
+            else if (!terrain_in_range(x0, -x_lim, x_lim)) w = "rough start out of range ([-1e6, 1e6] m)";
             else st = gait_terrain_rough(t, a, l, seed, x0);
         }
     } else {
@@ -426,8 +426,8 @@ static int parse_points(const char *text, size_t len, gait_terrain *t, int *line
             if (n == GAIT_TERRAIN_MAXPOINT) *why = "more than GAIT_TERRAIN_MAXPOINT (128) points", r = -1;
             else if (n > 0 && !(x > prev))
                 *why = "x not above the previous point's (the points must be sorted by x, strictly increasing)", r = -1;
-            else if (!in_range(x, -x_lim, x_lim)) *why = "x out of range ([-1e6, 1e6] m)", r = -1;
-            else if (!in_range(h, -h_lim, h_lim)) *why = "height out of range ([-10, 10] m)", r = -1;
+            else if (!terrain_in_range(x, -x_lim, x_lim)) *why = "x out of range ([-1e6, 1e6] m)", r = -1;
+            else if (!terrain_in_range(h, -h_lim, h_lim)) *why = "height out of range ([-10, 10] m)", r = -1;
         }
         if (r < 0) {
             *line = (int)ln;
