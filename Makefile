@@ -570,7 +570,8 @@ check-amalgamation: $(AMALG)/gait.c $(AMALG)/gait.h $(TEST_OBJ) $(BUILD)/gait
 	    -o $(AMALG)/gait examples/gait.c $(AMALG)/gait.o $(LDLIBS) -lm
 	set -e; for a in "presets --eval --json" "eval --json --load 8 --incline 3" \
 	        "eval --json --preset level --speed 1.2 --duration 4 --rtol 1e-7" \
-	        "eval --json --integrator rkc --rtol 1e-4 --duration 4"; do \
+	        "eval --json --integrator rkc --rtol 1e-4 --duration 4" \
+	        "eval --json --terrain step:-0.1@5" "eval --json --terrain rough:0.004:0.5:12346:2 --duration 4"; do \
 	    $(BUILD)/gait $$a > $(AMALG)/normal.out || [ $$? -eq 1 ]; \
 	    $(AMALG)/gait $$a > $(AMALG)/amalg.out || [ $$? -eq 1 ]; \
 	    cmp $(AMALG)/normal.out $(AMALG)/amalg.out; done

@@ -789,8 +789,10 @@ const char *gait_preset_model(int i);
 int gait_preset_spec(int i, gait_spec *spec);
 
 /* Sets one environment field from text, e.g. ("incline", "0.0873"). Keys are
- * the field names. Returns GAIT_OK, GAIT_EINVAL (NULL env, key or value, or
- * an unknown key) or GAIT_EPARSE (value not a number; env unchanged). The
+ * the names of the number fields (the terrain is set with gait_terrain_set,
+ * _step, _rough or _parse; "terrain" is no key here). Returns GAIT_OK,
+ * GAIT_EINVAL (NULL env, key or value, or an unknown key) or GAIT_EPARSE
+ * (value not a number; env unchanged). The
  * value is one number as in gait_params_parse, with optional white space
  * before and after it; max_steps and max_evals take an integer in
  * [0, 2147483647], integrator also "dopri5" or "rkc". Otherwise values are
