@@ -529,6 +529,8 @@ PYTHONDIR ?= $(PREFIX)/lib/python3/dist-packages
 EXAMPLE_HEADERS := $(wildcard examples/*.h)
 $(EXAMPLES) $(TEST_OBJ): $(EXAMPLE_HEADERS)
 EXAMPLE_SMOKE += sh tests/test_cli.sh $(BUILD);
+# --terrain in every tool (docs/terrain.md)
+EXAMPLE_SMOKE += sh tests/test_terrain_cli.sh $(BUILD);
 # what a study reads off the tools follows the model in use; the budgets;
 # the measures of eval --json (issue 34)
 EXAMPLE_SMOKE += sh tests/test_study.sh $(BUILD);
@@ -605,7 +607,8 @@ check-amalgamation: $(AMALG)/gait.c $(AMALG)/gait.h $(TEST_OBJ) $(BUILD)/gait
 	    -o $(AMALG)/gait examples/gait.c $(AMALG)/gait.o $(LDLIBS) -lm
 	set -e; for a in "presets --eval --json" "eval --json --load 8 --incline 3" \
 	        "eval --json --preset level --speed 1.2 --duration 4 --rtol 1e-7" \
-	        "eval --json --integrator rkc --rtol 1e-4 --duration 4"; do \
+	        "eval --json --integrator rkc --rtol 1e-4 --duration 4" \
+	        "eval --json --terrain step:-0.1@5" "eval --json --terrain rough:0.004:0.5:12346:2 --duration 4"; do \
 	    $(BUILD)/gait $$a > $(AMALG)/normal.out || [ $$? -eq 1 ]; \
 	    $(AMALG)/gait $$a > $(AMALG)/amalg.out || [ $$? -eq 1 ]; \
 	    cmp $(AMALG)/normal.out $(AMALG)/amalg.out; done
