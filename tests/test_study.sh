@@ -173,14 +173,14 @@ expect "every preset ranked once" "[ \$(grep -c '\"rank\": ' '$tmp/rank.json') -
 expect "ranked by walk time, then by R" "sed 's/.*\"rank\": \([0-9]*\),.*\"walks_s\": \([^,]*\), \"objective\": \([^,]*\),.*/\1 \2 \3/' '$tmp/rank.json' |
     awk 'NR > 1 && (\$1 != r + 1 || \$2 > w || (\$2 == w && \$3 < o)) { bad = 1 } { r = \$1; w = \$2; o = \$3 } END { exit bad || NR < 2 }'"
 expect "the version-1 presets walk under the version-1 model, level (a version-2 gait) does not" \
-    "grep -q '\"name\": \"load8\", .*\"end\": \"time\"' '$tmp/rank.json' && grep -Eq '\"name\": \"level\", .*\"end\": \"(fall|range)\"' '$tmp/rank.json'"
-"$gait" presets --show load8 >"$tmp/load8.txt"
-check "load8's vector under the model, by gait eval" 0 "$gait" eval --params "$tmp/load8.txt" --load 8 \
+    "grep -q '\"name\": \"incline10\", .*\"end\": \"time\"' '$tmp/rank.json' && grep -Eq '\"name\": \"level\", .*\"end\": \"(fall|range)\"' '$tmp/rank.json'"
+"$gait" presets --show incline10 >"$tmp/incline10.txt"
+check "incline10's vector under the model, by gait eval" 0 "$gait" eval --params "$tmp/incline10.txt" --incline 10 \
     --model "$tmp/v1.txt" --duration 2 --json
 expect "the ranked figure is that run's objective, to the bit" \
-    "grep -q \"\\\"name\\\": \\\"load8\\\", .*\\\"objective\\\": \$(sed -n 's/.*\"objective\": \([^,]*\),.*/\1/p' '$tmp/out'), \" '$tmp/rank.json'"
-check "presets --eval NAME... --model: the named ones" 0 "$gait" presets --eval load8 load16 --model "$tmp/v1.txt" --duration 1
-expect "two ranked rows and the header" "[ \$(grep -c '^ *[12] load' '$tmp/out') -eq 2 ] && grep -q '^# the presets. gaits under ' '$tmp/out'"
+    "grep -q \"\\\"name\\\": \\\"incline10\\\", .*\\\"objective\\\": \$(sed -n 's/.*\"objective\": \([^,]*\),.*/\1/p' '$tmp/out'), \" '$tmp/rank.json'"
+check "presets --eval NAME... --model: the named ones" 0 "$gait" presets --eval incline10 incline15 --model "$tmp/v1.txt" --duration 1
+expect "two ranked rows and the header" "[ \$(grep -c '^ *[12] incline' '$tmp/out') -eq 2 ] && grep -q '^# the presets. gaits under ' '$tmp/out'"
 check "presets --model without --eval" 2 "$gait" presets --model "$tmp/v1.txt"
 # --model over a preset that has a model of its own: said, with what the preset's model sets
 check "eval --preset weak60 --model F" 0 "$gait" eval --preset weak60 --model "$tmp/sol50.txt" --duration 1
