@@ -250,7 +250,7 @@ for name, _ in gait.presets():
 # a preset brings its model (issue 34): evaluate(*preset(name)) is `gait eval
 # --preset NAME` to the bit, for a deficit preset (its SOL and GAS) and a
 # version-1 preset (its foot); under model.md's they are other gaits
-for name in ("weak60", "load8"):
+for name in ("weak60", "incline10"):
     pr = gait.preset(name)
     rp = gait.evaluate(*gait.preset(name))
     jp = json.loads(tool("eval", "--preset", name, "--json").stdout)
@@ -291,7 +291,7 @@ check(simp.result()["objective"] == rw1["objective"] and rw1["objective"].hex() 
 
 # evaluate_many: in threads, in order, each the same bits as evaluate(), a
 # preset's tuple with its own env and model, a vector with the call's
-pl8 = gait.preset("load8")
+pl8 = gait.preset("incline10")
 pl8.env.duration = 1.0
 e1 = gait.env(duration=1.0)
 jobs = [pw, pl8, p, (p, gait.env(duration=1.0, load=24.0, incline=0.0873))]
