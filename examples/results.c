@@ -2278,10 +2278,11 @@ static int write_exo(FILE *f, const char *path)
     }
     fprintf(f, "Predicted change of the muscles' metabolic power with the assist, the controller "
             "re-optimised: **%+.1f %%**. People: %s. %s\n\n", pct,
-            "an unpowered ankle exoskeleton -7 % (Collins, Wiggin & Sawicki 2015, Nature 522:212), "
-            "powered ones -11 % (Mooney, Rouse & Herr 2014, J NeuroEng Rehabil 11:80) and -24 % "
-            "with the assist profile optimised for the person (Zhang et al. 2017, Science "
-            "356:1280)", pct > 0.0 ? "The model does not reproduce the saving in this search: its "
+            "an unpowered ankle exoskeleton -7.2 +/- 2.6 % (Collins, Wiggin & Sawicki 2015, Nature "
+            "522:212), a pneumatic one with its timing tuned -6 +/- 2 % (Malcolm et al. 2013), a "
+            "powered one with a 23 kg load -8 +/- 3 % (Mooney, Rouse & Herr 2014, J NeuroEng Rehabil "
+            "11:80) and -24 +/- 7 % with the assist profile optimised for the person (Zhang et al. "
+            "2017, Science 356:1280)", pct > 0.0 ? "The model does not reproduce the saving in this search: its "
             "re-optimised gait spends more than the shipped one without the device (the shipped "
             "controller falls with the assist, so the search had to find another gait; whether a "
             "longer search finds one that uses the assist is open)." : "");
