@@ -1162,8 +1162,8 @@ static int gs_optimize(const char *verb, const char *argv0, const double *start,
                        const char *const opt[3], const char *out, double *best)
 {
     static const char *const optname[3] = {"--pop", "--seed", "--threads"};
-    char tstart[4096] = "", tmodel[4096] = "", envs[13][96], gensb[32];
-    char *args[64], *text;
+    char tstart[4096] = "", tmodel[4096] = "", tterr[4096] = "", envs[13][96], gensb[32];
+    char terr[4200], *args[64], *text;
     int n = 1, k, st = 0, saved;
     if (!start_file) {
         if (!(text = gs_params_text(start))) return EXIT_NOMEM;
@@ -1178,9 +1178,25 @@ static int gs_optimize(const char *verb, const char *argv0, const double *start,
         free(text);
         if (!model_file) model_file = tmodel;
     }
+    /* the terrain, so that the search walks the sweep's ground: a profile of
+     * points as a file of its vertices (%.17g: the same bits back), rough
+     * ground as its text form */
+    if (st == 0 && env->terrain.kind == GAIT_TERRAIN_POINTS) {
+        size_t cap = (size_t)env->terrain.count * 52 + 1, m = 0;
+        long i;
+        if (!(text = malloc(cap))) st = EXIT_NOMEM;
+        for (i = 0; st == 0 && i < env->terrain.count; i++)
+            m += (size_t)snprintf(text + m, cap - m, "%.17g %.17g\n", env->terrain.x[i], env->terrain.h[i]);
+        if (st == 0) st = write_temp(verb, text, tterr, sizeof tterr);
+        free(text);
+        snprintf(terr, sizeof terr, "file:%s", tterr);
+    } else if (env->terrain.kind == GAIT_TERRAIN_ROUGH)
+        snprintf(terr, sizeof terr, "rough:%.17g:%.17g:%lu:%.17g", env->terrain.amplitude, env->terrain.cell,
+                 env->terrain.seed, env->terrain.start);
     if (st) {
         if (tstart[0]) remove(tstart);
         if (tmodel[0]) remove(tmodel);
+        if (tterr[0]) remove(tterr);
         return st;
     }
     snprintf(gensb, sizeof gensb, "%ld", gens);
@@ -1205,6 +1221,7 @@ static int gs_optimize(const char *verb, const char *argv0, const double *start,
     snprintf(envs[11], sizeof envs[11], "integrator=%ld", env->integrator);
     snprintf(envs[12], sizeof envs[12], "locate_events=%ld", env->locate_events);
     for (k = 0; k < 13; k++) args[n++] = "--env", args[n++] = envs[k];
+    if (env->terrain.kind != GAIT_TERRAIN_FLAT) args[n++] = "--terrain", args[n++] = terr;
     args[n] = NULL;
     fflush(stdout);
     saved = dup(STDOUT_FILENO);
@@ -1217,6 +1234,7 @@ static int gs_optimize(const char *verb, const char *argv0, const double *start,
     }
     if (tstart[0]) remove(tstart);
     if (tmodel[0]) remove(tmodel);
+    if (tterr[0]) remove(tterr);
     if (st != 0) {
         fprintf(stderr, "%s %s: the optimiser (gait optimize's helper) exited with %d\n", prog, verb, st);
         return st;

@@ -21,8 +21,7 @@ suite=test_compare
 
 # ev FILE KEY: a top-level number of a gait eval --json object
 ev() { sed -n "s/.*\"$2\": \([-0-9.eE+]*\)[,}].*/\1/p" "$1" | head -1; }
-# evm FILE MUSCLE / evj FILE JOINT KEY: a muscle's power, a joint's figure
-evm() { sed -n "s/.*\"$2\": \([-0-9.eE+]*\)[,}].*/\1/p" "$1" | head -1; }
+# (ev FILE MUSCLE reads a muscle's power too) evj FILE JOINT KEY: a joint's figure
 evj() { sed -n "s/.*\"$2\": {[^}]*\"$3\": \([-0-9.eE+]*\)[,}].*/\1/p" "$1" | head -1; }
 # cv FILE KEY FIELD I: entry I (0-based) of FIELD of measure KEY in compare --json
 cv() {
@@ -53,7 +52,7 @@ for k in objective j_fail j_vel j_head j_effort t_end speed strides_speed stride
              'BEGIN { d = b - a; q = 100 * d / (a < 0 ? -a : a); exit !(a == 0 ? p == \"null\" : p == q) }'"
 done
 for m in SOL_r GAS_l VAS_r TA_l; do
-    a=$(evm "$tmp/a.json" $m) b=$(evm "$tmp/b.json" $m)
+    a=$(ev "$tmp/a.json" $m) b=$(ev "$tmp/b.json" $m)
     expect "muscle_metabolic_w.$m: gait eval's, and B-A" \
         "same '$(cv "$tmp/c.json" muscle_metabolic_w.$m value 0)' '$a' &&
          same '$(cv "$tmp/c.json" muscle_metabolic_w.$m value 1)' '$b' &&
@@ -202,7 +201,7 @@ for k in 0 1 2; do
     expect "point $k: gait eval's objective, speed and soleus power with GAS F_max $v" \
         "same \$(sed -n '$((k + 1))p' '$tmp/s.json' | sed 's/.*\"objective\": \([^,]*\),.*/\1/') '$(ev "$tmp/g$k.json" objective)' &&
          same \$(sed -n '$((k + 1))p' '$tmp/s.json' | sed 's/.*\"speed\": \([^,]*\),.*/\1/') '$(ev "$tmp/g$k.json" speed)' &&
-         same \$(sed -n '$((k + 1))p' '$tmp/s.json' | sed 's/.*\"muscle_metabolic_w.SOL_r\": \([^,]*\),.*/\1/') '$(evm "$tmp/g$k.json" SOL_r)'"
+         same \$(sed -n '$((k + 1))p' '$tmp/s.json' | sed 's/.*\"muscle_metabolic_w.SOL_r\": \([^,]*\),.*/\1/') '$(ev "$tmp/g$k.json" SOL_r)'"
 done
 "$gait" eval --duration 2 --json >"$tmp/d.json" 2>/dev/null
 expect "the multiplier 1 is the gait itself, to the bit" \
@@ -275,6 +274,19 @@ expect "point 0 starts from the gait, point 1 from point 0's best" \
     "same \$(sed -n 1p '$tmp/ro.json' | sed 's/.*\"objective_start\": \([^,]*\),.*/\1/') '$(ev "$tmp/st0.json" objective)' &&
      same \$(sed -n 2p '$tmp/ro.json' | sed 's/.*\"objective_start\": \([^,]*\),.*/\1/') '$(ev "$tmp/st1.json" objective)' &&
      grep -q 'reproduce.*--start $tmp/sw_0.txt --model $tmp/sw_1.model.txt' '$tmp/err'"
+# the sweep's terrain goes to the optimiser: its best scores as gait eval on that ground, not on the plane
+check "sweep --terrain --reoptimise 1" 0 "$gait" sweep --terrain step:-0.004@0.6 --duration 1 --env-field load 0:0:1 \
+    --reoptimise 1 --pop 4 --threads 1 --save "$tmp/tr" --json
+"$gait" eval --params "$tmp/tr_0.txt" --terrain step:-0.004@0.6 --duration 1 --json >"$tmp/tr_on.json" 2>/dev/null
+"$gait" eval --params "$tmp/tr_0.txt" --duration 1 --json >"$tmp/tr_flat.json" 2>/dev/null
+expect "the optimiser ran on the step: its final best is gait eval's on the step, not on the plane" \
+    "grep -q '^terrain: step -0.004 m at 0.6 m' '$tmp/err' &&
+     same \$(sed -n 's/^final best objective \([^ ]*\) .*/\1/p' '$tmp/err') '$(ev "$tmp/tr_on.json" objective)' &&
+     ! same '$(ev "$tmp/tr_on.json" objective)' '$(ev "$tmp/tr_flat.json" objective)'"
+rough=$("$gait" sweep --terrain rough:0.001:0.25:3:0.5 --duration 1 --env-field load 0:0:1 --reoptimise 1 --pop 4 \
+    --threads 1 2>&1 >/dev/null | grep '^terrain: ' | head -n 1)
+expect "rough ground goes to the optimiser with its start" \
+    "printf '%s' '$rough' | grep -q 'rough:0.001:0.25:3:0.5)$'"
 GAIT_OPTIMIZE=$tmp/none
 export GAIT_OPTIMIZE
 check "sweep --reoptimise without the optimiser: 127" 127 "$gait" sweep --duration 1 --env-field load 0:1:2 --reoptimise 1 --pop 4
