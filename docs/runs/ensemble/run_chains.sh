@@ -4,7 +4,7 @@
 # condition continued from the previous one's shipped gait (the lowest verified
 # R among that condition's seeds; the first from the shipped level gait).
 # Run from the repository's top directory:
-#   nohup sh docs/runs/ensemble/run_chains.sh [loads|inclines|extra ...] &
+#   nohup sh docs/runs/ensemble/run_chains.sh [loads|inclines|inclines_v1|extra ...] &
 # Two searches at a time (one core each); resumable (run it again).
 set -eu
 OPT=${OPTIMIZE:-build/optimize}
@@ -46,6 +46,24 @@ inclines() {
         stage "incline$deg" 2941,2942 "$prev" --incline "$deg"
         prev=$(best "incline$deg")
     done
+}
+# The inclines under version 2 from version 1's incline gaits (issue 29;
+# README.md here, "The inclines under version 2"): the 5 deg chain from the
+# level gait found no walker beyond 10 deg (docs/runs/pending/README.md), so
+# each incline starts from a walking controller of that incline, as the paper
+# started from previous work: version 1's preset (docs/runs/v1/), or where that
+# falls under version 2 the version-1 chain stage that walks the 10 s at this
+# incline under version 2 with the lowest R (incline10: docs/runs/incline12.5.txt,
+# R 10.37; version 1's incline10 falls at 8.89 s). At 20 deg nothing of version
+# 1's walks under version 2; its preset falls latest (3.87 s) and is the start.
+# Three seeds at 10 and 20 deg (the ends of the paper's trends), two at 5 and 15.
+inclines_v1() {
+    stage -j 1 incline10_v1s 2941,2942,2943 docs/runs/incline12.5.txt --incline 10 &
+    stage -j 1 incline20_v1s 2941,2942,2943 docs/runs/v1/incline20.txt --incline 20 &
+    wait
+    stage -j 1 incline5_v1s 2941,2942 docs/runs/v1/incline5.txt --incline 5 &
+    stage -j 1 incline15_v1s 2941,2942 docs/runs/v1/incline15.txt --incline 15 &
+    wait
 }
 # the third seed at the ends of the paper's trends (load32, incline10, incline20),
 # from the same starts as the condition's first two
