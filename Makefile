@@ -309,7 +309,7 @@ reproduce-beyond: $(BUILD)/optimize
 # self-selected-speed sweeps of docs/deficits.md (level, weak80, contract60 at
 # the targets 1.25 and 1.0 m/s)
 SWEEP = $(foreach c,level weak80 contract60,$(foreach v,1.25 1.0,\
-    $(c)_v$(v):0:0:docs/runs/deficits/$(c)_v$(v).verified.txt:$(if $(filter level,$(c)),docs/models/v1.txt,docs/models/$(c).txt):$(v)))
+    $(c)_v$(v):0:0:docs/runs/deficits/$(c)_v$(v).verified.txt:$(if $(filter level,$(c)),docs/models/v1.txt,docs/models/v1/$(c).txt):$(v)))
 # (the gaits of decline5 and of the sweeps were found under model version 1: each carries its file;
 # level_v1, version 1's level gait, is the level of the chains' trends until they are found again)
 # the spread of every figure over each condition's independent searches (issue 29):

@@ -2387,7 +2387,7 @@ static int write_markdown(const char *path, const condition *c, int n, const ser
                 "15:e1006993) asked of a planar reflex model like this one: the soleus and "
                 "gastrocnemius together weakened (F_max reduced) or contracted (shortened), each "
                 "condition re-optimised with the model's objective from the previous one "
-                "(level -> 40 -> 60 -> 80 %%; the models are docs/models/weak*.txt and "
+                "(level -> 40 -> 60 -> 80 %%; the models are docs/models/v1/weak*.txt and "
                 "contract*.txt, the runs docs/runs/deficits/). Level ground, unloaded; the "
                 "target speed 1.5 m/s unless the target column says otherwise (the "
                 "self-selected speed, \"Interpretation\"). Cost of transport: metabolic power "

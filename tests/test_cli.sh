@@ -168,18 +168,21 @@ check "model --show --preset level" 0 "$gait" model --show --preset level
 expect "level's model is model.md's" "tail -n +2 '$tmp/out' | cmp -s - '$tmp/model.txt.body'"
 check "model --preset: unknown preset" 2 "$gait" model --show --preset nope
 expect "the preset named" "grep -q \"no preset 'nope'\" '$tmp/err'"
-# the deficit presets carry the model of their docs/models file, and every
-# verb evaluates them with it
+# the deficit presets carry the model of their docs/models file (docs/models/v1/
+# for a preset of model version 1, as its description says), and every verb
+# evaluates them with it
 for p in $("$gait" presets | awk 'NR > 1 && ($1 ~ /^weak/ || $1 ~ /^contract/) { print $1 }'); do
+    mf=docs/models/$p.txt
+    "$gait" presets | awk -v p="$p" '$1 == p' | grep -q 'model version 1' && mf=docs/models/v1/$p.txt
     check "model --show --preset $p" 0 "$gait" model --show --preset "$p"
     tail -n +2 "$tmp/out" > "$tmp/pm.txt"
-    check "model --show --model docs/models/$p.txt" 0 "$gait" model --show --model "docs/models/$p.txt"
-    expect "preset $p's model is docs/models/$p.txt" "tail -n +2 '$tmp/out' | cmp -s - '$tmp/pm.txt'"
+    check "model --show --model $mf" 0 "$gait" model --show --model "$mf"
+    expect "preset $p's model is $mf" "tail -n +2 '$tmp/out' | cmp -s - '$tmp/pm.txt'"
     check "presets --show $p" 0 "$gait" presets --show "$p"
     cp "$tmp/out" "$tmp/pp.txt"
     check "eval --preset $p" 0 "$gait" eval --preset "$p" --duration 2
     grep '^objective' "$tmp/out" > "$tmp/po1.txt"
-    check "eval $p by hand" 0 "$gait" eval --params "$tmp/pp.txt" --model "docs/models/$p.txt" --duration 2
+    check "eval $p by hand" 0 "$gait" eval --params "$tmp/pp.txt" --model "$mf" --duration 2
     expect "preset $p = its vector with its model" "grep '^objective' '$tmp/out' | cmp -s - '$tmp/po1.txt'"
     "$gait" eval --params "$tmp/pp.txt" --duration 2 > "$tmp/out" 2>&1
     expect "preset $p without its model is another run" "! grep '^objective' '$tmp/out' | cmp -s - '$tmp/po1.txt'"

@@ -194,17 +194,21 @@ static const char *rows_text(unsigned rows, char *buf, size_t cap)
     return buf;
 }
 
-/* The model files of docs/models/ over the default, read from the working
- * directory or its parent: the rows they read (added to *cos_rows,
+/* The model files of docs/models/ and docs/models/v1/ over the default, read
+ * from the working directory or its parent: the rows they read (added to *cos_rows,
  * *sin_rows); the number of files, -1 if the directory is not found. */
 static int model_files_rows(unsigned *cos_rows, unsigned *sin_rows, int *bad)
 {
-    const char *dirs[2] = {"docs/models", "../docs/models"};
-    int d, files = 0;
-    for (d = 0; d < 2; d++) {
+    const char *dirs[4] = {"docs/models", "../docs/models", "docs/models/v1", "../docs/models/v1"};
+    int d, files = 0, found = 0;
+    for (d = 0; d < 4; d++) {
         DIR *dir = opendir(dirs[d]);
         struct dirent *de;
-        if (!dir) continue;
+        if (!dir || (d % 2 == 1 && found & (1 << (d - 1)))) { /* the first found of each pair */
+            if (dir) closedir(dir);
+            continue;
+        }
+        found |= 1 << d;
         while ((de = readdir(dir)) != NULL) {
             char path[512], text[8192];
             size_t n, len = strlen(de->d_name);
@@ -227,9 +231,8 @@ static int model_files_rows(unsigned *cos_rows, unsigned *sin_rows, int *bad)
             files++;
         }
         closedir(dir);
-        return files;
     }
-    return -1;
+    return found ? files : -1;
 }
 
 static void test_lever_table(void)
@@ -288,7 +291,7 @@ static void test_lever_table(void)
     }
     files = model_files_rows(&cos_rows, &sin_rows, &file_bad);
     CHECK(file_bad == 0);
-    printf("info: lever table: the default, %d preset models and %d files of docs/models%s read "
+    printf("info: lever table: the default, %d preset models and %d files of docs/models and docs/models/v1%s read "
            "phi_max at %s (sine and cosine), phi_ref - phi_max at %s (sine)\n", gait_preset_count(),
            files < 0 ? 0 : files, files < 0 ? " (not found, skipped)" : "",
            rows_text(cos_rows, b1, sizeof b1), rows_text(sin_rows, b2, sizeof b2));

@@ -4,7 +4,7 @@
 # condition continued from the previous one's shipped gait (the lowest verified
 # R among that condition's seeds; the first from the shipped level gait).
 # Run from the repository's top directory:
-#   nohup sh docs/runs/ensemble/run_chains.sh [loads|inclines|inclines_v1|extra ...] &
+#   nohup sh docs/runs/ensemble/run_chains.sh [loads|inclines|inclines_v1|deficits_v1|extra ...] &
 # Two searches at a time (one core each); resumable (run it again).
 set -eu
 OPT=${OPTIMIZE:-build/optimize}
@@ -64,6 +64,19 @@ inclines_v1() {
     stage -j 1 incline5_v1s 2941,2942 docs/runs/v1/incline5.txt --incline 5 &
     stage -j 1 incline15_v1s 2941,2942 docs/runs/v1/incline15.txt --incline 15 &
     wait
+}
+# The deficits under version 2 (docs/models/weak*.txt, contract*.txt: the
+# deficit over version 2) from version 1's deficit gaits (docs/runs/v1/), by
+# the inclines' rule: every one of them walks the 10 s under its version-2
+# model (weak40 R 3.86, weak60 3.96, weak80 4.62, contract20 3.15, contract40
+# 2.75, contract60 2.83). Two seeds each; two conditions at a time.
+deficits_v1() {
+    for pair in "weak40 contract20" "weak60 contract40" "weak80 contract60"; do
+        for c in $pair; do
+            stage -j 1 "${c}_v1s" 2951,2952 "docs/runs/v1/$c.txt" --model "docs/models/$c.txt" &
+        done
+        wait
+    done
 }
 # the third seed at the ends of the paper's trends (load32, incline10, incline20),
 # from the same starts as the condition's first two
