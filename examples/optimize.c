@@ -87,14 +87,30 @@
 #define QD0_FIRST 65
 #define QD0_LAST 73
 #define CKPT_MAGIC "gait-optimize-checkpoint"
-#define CKPT_VERSION 11 /* 11: --co-opt; 10: --track; 9: early rejection; 8: --verify-horizon by fresh runs; 7: --model;
+#define CKPT_VERSION 12 /* 12: --robust; 11: --co-opt; 10: --track; 9: early rejection; 8: --verify-horizon by fresh runs; 7: --model;
                           6: --horizon; 3: the integrator; 4: restarts (IPOP), the speed band; 5: --verify;
-                          1-10 are still read */
+                          1-11 are still read */
 #define COND_MAX 1e14  /* stop a run when the condition number of C exceeds this */
 
 /* ================================================================== options */
 
 enum { TRACK_ANGLES = 1, TRACK_ALL = 2 }; /* --track */
+
+/* Robust search (--robust K; docs/optimize.md, "Robust gaits"): each
+ * candidate is scored by the mean of the paper's objective over K scenarios
+ * of a fixed set drawn from --robust-seed: scenario 0 is the condition itself
+ * (the plane, with --horizon as usual), scenario k >= 1 adds one disturbance,
+ * of kind (k - 1) mod 7: rough ground of amplitude `rough` (cells of 0.25 m
+ * from 1 m), a step down and a step up of `step` at 3-9 m, a 0.1 s push of
+ * `push` N forward and backward at 2-8 s, every F_max x (1 - fmax) and
+ * x (1 + fmax). Positions, times and rough seeds are drawn per scenario from
+ * the seed, the same for every candidate and generation. */
+#define ROBUST_MAX 32
+typedef struct robust {
+    int k;                       /* 0: off */
+    unsigned long seed;
+    double rough, step, push, fmax;
+} robust;
 
 /* Co-optimisation (--co-opt, --device-vars; docs/optimize.md,
  * "Co-optimisation"): numeric fields of the model (gait_spec, by their text
@@ -153,6 +169,7 @@ typedef struct options {
     int verify_each;             /* --verify-each: verify generation bests too (not stored) */
     int no_reject;               /* --no-reject: no early rejection (stored in the checkpoint) */
     int track;                   /* --track: 0 off, TRACK_ANGLES, TRACK_ALL (checkpointed) */
+    robust rb;                   /* --robust (checkpointed) */
     double patience_tol;         /* relative improvement that counts */
     int tol_flat;                /* end a run after this many flat generations in a row (0: off) */
     int restarts;                /* IPOP restarts after the first run */
@@ -261,6 +278,14 @@ static void usage(FILE *f)
 "                        Bovi 2011's medium-speed means in SDs, plus the\n"
 "                        paper's fall and speed terms; only a start for a\n"
 "                        search of the paper's objective\n"
+"  --robust K            score each candidate by the mean objective over K\n"
+"                        scenarios (2..32): the condition itself and K - 1\n"
+"                        disturbed copies (rough ground, steps down and up,\n"
+"                        pushes forward and back, F_max down and up), a fixed\n"
+"                        set drawn from --robust-seed N (default 1); sizes\n"
+"                        --robust-rough M (0.003), --robust-step M (0.015),\n"
+"                        --robust-push N (100), --robust-fmax X (0.05); no\n"
+"                        early rejection (docs/optimize.md, \"Robust gaits\")\n"
 "  --no-reject           evaluate every candidate to its end (default: stop a\n"
 "                        candidate once a proven lower bound of its rank key\n"
 "                        exceeds the mu-th best key of the previous\n"
@@ -386,6 +411,11 @@ static void parse_args(int argc, char **argv, options *o)
     o->patience_tol = 1e-4;
     o->tol_flat = 5;
     o->ipop_factor = 2.0;
+    o->rb.seed = 1;
+    o->rb.rough = 0.003;
+    o->rb.step = 0.015;
+    o->rb.push = 100.0;
+    o->rb.fmax = 0.05;
     o->threads = DEFAULT_THREADS;
     gait_env_default(&o->env);
 
@@ -425,6 +455,7 @@ static void parse_args(int argc, char **argv, options *o)
                 "--model", "--out", "--patience",
                 "--patience-tol", "--pop", "--restart-from", "--restarts", "--resume", "--seed",
                 "--sigma-rel", "--speed", "--speed-band", "--start", "--target-objective", "--terrain", "--threads",
+                "--robust", "--robust-fmax", "--robust-push", "--robust-rough", "--robust-seed", "--robust-step",
                 "--tol-flat", "--tol-x", "--trace", "--trace-every", "--track", "--verify", "--verify-horizon",
                 "--verify-multiplier"};
             size_t kk;
@@ -582,6 +613,26 @@ static void parse_args(int argc, char **argv, options *o)
             if (!strcmp(val, "angles")) o->track = TRACK_ANGLES;
             else if (!strcmp(val, "all")) o->track = TRACK_ALL;
             else die("--track must be 'angles' or 'all', not '%s'", val);
+            o->search_given = 1;
+        } else if (!strcmp(name, "--robust")) {
+            if (parse_long(val, &l) || l < 2 || l > ROBUST_MAX) die("bad --robust '%s' (need 2..32)", val);
+            o->rb.k = (int)l;
+            o->search_given = 1;
+        } else if (!strcmp(name, "--robust-seed")) {
+            if (parse_long(val, &l) || l < 0 || l > 2147483647L) die("bad --robust-seed '%s'", val);
+            o->rb.seed = (unsigned long)l;
+            o->search_given = 1;
+        } else if (!strcmp(name, "--robust-rough") || !strcmp(name, "--robust-step") ||
+                   !strcmp(name, "--robust-push") || !strcmp(name, "--robust-fmax")) {
+            double *dst = name[9] == 'r' ? &o->rb.rough : name[9] == 's' ? &o->rb.step
+                        : name[9] == 'p' ? &o->rb.push : &o->rb.fmax;
+            double hi = name[9] == 'r' ? 0.1 : name[9] == 's' ? 0.2 : name[9] == 'p' ? 2000.0 : 0.5;
+            if (parse_double(val, &d) || !(d >= 0 && d <= hi)) {
+                char msg[96];
+                snprintf(msg, sizeof msg, "bad %s '%s' (need 0..%g)", name, val, hi);
+                die("%s", msg);
+            }
+            *dst = d;
             o->search_given = 1;
         } else if (!strcmp(name, "--out")) {
             o->out = val;
@@ -1028,6 +1079,8 @@ static void write_checkpoint(const state *s, const options *o)
     put_vec(f, "verified_x", s->ver_x, nx);
     fprintf(f, "verified_walked %a\n", s->ver_walked);
     fprintf(f, "track %d\n", o->track);
+    fprintf(f, "robust %d %lu %a %a %a %a\n", o->rb.k, o->rb.seed, o->rb.rough, o->rb.step, o->rb.push,
+            o->rb.fmax);
     fprintf(f, "reject %d %a %ld %ld %ld %ld %a %a %a\n", o->no_reject, s->rej_thr, s->rej_stopped,
             s->rej_gens, s->rej_inexact, s->rej_completed, s->sim_spent, s->sim_saved, s->calls_spent);
     put_terrain(f, o);
@@ -1461,6 +1514,17 @@ static int load_checkpoint(const char *path, options *o, state *s)
         o->track = (int)rd_l(&r);
         if (!r.bad && (o->track < 0 || o->track > TRACK_ALL)) rd_fail(&r, "track");
     }
+    o->rb.k = 0; /* a search begun before --robust goes on without it */
+    if (version >= 12) {
+        rd_key(&r, "robust");
+        o->rb.k = (int)rd_l(&r);
+        o->rb.seed = (unsigned long)rd_l(&r);
+        o->rb.rough = rd_d(&r);
+        o->rb.step = rd_d(&r);
+        o->rb.push = rd_d(&r);
+        o->rb.fmax = rd_d(&r);
+        if (!r.bad && (o->rb.k < 0 || o->rb.k > ROBUST_MAX || o->rb.k == 1)) rd_fail(&r, "robust");
+    }
     if (version >= 9) {
         rd_key(&r, "reject");
         o->no_reject = (int)rd_l(&r);
@@ -1521,6 +1585,7 @@ typedef struct pool {
     const int *idx;         /* the candidates to run (NULL: 0 .. count-1) */
     int complete;           /* 1: run stopped candidates on to their ends */
     int track;              /* --track's mode (0: the paper's objective) */
+    const robust *rb;       /* --robust (NULL: off) */
     gait_result *res;
     outcome *out;
     int *status;
@@ -1603,6 +1668,97 @@ static int eval_horizon(const double *x, const gait_env *env, const gait_spec *s
         return st;
     }
     return run_on(sim, env, horizon, rj, r, out);
+}
+
+/* A uniform number in [0, 1) from (seed, k, what): splitmix64's finaliser
+ * of their combination (--robust's draws; the same on every platform). */
+static double robust_u(unsigned long seed, int k, int what)
+{
+    uint64_t z = (uint64_t)seed * 0x9E3779B97F4A7C15u + (uint64_t)(k * 8 + what + 1) * 0xBF58476D1CE4E5B9u;
+    z ^= z >> 30;
+    z *= 0xBF58476D1CE4E5B9u;
+    z ^= z >> 27;
+    z *= 0x94D049BB133111EBu;
+    z ^= z >> 31;
+    return (double)(z >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/* Scenario k >= 1 of rb (the comment at struct robust) over env and spec,
+ * into e and sp. Returns 0, or -1 if the library refuses it. */
+static int robust_scenario(const robust *rb, int k, const gait_env *env, const gait_spec *spec, gait_env *e,
+                           gait_spec *sp)
+{
+    int kind = (k - 1) % 7, m;
+    double u = robust_u(rb->seed, k, 0);
+    *e = *env;
+    *sp = *spec;
+    switch (kind) {
+    case 0:
+        return gait_terrain_rough(&e->terrain, rb->rough, 0.25,
+                                  1u + (unsigned long)(robust_u(rb->seed, k, 1) * 2147483647.0), 1.0) == GAIT_OK
+                   ? 0 : -1;
+    case 1: return gait_terrain_step(&e->terrain, -rb->step, 3.0 + 6.0 * u) == GAIT_OK ? 0 : -1;
+    case 2: return gait_terrain_step(&e->terrain, rb->step, 3.0 + 6.0 * u) == GAIT_OK ? 0 : -1;
+    case 3: case 4:
+        e->push_fx = kind == 3 ? rb->push : -rb->push;
+        e->push_fy = 0.0;
+        e->push_start = 2.0 + 6.0 * u;
+        e->push_duration = 0.1;
+        return gait_env_invalid(e, NULL) ? -1 : 0;
+    default:
+        for (m = 0; m < 8; m++) sp->mtu[m].fmax *= kind == 5 ? 1.0 - rb->fmax : 1.0 + rb->fmax;
+        return gait_spec_check(sp) == GAIT_OK ? 0 : -1;
+    }
+}
+
+/* Prints each scenario of rb for x: its objective and how long it walked. */
+static void robust_print(const double *x, const gait_env *env, const gait_spec *spec, const robust *rb)
+{
+    static const char *const kind[7] = {"rough ground", "step down", "step up", "push forward",
+                                        "push backward", "F_max down", "F_max up"};
+    int k;
+    for (k = 0; k < rb->k; k++) {
+        gait_env e = *env;
+        gait_spec sp = *spec;
+        gait_result r;
+        int st = k == 0 ? 0 : robust_scenario(rb, k, env, spec, &e, &sp);
+        if (st == 0) st = gait_eval_spec(x, &e, &sp, &r);
+        printf("  robust scenario %2d %-13s", k, k == 0 ? "the condition" : kind[(k - 1) % 7]);
+        if (k > 0 && (k - 1) % 7 < 3) printf(" at %5.2f m", (k - 1) % 7 == 0 ? 1.0 : e.terrain.x[0]);
+        else if (k > 0 && (k - 1) % 7 < 5) printf(" at %5.2f s", e.push_start);
+        else printf("%11s", "");
+        if (st != GAIT_OK && !budget_stop(st)) printf("  refused (%s)\n", gait_status_string(st));
+        else printf("  objective %.6g  walked %.3f s\n", r.objective, r.end_reason == GAIT_END_TIME ? e.duration
+                                                                                               : r.t_end);
+    }
+}
+
+/* A candidate of a robust search: scenario 0 as eval_horizon (no
+ * rejection), then scenarios 1 .. k - 1 as fresh gait_eval runs; r is
+ * scenario 0's result with r->objective the mean objective of the k
+ * scenarios (a refused scenario or a failed run makes the candidate invalid),
+ * out scenario 0's with the simulated time and calls of all. */
+static int eval_robust(const double *x, const gait_env *env, const gait_spec *spec, double horizon,
+                       const robust *rb, gait_result *r, outcome *out)
+{
+    double sum;
+    int k, st = eval_horizon(x, env, spec, horizon, NULL, NULL, r, out);
+    if ((st != GAIT_OK && !budget_stop(st)) || !isfinite(r->objective)) return st;
+    sum = r->objective;
+    for (k = 1; k < rb->k; k++) {
+        gait_env e;
+        gait_spec sp;
+        gait_result rk;
+        int sk;
+        if (robust_scenario(rb, k, env, spec, &e, &sp) != 0) return GAIT_EINVAL;
+        sk = gait_eval_spec(x, &e, &sp, &rk);
+        if ((sk != GAIT_OK && !budget_stop(sk)) || !isfinite(rk.objective)) return sk != GAIT_OK ? sk : GAIT_EINVAL;
+        sum += rk.objective;
+        out->sim_t += rk.t_end;
+        out->calls += (double)rk.evals;
+    }
+    r->objective = sum / (double)rb->k;
+    return st;
 }
 
 /* --track (docs/optimize.md, "Tracking"): the tracking objective of a mean
@@ -1702,6 +1858,8 @@ static void eval_one(pool *p, int j)
     }
     if (p->track)
         st = eval_track(x, p->env, spec, p->track, &p->res[i], &p->out[i]);
+    else if (p->rb && p->rb->k > 1)
+        st = eval_robust(x, p->env, spec, p->horizon, p->rb, &p->res[i], &p->out[i]);
     else if (p->complete && sim)
         st = run_on(sim, p->env, p->horizon, NULL, &p->res[i], &p->out[i]);
     else
@@ -1762,12 +1920,13 @@ static void run_pool(pool *pp, int nthreads)
 /* Evaluates the count candidates X (sims: storage to keep each one's sim
  * in, or NULL) on up to nthreads threads; see run_pool. */
 static void eval_all(const double *X, int count, const gait_env *env, const gait_spec *spec,
-                     const coopt *co, double horizon, int track, const reject *rj, gait_sim *sims,
-                     gait_result *res, outcome *out, int *status, int nthreads)
+                     const coopt *co, double horizon, int track, const robust *rb, const reject *rj,
+                     gait_sim *sims, gait_result *res, outcome *out, int *status, int nthreads)
 {
     pool p;
     memset(&p, 0, sizeof p);
     p.track = track;
+    p.rb = rb;
     p.X = X;
     p.env = env;
     p.spec = spec;
@@ -1839,6 +1998,7 @@ typedef struct mpi_job {
     coopt co;       /* --co-opt */
     double horizon; /* --horizon */
     int track;      /* --track */
+    robust rb;      /* --robust */
     int have_rj;    /* early rejection with rj */
     reject rj;
 } mpi_job;
@@ -1935,15 +2095,15 @@ static int mpi_take_results(mpi_item *items, int batch, int src, gait_result *re
 /* Rank 0: evaluates the count candidates X on all ranks, nthreads threads
  * each; the same contract as eval_all(). */
 static void mpi_eval_all(const double *X, int count, const gait_env *env, const gait_spec *spec,
-                         const coopt *co, double horizon, int track, const reject *rj, gait_sim *sims,
-                         gait_result *res, outcome *out, int *status, int nthreads)
+                         const coopt *co, double horizon, int track, const robust *rb, const reject *rj,
+                         gait_sim *sims, gait_result *res, outcome *out, int *status, int nthreads)
 {
     mpi_job job;
     mpi_dispatch d;
     mpi_item *items;
     int w, k, done = 0, flag, nbatch = (count + nthreads - 1) / nthreads;
     if (mpi_size <= 1) {
-        eval_all(X, count, env, spec, co, horizon, track, rj, sims, res, out, status, nthreads);
+        eval_all(X, count, env, spec, co, horizon, track, rb, rj, sims, res, out, status, nthreads);
         return;
     }
     memset(&job, 0, sizeof job);
@@ -1952,6 +2112,7 @@ static void mpi_eval_all(const double *X, int count, const gait_env *env, const 
     job.env = *env;
     job.horizon = horizon;
     job.track = track;
+    if (rb) job.rb = *rb;
     job.have_rj = rj != NULL;
     if (rj) job.rj = *rj;
     job.spec = *spec;
@@ -1972,7 +2133,7 @@ static void mpi_eval_all(const double *X, int count, const gait_env *env, const 
         if (d.next < d.count) { /* a batch of rank 0's own, then serve who has finished */
             int first = d.next, len = d.count - d.next < d.batch ? d.count - d.next : d.batch;
             d.next += len;
-            eval_all(X + (size_t)first * NX, len, env, spec, co, horizon, track, rj, sims ? sims + first : NULL,
+            eval_all(X + (size_t)first * NX, len, env, spec, co, horizon, track, rb, rj, sims ? sims + first : NULL,
                      res + first, out + first, status + first, nthreads);
             done += len;
             for (;;) {
@@ -2023,7 +2184,7 @@ static void mpi_worker(void)
             if (msg[1] <= 0) break;
             if (msg[0] < 0 || msg[1] > job.count - msg[0]) MPI_Abort(MPI_COMM_WORLD, 2);
             eval_all(X + (size_t)msg[0] * NX, msg[1], &job.env, &job.spec, &job.co, job.horizon, job.track,
-                     job.have_rj ? &job.rj : NULL, NULL, res + msg[0], out + msg[0], status + msg[0], job.batch);
+                     &job.rb, job.have_rj ? &job.rj : NULL, NULL, res + msg[0], out + msg[0], status + msg[0], job.batch);
             for (k = 0; k < msg[1]; k++) {
                 memset(&items[k], 0, sizeof items[k]);
                 items[k].index = msg[0] + k;
@@ -2195,8 +2356,15 @@ static void print_command(FILE *f, const char *argv0, const options *o, const st
         fprintf(f, " --verify-multiplier %s", fmt_exact(b1, sizeof b1, o->verify_mult));
     if (o->have_target) fprintf(f, " --target-objective %s", fmt_exact(b1, sizeof b1, o->target));
     if (o->tolx != 1e-9) fprintf(f, " --tol-x %s", fmt_exact(b1, sizeof b1, o->tolx));
-    if (o->no_reject && !o->track) fputs(" --no-reject", f);
+    if (o->no_reject && !o->track && o->rb.k < 2) fputs(" --no-reject", f);
     if (o->track) fprintf(f, " --track %s", o->track == TRACK_ALL ? "all" : "angles");
+    if (o->rb.k > 1) {
+        fprintf(f, " --robust %d --robust-seed %lu", o->rb.k, o->rb.seed);
+        fprintf(f, " --robust-rough %s", fmt_exact(b1, sizeof b1, o->rb.rough));
+        fprintf(f, " --robust-step %s", fmt_exact(b1, sizeof b1, o->rb.step));
+        fprintf(f, " --robust-push %s", fmt_exact(b1, sizeof b1, o->rb.push));
+        fprintf(f, " --robust-fmax %s", fmt_exact(b1, sizeof b1, o->rb.fmax));
+    }
     fprintf(f, " --threads %d", o->threads);
     fputc('\n', f);
 }
@@ -2595,6 +2763,10 @@ int main(int argc, char **argv)
                       "result is a start for a search of the paper's objective, which verifies");
         o.no_reject = 1; /* the bound is the paper's objective's */
     }
+    if (o.rb.k > 1) { /* a robust search (docs/optimize.md, "Robust gaits") */
+        if (o.track) die("%s", "--robust and --track exclude each other");
+        o.no_reject = 1; /* the bound is of one run's objective, not of the scenarios' mean */
+    }
     /* a candidate's budget that no run can reach its end with (through
      * --horizon, if longer) */
     if (budget_error(stderr, "optimize", &o.env, o.horizon > o.env.duration ? o.horizon : o.env.duration,
@@ -2668,6 +2840,10 @@ int main(int argc, char **argv)
         printf("track: %s of Bovi 2011 medium: the objective below is the tracking objective + 500000 J_fail "
                "+ 50 J_vel (a start, not a prediction)\n", o.track == TRACK_ALL ? "angles, moments and GRF"
                                                                                  : "the joint angles");
+    if (o.rb.k > 1)
+        printf("robust: the objective below is the mean over %d scenarios (seed %lu: the condition, rough "
+               "ground %g m, steps %g m down and up, pushes %g N, F_max x (1 -/+ %g)); docs/optimize.md\n",
+               o.rb.k, o.rb.seed, o.rb.rough, o.rb.step, o.rb.push, o.rb.fmax);
     if (o.restarts > 0)
         printf("restarts: up to %d (IPOP: population lambda0 %d x %g per restart, each from the %s)%s\n",
                o.restarts, s.lambda0, o.ipop_factor, o.restart_from_best ? "best so far" : "start",
@@ -2709,8 +2885,9 @@ int main(int argc, char **argv)
         outcome out0;
         gait_spec cs0; /* the start's model (with --co-opt, its fields) */
         coopt_spec(&o.spec, &o.co, s.start, &cs0);
-        st = o.track ? eval_track(s.start, &o.env, &cs0, o.track, &s.best_res, &out0)
-                     : eval_horizon(s.start, &o.env, &cs0, o.horizon, NULL, NULL, &s.best_res, &out0);
+        st = o.track      ? eval_track(s.start, &o.env, &cs0, o.track, &s.best_res, &out0)
+             : o.rb.k > 1 ? eval_robust(s.start, &o.env, &cs0, o.horizon, &o.rb, &s.best_res, &out0)
+                          : eval_horizon(s.start, &o.env, &cs0, o.horizon, NULL, NULL, &s.best_res, &out0);
         s.best_walked = out0.walked;
         if ((st == GAIT_EMAXEVALS && o.env.max_evals > 0) || (st == GAIT_EMAXSTEPS && o.env.max_steps > 0)) {
             /* the candidates' budget stops the start: it would stop every
@@ -2745,6 +2922,7 @@ int main(int argc, char **argv)
         printf("gen %4d  start objective %.10g  (%.2f s)  ", 0, s.best_f, s.elapsed);
         print_terms(&s.best_res);
         printf("\n");
+        if (o.rb.k > 1) robust_print(s.start, &o.env, &o.spec, &o.rb);
         fflush(stdout);
         write_best(&s, &o);
         if (o.verify) verify_best(&o, &s);
@@ -2824,7 +3002,8 @@ int main(int argc, char **argv)
             rj.thr = rej_used;
             rj.speed_lo = o.speed_lo;
             rj.speed_hi = o.speed_hi;
-            eval_population(X, lambda, &o.env, &o.spec, &o.co, o.horizon, o.track, rj.thr < HUGE_VAL ? &rj : NULL,
+            eval_population(X, lambda, &o.env, &o.spec, &o.co, o.horizon, o.track, &o.rb,
+                            rj.thr < HUGE_VAL ? &rj : NULL,
                             b.sims, res, out, status, o.threads);
         }
         for (k = 0, nstop = 0; k < lambda; k++) nstop += out[k].stopped != REJ_NONE;
@@ -3032,6 +3211,11 @@ int main(int argc, char **argv)
            s.best_eval);
     print_terms(&s.best_res);
     printf("\n");
+    if (o.rb.k > 1) {
+        gait_spec cb;
+        coopt_spec(&o.spec, &o.co, s.best_x, &cb);
+        robust_print(s.best_x, &o.env, &cb, &o.rb);
+    }
     if (o.out && write_failed(o.out)) printf("best vector: NOT written to %s (see the error above)\n", o.out);
     else if (o.out) printf("best vector: %s\n", o.out);
     if (o.out_model && write_failed(o.out_model))
