@@ -4,7 +4,7 @@
 # condition continued from the previous one's shipped gait (the lowest verified
 # R among that condition's seeds; the first from the shipped level gait).
 # Run from the repository's top directory:
-#   nohup sh docs/runs/ensemble/run_chains.sh [loads|inclines|inclines_v1|deficits_v1|extra ...] &
+#   nohup sh docs/runs/ensemble/run_chains.sh [loads|inclines|inclines_v1|deficits_v1|robust|queue_a|queue_b|extra ...] &
 # Two searches at a time (one core each); resumable (run it again).
 set -eu
 OPT=${OPTIMIZE:-build/optimize}
@@ -57,12 +57,18 @@ inclines() {
 # R 10.37; version 1's incline10 falls at 8.89 s). At 20 deg nothing of version
 # 1's walks under version 2; its preset falls latest (3.87 s) and is the start.
 # Three seeds at 10 and 20 deg (the ends of the paper's trends), two at 5 and 15.
+incline_v1() {
+    case $1 in
+    5) start=docs/runs/v1/incline5.txt seeds=2941,2942 ;;
+    10) start=docs/runs/incline12.5.txt seeds=2941,2942,2943 ;;
+    15) start=docs/runs/v1/incline15.txt seeds=2941,2942 ;;
+    20) start=docs/runs/v1/incline20.txt seeds=2941,2942,2943 ;;
+    esac
+    stage -j 1 "incline$1_v1s" "$seeds" "$start" --incline "$1"
+}
 inclines_v1() {
-    stage -j 1 incline10_v1s 2941,2942,2943 docs/runs/incline12.5.txt --incline 10 &
-    stage -j 1 incline20_v1s 2941,2942,2943 docs/runs/v1/incline20.txt --incline 20 &
-    wait
-    stage -j 1 incline5_v1s 2941,2942 docs/runs/v1/incline5.txt --incline 5 &
-    stage -j 1 incline15_v1s 2941,2942 docs/runs/v1/incline15.txt --incline 15 &
+    { incline_v1 20; incline_v1 15; } &
+    { incline_v1 10; incline_v1 5; } &
     wait
 }
 # The deficits under version 2 (docs/models/weak*.txt, contract*.txt: the
@@ -70,14 +76,24 @@ inclines_v1() {
 # the inclines' rule: every one of them walks the 10 s under its version-2
 # model (weak40 R 3.86, weak60 3.96, weak80 4.62, contract20 3.15, contract40
 # 2.75, contract60 2.83). Two seeds each; two conditions at a time.
-deficits_v1() {
-    for pair in "weak40 contract20" "weak60 contract40" "weak80 contract60"; do
-        for c in $pair; do
-            stage -j 1 "${c}_v1s" 2951,2952 "docs/runs/v1/$c.txt" --model "docs/models/$c.txt" &
-        done
-        wait
-    done
+deficit_v1() {
+    stage -j 1 "$1_v1s" 2951,2952 "docs/runs/v1/$1.txt" --model "docs/models/$1.txt"
 }
+deficits_v1() {
+    { deficit_v1 weak40; deficit_v1 weak60; deficit_v1 weak80; } &
+    { deficit_v1 contract20; deficit_v1 contract40; deficit_v1 contract60; } &
+    wait
+}
+# A robust level gait (issue 32; docs/optimize.md, "Robust gaits"): the level
+# recipe with --robust 8 (the plane and one scenario of each disturbance,
+# the default sizes), from the shipped level gait, one seed.
+robust() {
+    stage -j 1 level_v2_robust 3201 "$LEVEL" --robust 8
+}
+# The two queues of the session that ran the version-2 inclines, the robust
+# gait and the deficits, one core each (docs/runs/ensemble/README.md)
+queue_a() { incline_v1 20; incline_v1 15; robust; deficit_v1 weak40; deficit_v1 weak60; deficit_v1 weak80; }
+queue_b() { incline_v1 10; incline_v1 5; deficit_v1 contract20; deficit_v1 contract40; deficit_v1 contract60; }
 # the third seed at the ends of the paper's trends (load32, incline10, incline20),
 # from the same starts as the condition's first two
 # (the first two resume and stop at once; two conditions at a time)
