@@ -538,6 +538,7 @@ EXAMPLE_SMOKE += sh tests/test_study.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/test_compare.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_track.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_trace.sh $(BUILD);
+EXAMPLE_SMOKE += sh tests/check_robust.sh $(BUILD);
 # the device kinds through the tools: fields, refusals, --co-opt's errors,
 # a search with a fixed device (issue 31)
 EXAMPLE_SMOKE += sh tests/check_devices.sh $(BUILD);

@@ -1724,12 +1724,20 @@ static void robust_print(const double *x, const gait_env *env, const gait_spec *
         int st = k == 0 ? 0 : robust_scenario(rb, k, env, spec, &e, &sp);
         if (st == 0) st = gait_eval_spec(x, &e, &sp, &r);
         printf("  robust scenario %2d %-13s", k, k == 0 ? "the condition" : kind[(k - 1) % 7]);
-        if (k > 0 && (k - 1) % 7 < 3) printf(" at %5.2f m", (k - 1) % 7 == 0 ? 1.0 : e.terrain.x[0]);
-        else if (k > 0 && (k - 1) % 7 < 5) printf(" at %5.2f s", e.push_start);
-        else printf("%11s", "");
-        if (st != GAIT_OK && !budget_stop(st)) printf("  refused (%s)\n", gait_status_string(st));
-        else printf("  objective %.6g  walked %.3f s\n", r.objective, r.end_reason == GAIT_END_TIME ? e.duration
-                                                                                               : r.t_end);
+        if (st != GAIT_OK && !budget_stop(st)) {
+            printf("  refused (%s)\n", gait_status_string(st));
+            continue;
+        }
+        printf("  objective %-12.6g walked %6.3f s", r.objective,
+               r.end_reason == GAIT_END_TIME ? e.duration : r.t_end);
+        switch (k == 0 ? -1 : (k - 1) % 7) { /* the scenario, exactly (tests/check_robust.sh) */
+        case 0: printf("  rough:%.17g:%.17g:%lu:%.17g", rb->rough, e.terrain.cell, e.terrain.seed, e.terrain.start); break;
+        case 1: case 2: printf("  step:%.17g@%.17g", (k - 1) % 7 == 1 ? -rb->step : rb->step, e.terrain.x[0]); break;
+        case 3: case 4: printf("  push %.17g:%.17g:%.17g", e.push_fx, e.push_start, e.push_duration); break;
+        case 5: case 6: printf("  F_max x %.17g", (k - 1) % 7 == 5 ? 1.0 - rb->fmax : 1.0 + rb->fmax); break;
+        default: break;
+        }
+        printf("\n");
     }
 }
 
