@@ -19,8 +19,8 @@
 #   make fuzz             libFuzzer targets (docs/hardening.md); make check-fuzz
 #                         (in make check): each for 10 s, skipped without libFuzzer
 #   make install          PREFIX=/usr/local, DESTDIR honoured (with the man page gait.1)
-#   make check-docs       every command of the sh blocks of README.md, docs/cli.md and
-#                         docs/fair_study.md runs
+#   make check-docs       every command of the sh blocks of README.md, docs/cli.md,
+#                         docs/fair_study.md and docs/opensim.md runs
 #   make amalgamation     the library as one gait.c beside gait.h
 #   make mpi              the optimiser for MPI (where mpicc exists)
 #   make help             this list
@@ -207,15 +207,15 @@ check:
 	$(MAKE) ensemble-check
 	$(MAKE) check-stability
 
-# Every command line of the ```sh blocks of README.md, docs/cli.md and
-# docs/fair_study.md, run in
+# Every command line of the ```sh blocks of README.md, docs/cli.md,
+# docs/fair_study.md and docs/opensim.md, run in
 # a temporary directory with build/gait, build/optimize and build/walk on
 # PATH as gait, gait-optimize and gait-walk (tests/check_doc_commands.sh;
 # make lines, installs and chromium/mpirun lines skipped with the reason);
 # then the figures the docs quote against the tools (tests/check_doc_figures.sh).
 check-docs: $(BUILD)/gait $(BUILD)/optimize $(BUILD)/walk $(BUILD)/amalgamation/gait.c \
             $(BUILD)/amalgamation/gait.h
-	sh tests/check_doc_commands.sh $(BUILD) README.md docs/cli.md docs/fair_study.md
+	sh tests/check_doc_commands.sh $(BUILD) README.md docs/cli.md docs/fair_study.md docs/opensim.md
 	sh tests/check_doc_figures.sh $(BUILD)
 
 # The targets, from the list at the top of this file.
@@ -536,6 +536,8 @@ EXAMPLE_SMOKE += sh tests/test_terrain_cli.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/test_study.sh $(BUILD);
 # gait compare against gait eval --json by hand, ensembles' spread, gait sweep (issue 34)
 EXAMPLE_SMOKE += sh tests/test_compare.sh $(BUILD);
+# the OpenSim files read back, the joint moments by inverse dynamics (issue 34)
+EXAMPLE_SMOKE += sh tests/test_opensim.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_track.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_trace.sh $(BUILD);
 # the device kinds through the tools: fields, refusals, --co-opt's errors,

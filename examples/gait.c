@@ -39,6 +39,7 @@
 #include "env_error.h"
 #include "budget.h"
 #include "gait_export.h"
+#include "gait_osim.h"
 #include "measures.h"
 #include "outfile.h"
 #include "terrain_opt.h"
@@ -1563,6 +1564,7 @@ static int cmd_converge(int argc, char **argv)
 
 static const char simulate_help[] =
 "usage: gait simulate [options] [--csv FILE] [--mot FILE] [--sto FILE] [--svg FILE]\n"
+"                     [--grf FILE [--external-loads FILE]] [--osim FILE]\n"
 "  Simulates one gait and writes its trajectory, sampled at a fixed rate\n"
 "  (exactly, from the integrator's dense output). FILE - is standard output.\n"
 "  --csv FILE         every variable: a comment line (# ..., the start\n"
@@ -1576,6 +1578,16 @@ static const char simulate_help[] =
 "  --sto FILE         OpenSim storage: per muscle /forceset/NAME/activation,\n"
 "                     /fiber_length (m), |excitation, |tendon_force (N),\n"
 "                     |fiber_velocity (m/s)\n"
+"  --grf FILE         OpenSim ground reaction forces (.mot): per foot\n"
+"                     ground_force_S_vx/vy/vz (N), ground_force_S_px/py/pz\n"
+"                     (m, the centre of pressure), ground_torque_S_x/y/z\n"
+"                     (N m), S = r, l; in ground, x forward, y up, z lateral\n"
+"  --external-loads FILE  with --grf: OpenSim ExternalLoads (.xml) applying\n"
+"                     them to calcn_r and calcn_l, expressed in ground\n"
+"  --osim FILE        OpenSim 4 model (.osim) of the walker in use (--model,\n"
+"                     a preset's model; --load merged into the trunk):\n"
+"                     bodies, joints, coordinates, the 16 muscles, joint\n"
+"                     limits, contact (docs/opensim.md: what carries over)\n"
 "  --svg FILE         animated SVG of the walk (plays in any browser)\n"
 "  --rate HZ          samples per second (default 100)\n"
 "  --from S, --to S   the time window written (default: the whole run)\n"
@@ -1608,9 +1620,26 @@ static void csv_comment(FILE *f, const gx_meta *meta, const gait_result *r, doub
                    "transient\n", r->t_end, GX_SKIP_STRIDES);
 }
 
+/* The ExternalLoads file's name for the GRF file grf, written at xml: its
+ * base name when both are in one directory, else grf as given. */
+static const char *grf_datafile(const char *grf, const char *xml)
+{
+    const char *a = strrchr(grf, '/'), *b = strrchr(xml, '/');
+    size_t na = a ? (size_t)(a - grf) : 0, nb = b ? (size_t)(b - xml) : 0;
+    if (!strcmp(xml, "-") || (na == nb && !strncmp(grf, xml, na))) return a ? a + 1 : grf;
+    return grf;
+}
+
+/* What the OpenSim writers need beyond the samples. */
+typedef struct osim_ctx {
+    const gait_spec *spec;   /* the model in use */
+    const gait_env *env;     /* its incline and load */
+    const char *grf;         /* the --grf path (for --external-loads) */
+} osim_ctx;
+
 static int write_one(const char *path, const char *what, int kind, const gx_track *tr,
                      const gx_meta *meta, int degrees, const gx_svg_opts *so, int quiet,
-                     const gait_result *r, double t_steady)
+                     const gait_result *r, double t_steady, const osim_ctx *oc)
 {
     outfile of;
     int bad;
@@ -1628,7 +1657,10 @@ static int write_one(const char *path, const char *what, int kind, const gx_trac
         break;
     case 1: bad = gx_write_mot(of.f, tr, base); break;
     case 2: bad = gx_write_sto(of.f, tr, base); break;
-    default: bad = gx_write_svg(of.f, tr, meta, so); break;
+    case 3: bad = gx_write_svg(of.f, tr, meta, so); break;
+    case 4: bad = gx_write_grf(of.f, tr, base); break;
+    case 5: bad = gx_write_external_loads(of.f, grf_datafile(oc->grf, path)); break;
+    default: bad = gx_write_osim(of.f, oc->spec, oc->env->incline, oc->env->load, meta->source); break;
     }
     if (bad) { /* discarded: a file keeps its old text */
         outfile_close(&of, 0);
@@ -1641,7 +1673,8 @@ static int write_one(const char *path, const char *what, int kind, const gx_trac
         fprintf(stderr, "%s simulate: writing %s failed: %s\n", prog, path, of.why);
         return EXIT_FILE;
     }
-    if (!quiet) fprintf(stderr, "wrote %s (%s, %ld samples)\n", path, what, tr->n);
+    if (!quiet && kind < 5) fprintf(stderr, "wrote %s (%s, %ld samples)\n", path, what, tr->n);
+    else if (!quiet) fprintf(stderr, "wrote %s (%s)\n", path, what);
     return 0;
 }
 
@@ -1662,11 +1695,18 @@ static long svg_frames(double t0, double t1, double fps)
     return nf < 2 ? 2 : nf;
 }
 
+/* simulate's output files: CSV, .mot, .sto, SVG, GRF .mot, ExternalLoads,
+ * .osim */
+#define NOUT 7
+
 static int cmd_simulate(int argc, char **argv)
 {
-    static const char *const what[4] = {"CSV", "OpenSim motion", "OpenSim storage", "animated SVG"};
+    static const char *const what[NOUT] = {"CSV", "OpenSim motion", "OpenSim storage", "animated SVG",
+                                           "OpenSim ground reaction forces",
+                                           "OpenSim external loads", "OpenSim model"};
     gaitspec g;
-    const char *out[4] = {NULL, NULL, NULL, NULL};
+    const char *out[NOUT] = {NULL, NULL, NULL, NULL, NULL, NULL, NULL};
+    osim_ctx oc;
     double p[GAIT_NPARAM], rate = 100.0, t_from = 0.0, t_to = 1e300, wall, t_steady = -1.0;
     double t_last;
     gait_env env;
@@ -1683,7 +1723,8 @@ static int cmd_simulate(int argc, char **argv)
     gx_svg_opts_default(&so);
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
-        static const char *const fileopt[4] = {"--csv", "--mot", "--sto", "--svg"};
+        static const char *const fileopt[NOUT] = {"--csv", "--mot", "--sto", "--svg", "--grf",
+                                                  "--external-loads", "--osim"};
         double *num = NULL, d;
         if (is_help(a)) {
             printf(simulate_help, common_help);
@@ -1700,9 +1741,9 @@ static int cmd_simulate(int argc, char **argv)
         st = common_option("simulate", argc, argv, &i, &g);
         if (st < 0) return EXIT_USAGE;
         if (st > 0) continue;
-        for (k = 0; k < 4; k++)
+        for (k = 0; k < NOUT; k++)
             if (!strcmp(a, fileopt[k])) break;
-        if (k == 4 && strcmp(a, "--rate") && strcmp(a, "--from") && strcmp(a, "--to") &&
+        if (k == NOUT && strcmp(a, "--rate") && strcmp(a, "--from") && strcmp(a, "--to") &&
             strcmp(a, "--fps") && strcmp(a, "--svg-frame")) {
             errmsg("simulate", "unknown option '%s' (see gait simulate --help)", a);
             return EXIT_USAGE;
@@ -1712,7 +1753,7 @@ static int cmd_simulate(int argc, char **argv)
             return EXIT_USAGE;
         }
         i++;
-        if (k < 4) {
+        if (k < NOUT) {
             out[k] = argv[i];
             any = 1;
             continue;
@@ -1743,7 +1784,12 @@ static int cmd_simulate(int argc, char **argv)
         return EXIT_USAGE;
     }
     if (!any) {
-        errmsg("simulate", "%s", "nothing to write: give --csv, --mot, --sto or --svg (see --help)");
+        errmsg("simulate", "%s", "nothing to write: give --csv, --mot, --sto, --svg, --grf or --osim "
+                                 "(see --help)");
+        return EXIT_USAGE;
+    }
+    if (out[5] && !out[4]) {
+        errmsg("simulate", "%s", "--external-loads names the --grf file: give --grf FILE too");
         return EXIT_USAGE;
     }
     if ((st = make_gait("simulate", &g, p, &env, source, sizeof source)) != 0) return st;
@@ -1786,8 +1832,12 @@ static int cmd_simulate(int argc, char **argv)
     if (to_given && t_to > env.duration && !quiet)
         fprintf(stderr, "%s simulate: note: --to %g s is after the end of the run: the window ends "
                 "at %g s\n", prog, t_to, env.duration);
-    for (k = 0; k < 4; k++)
+    for (k = 0; k < NOUT; k++)
         if (out[k] && (rc = check_writable(out[k])) != 0) return rc;
+    if (out[4] && has_push(&env) && !quiet)
+        fprintf(stderr, "%s simulate: note: the push is an external force on the trunk that --grf does "
+                "not hold: inverse dynamics of these files shows it as a residual force on the pelvis\n",
+                prog);
 
     wall = now_s();
     progress_start(&pg, !quiet);
@@ -1820,7 +1870,10 @@ static int cmd_simulate(int argc, char **argv)
         gx_track_free(&tr);
         return walked(&r) ? EXIT_FILE : run_exit(&r);
     }
-    for (k = 0; k < 4; k++) {
+    oc.spec = &g.spec;
+    oc.env = &env;
+    oc.grf = out[4];
+    for (k = 0; k < NOUT; k++) {
         if (!out[k] || rc) continue;
         if (k == 3 && (tr.n < 2 || (so.static_frame >= 0 &&
                                     so.static_frame >= svg_frames(tr.s[0].f.t, tr.s[tr.n - 1].f.t,
@@ -1832,7 +1885,7 @@ static int cmd_simulate(int argc, char **argv)
             if (walked(&r)) rc = EXIT_FILE;
             continue;
         }
-        rc = write_one(out[k], what[k], k, &tr, &meta, degrees, &so, quiet, &r, t_steady);
+        rc = write_one(out[k], what[k], k, &tr, &meta, degrees, &so, quiet, &r, t_steady, &oc);
     }
     gx_track_free(&tr);
     if (rc) return rc;

@@ -44,6 +44,10 @@ typedef struct gx_sample {
     double grf_world[2][2];       /* N, world x, y GRF per foot (right, left) */
     double cop[2][2];             /* m, world centre of pressure per foot; the
                                      ball sphere centre when not touching */
+    double grf_torque[2];         /* N m, ccw: the foot's sphere forces' moment
+                                     about its centre of pressure (the free
+                                     moment that, with grf_world applied at
+                                     cop, makes the foot's load exact) */
 } gx_sample;
 
 /* What a recording is of (for file headers and the animation). */
@@ -139,6 +143,18 @@ static void gx_fill(const gait_sim *s, gx_sample *out)
             out->cop[L][0] = b[0];
             out->cop[L][1] = b[1];
         }
+    }
+    /* the moment left over about the centre of pressure: the contact points
+     * lie at slightly different depths (and heights along the normal), so
+     * the friction forces have a small moment about it */
+    out->grf_torque[0] = out->grf_torque[1] = 0.0;
+    for (i = 0; i < GAIT_NSPHERE; i++) {
+        double fx, fy;
+        L = i / 2;
+        if (force[i][1] <= 0.0) continue;
+        fx = force[i][0] * nrm[i][1] + force[i][1] * nrm[i][0];
+        fy = force[i][0] * -nrm[i][0] + force[i][1] * nrm[i][1];
+        out->grf_torque[L] += (point[i][0] - out->cop[L][0]) * fy - (point[i][1] - out->cop[L][1]) * fx;
     }
 }
 
