@@ -2041,10 +2041,12 @@ static int cmd_presets(int argc, char **argv)
 
 /* Runs a helper program with argv (argv[0] is replaced by the path found).
  * Looks in $envvar, then next to this program (installed name, then build
- * name), then on PATH. Returns its exit code (128 + signal if killed) or
+ * name), then on PATH. The helper gets $GAIT_PROGNAME = as (e.g. "gait
+ * optimize"), the name its messages start with, so that they name the verb
+ * the user typed. Returns its exit code (128 + signal if killed) or
  * EXIT_NOTFOUND. */
 static int run_helper(const char *argv0, const char *envvar, const char *installed,
-                      const char *built, char **args)
+                      const char *built, const char *as, char **args)
 {
     const char *slash = strrchr(argv0, '/'), *over = getenv(envvar);
     char cand[3][4096];
@@ -2072,6 +2074,7 @@ static int run_helper(const char *argv0, const char *envvar, const char *install
         return EXIT_NOMEM;
     }
     if (pid == 0) {
+        if (setenv("GAIT_PROGNAME", as, 1) != 0) _exit(EXIT_NOMEM);
         if (k < ncand) {
             args[0] = cand[k];
             execv(cand[k], args);
@@ -2372,8 +2375,8 @@ static int cmd_helper(int argc, char **argv, const char *argv0, int to_optimize)
         if (tmpm[0]) remove(tmpm);
         return rc;
     }
-    rc = to_optimize ? run_helper(argv0, "GAIT_OPTIMIZE", "gait-optimize", "optimize", args)
-                     : run_helper(argv0, "GAIT_WALK", "gait-walk", "walk", args);
+    rc = to_optimize ? run_helper(argv0, "GAIT_OPTIMIZE", "gait-optimize", "optimize", "gait optimize", args)
+                     : run_helper(argv0, "GAIT_WALK", "gait-walk", "walk", "gait report", args);
     if (tmp[0]) remove(tmp);
     if (tmpm[0]) remove(tmpm);
     free(args);

@@ -1226,7 +1226,8 @@ static int gs_optimize(const char *verb, const char *argv0, const double *start,
     fflush(stdout);
     saved = dup(STDOUT_FILENO);
     if (saved >= 0) dup2(STDERR_FILENO, STDOUT_FILENO);
-    st = run_helper(argv0, "GAIT_OPTIMIZE", "gait-optimize", "optimize", args);
+    st = run_helper(argv0, "GAIT_OPTIMIZE", "gait-optimize", "optimize", "gait sweep --reoptimise",
+                    args);
     fflush(stdout);
     if (saved >= 0) {
         dup2(saved, STDOUT_FILENO);

@@ -81,6 +81,16 @@
 #define THREADS_HELP "evaluation threads (default 2)"
 #endif
 
+/* The name messages start with: "optimize" run by itself, or what the gait front
+ * end passes in $GAIT_PROGNAME (the verb as the user typed it, e.g. "gait
+ * optimize"), so that a message names the command the user ran. */
+static const char *prog = "optimize";
+static void set_prog(void)
+{
+    const char *p = getenv("GAIT_PROGNAME");
+    if (p && *p) prog = p;
+}
+
 #define OPT_PI 3.14159265358979323846
 /* The initial joint rates qdot(0) (9 variables: x, y, lean, hip/knee/ankle
  * right and left) occupy these indices of the design vector. */
@@ -322,7 +332,7 @@ static int parse_u64(const char *s, uint64_t *v)
 
 static void die(const char *fmt, const char *arg)
 {
-    fprintf(stderr, "optimize: ");
+    fprintf(stderr, "%s: ", prog);
     fprintf(stderr, fmt, arg);
     fprintf(stderr, "\n");
     exit(2);
@@ -502,7 +512,7 @@ static void parse_args(int argc, char **argv, options *o)
             if (!strcmp(key, "incline")) o->have_incline_deg = 0;
             o->search_given = 1;
         } else if (!strcmp(name, "--terrain")) {
-            int st = terrain_option(stderr, "optimize", val, &o->env.terrain);
+            int st = terrain_option(stderr, prog, val, &o->env.terrain);
             if (st != 0) exit(st);
             free(o->terrain_arg);
             o->terrain_arg = o->env.terrain.kind != GAIT_TERRAIN_FLAT ? xstrdup(val) : NULL;
@@ -755,7 +765,7 @@ static void coopt_check(const coopt *co, const gait_spec *model)
             gait_spec_parse(line, strlen(line), &sp, NULL, NULL);
             bad = gait_spec_invalid(&sp, &range);
             if (bad) {
-                fprintf(stderr, "optimize: --co-opt %s:%.17g:%.17g: the model refuses %s = %.17g (%s: allowed %s)\n",
+                fprintf(stderr, "%s: --co-opt %s:%.17g:%.17g: the model refuses %s = %.17g (%s: allowed %s)\n", prog,
                         co->name[k], co->lo[k], co->hi[k], co->name[k], x, bad, range ? range : "?");
                 exit(2);
             }
@@ -793,7 +803,7 @@ static int write_failed(const char *path)
 static FILE *open_atomic(const char *path, outfile *of)
 {
     if (outfile_open(of, path, 0) == 0) return of->f;
-    fprintf(stderr, "optimize: cannot write %s: %s\n", path, of->why);
+    fprintf(stderr, "%s: cannot write %s: %s\n", prog, path, of->why);
     note_write(path, 1);
     return NULL;
 }
@@ -801,7 +811,7 @@ static FILE *open_atomic(const char *path, outfile *of)
 static int finish_atomic(outfile *of, const char *path)
 {
     int bad = outfile_close(of, 1) != 0;
-    if (bad) fprintf(stderr, "optimize: writing %s failed: %s\n", path, of->why);
+    if (bad) fprintf(stderr, "%s: writing %s failed: %s\n", prog, path, of->why);
     note_write(path, bad);
     return bad ? -1 : 0;
 }
@@ -814,7 +824,7 @@ static void check_outputs(const char *const *opt, const char *const *path, int n
     int k;
     for (k = 0; k < n; k++)
         if (path[k] && outfile_check(path[k], 0, why, sizeof why) != 0) {
-            fprintf(stderr, "optimize: cannot write %s %s: %s (nothing was searched)\n", opt[k], path[k],
+            fprintf(stderr, "%s: cannot write %s %s: %s (nothing was searched)\n", prog, opt[k], path[k],
                     why);
             exit(3);
         }
@@ -1043,7 +1053,7 @@ typedef struct reader {
 
 static void rd_fail(reader *r, const char *what)
 {
-    if (!r->bad) fprintf(stderr, "optimize: %s: bad checkpoint near '%s'\n", r->path, what);
+    if (!r->bad) fprintf(stderr, "%s: %s: bad checkpoint near '%s'\n", prog, r->path, what);
     r->bad = 1;
 }
 
@@ -1208,7 +1218,7 @@ static int load_checkpoint(const char *path, options *o, state *s)
     gait_env *e = &o->env;
     gait_result *b = &s->best_res;
     if (!buf) {
-        fprintf(stderr, "optimize: cannot read checkpoint %s: %s\n", path, strerror(errno));
+        fprintf(stderr, "%s: cannot read checkpoint %s: %s\n", prog, path, strerror(errno));
         return -1;
     }
     r.p = buf;
@@ -1220,7 +1230,7 @@ static int load_checkpoint(const char *path, options *o, state *s)
     rd_key(&r, "library");
     str = rd_rest(&r);
     if (!r.bad && strcmp(str, gait_version()) != 0)
-        fprintf(stderr, "optimize: warning: checkpoint written by library %s, this is %s\n", str,
+        fprintf(stderr, "%s: warning: checkpoint written by library %s, this is %s\n", prog, str,
                 gait_version());
     free(str);
     rd_key(&r, "nparam");
@@ -1921,7 +1931,7 @@ static int mpi_take_results(mpi_item *items, int batch, int src, gait_result *re
     for (k = 0; k < n; k++) {
         int i = items[k].index;
         if (i < 0 || i >= count) {
-            fprintf(stderr, "optimize: rank %d sent a result for candidate %d of %d\n", st.MPI_SOURCE, i, count);
+            fprintf(stderr, "%s: rank %d sent a result for candidate %d of %d\n", prog, st.MPI_SOURCE, i, count);
             MPI_Abort(MPI_COMM_WORLD, 2);
         }
         res[i] = items[k].res;
@@ -2063,7 +2073,7 @@ static void backend_start(int *argc, char ***argv)
         exit(0);
     }
     if (provided < MPI_THREAD_FUNNELED)
-        fprintf(stderr, "optimize: note: the MPI library gives no thread support; use --threads 1\n");
+        fprintf(stderr, "%s: note: the MPI library gives no thread support; use --threads 1\n", prog);
     atexit(mpi_stop);
 }
 #define eval_population mpi_eval_all
@@ -2263,13 +2273,13 @@ static void setup_problem(const options *o, state *s)
         int line = 0, st;
         char *text = read_file(o->start_file, &len);
         if (!text) { /* a file error: exit 3, as the gait tool's (docs/cli.md) */
-            fprintf(stderr, "optimize: cannot read --start file '%s'\n", o->start_file);
+            fprintf(stderr, "%s: cannot read --start file '%s'\n", prog, o->start_file);
             exit(3);
         }
         st = gait_params_parse(text, len, s->start, &line);
         free(text);
         if (st != GAIT_OK) {
-            fprintf(stderr, "optimize: %s:%d: %s\n", o->start_file, line, gait_status_string(st));
+            fprintf(stderr, "%s: %s:%d: %s\n", prog, o->start_file, line, gait_status_string(st));
             exit(2);
         }
     }
@@ -2280,13 +2290,13 @@ static void setup_problem(const options *o, state *s)
         if (!isfinite(x)) die("start value of %s is not finite", gait_param_name(i));
         if (!(lo < hi)) { /* fixed variable: held at its start value */
             if (x != lo)
-                fprintf(stderr, "optimize: note: fixed variable %s held at %.17g (range [%g, %g])\n",
+                fprintf(stderr, "%s: note: fixed variable %s held at %.17g (range [%g, %g])\n", prog,
                         gait_param_name(i), x, lo, hi);
             s->scale[i] = 0.0;
             continue;
         }
         if (x < lo || x > hi) {
-            fprintf(stderr, "optimize: warning: start value %.17g of %s outside [%g, %g]; clipped\n", x,
+            fprintf(stderr, "%s: warning: start value %.17g of %s outside [%g, %g]; clipped\n", prog, x,
                     gait_param_name(i), lo, hi);
             s->start[i] = x = x < lo ? lo : hi;
         }
@@ -2305,8 +2315,8 @@ static void setup_problem(const options *o, state *s)
         i = GAIT_NPARAM + j;
         spec_field_value(&o->spec, o->co.name[j], &x);
         if (x < lo || x > hi) {
-            fprintf(stderr, "optimize: note: the model's %s = %.17g is outside the --co-opt range [%g, %g]; "
-                            "the search starts at %g\n", o->co.name[j], x, lo, hi, x < lo ? lo : hi);
+            fprintf(stderr, "%s: note: the model's %s = %.17g is outside the --co-opt range [%g, %g]; "
+                            "the search starts at %g\n", prog, o->co.name[j], x, lo, hi, x < lo ? lo : hi);
             x = x < lo ? lo : hi;
         }
         s->start[i] = x;
@@ -2572,23 +2582,24 @@ int main(int argc, char **argv)
     char stopbuf[256], runbuf[256];
     double t_session0 = now_s(), elapsed0, t_start = t_session0;
     long nevals_session0;
+    set_prog();
 
     backend_start(&argc, &argv); /* MPI: ranks other than 0 evaluate, and end there */
     parse_args(argc, argv, &o);
     memset(&s, 0, sizeof s);
 
     if (strcmp(gait_version(), GAIT_VERSION_STRING) != 0)
-        fprintf(stderr, "optimize: warning: header %s but library %s\n", GAIT_VERSION_STRING, gait_version());
+        fprintf(stderr, "%s: warning: header %s but library %s\n", prog, GAIT_VERSION_STRING, gait_version());
 
     if (o.resume) {
         if (o.search_given)
-            fprintf(stderr, "optimize: note: --resume: search options of the command line are "
-                            "ignored; the checkpoint's are used\n");
+            fprintf(stderr, "%s: note: --resume: search options of the command line are "
+                            "ignored; the checkpoint's are used\n", prog);
         if (load_checkpoint(o.resume, &o, &s) != 0) return 2;
         if (!o.checkpoint) o.checkpoint = o.resume;
         resumed = 1;
     }
-    if (env_error(stderr, "optimize", &o.env)) exit(2);
+    if (env_error(stderr, prog, &o.env)) exit(2);
     if (o.track) { /* a pre-search: its key is not the objective (docs/optimize.md, "Tracking") */
         if (o.horizon > 0 || o.verify || o.verify_horizon > 0 || o.verify_mult > 0)
             die("%s", "--track takes no --horizon, --verify, --verify-horizon or --verify-multiplier: its "
@@ -2597,7 +2608,7 @@ int main(int argc, char **argv)
     }
     /* a candidate's budget that no run can reach its end with (through
      * --horizon, if longer) */
-    if (budget_error(stderr, "optimize", &o.env, o.horizon > o.env.duration ? o.horizon : o.env.duration,
+    if (budget_error(stderr, prog, &o.env, o.horizon > o.env.duration ? o.horizon : o.env.duration,
                      "--max-calls, --env max_evals"))
         exit(2);
     gait_spec_default(&o.spec);
@@ -2606,10 +2617,10 @@ int main(int argc, char **argv)
         int bad;
         char *text = read_file(o.model_file, &len);
         if (!text) {
-            fprintf(stderr, "optimize: cannot read --model file '%s'\n", o.model_file);
+            fprintf(stderr, "%s: cannot read --model file '%s'\n", prog, o.model_file);
             exit(3);
         }
-        bad = model_error(stderr, "optimize", o.model_file, text, len, &o.spec);
+        bad = model_error(stderr, prog, o.model_file, text, len, &o.spec);
         free(text);
         if (bad) exit(bad);
     }
@@ -2715,10 +2726,10 @@ int main(int argc, char **argv)
         if ((st == GAIT_EMAXEVALS && o.env.max_evals > 0) || (st == GAIT_EMAXSTEPS && o.env.max_steps > 0)) {
             /* the candidates' budget stops the start: it would stop every
              * candidate near it, and score each as a fall there */
-            fprintf(stderr, "optimize: the budget of each run (%s %ld) stopped the start vector at t "
+            fprintf(stderr, "%s: the budget of each run (%s %ld) stopped the start vector at t "
                     "= %.3f s, before the end of its %g s run (%ld derivative calls, %ld steps): "
                     "every candidate near it would be stopped too and scored as a fall there; "
-                    "raise it, or give 0 (scaled with the duration)\n",
+                    "raise it, or give 0 (scaled with the duration)\n", prog,
                     st == GAIT_EMAXEVALS ? "--max-calls / --env max_evals" : "--env max_steps",
                     st == GAIT_EMAXEVALS ? o.env.max_evals : o.env.max_steps, s.best_res.t_end,
                     o.horizon > o.env.duration ? o.horizon : o.env.duration, s.best_res.evals,
@@ -2726,10 +2737,10 @@ int main(int argc, char **argv)
             exit(2);
         }
         if (budget_stop(st))
-            fprintf(stderr, "optimize: warning: the start vector was stopped by a budget: %s (scored "
-                            "as a fall at %.3f s)\n", gait_status_string(st), s.best_res.t_end);
+            fprintf(stderr, "%s: warning: the start vector was stopped by a budget: %s (scored "
+                            "as a fall at %.3f s)\n", prog, gait_status_string(st), s.best_res.t_end);
         else if (st != GAIT_OK || !isfinite(s.best_res.objective)) {
-            fprintf(stderr, "optimize: warning: evaluating the start vector: %s\n", gait_status_string(st));
+            fprintf(stderr, "%s: warning: evaluating the start vector: %s\n", prog, gait_status_string(st));
             s.best_res.objective = GAIT_OBJECTIVE_INVALID;
             s.ninvalid++;
         }
@@ -2963,8 +2974,8 @@ int main(int argc, char **argv)
         /* ---- CMA-ES update (tutorial eqs. 39-47, Table 1; cmaes_tell) */
         flags = cmaes_tell(&s.es, fsel);
         if (flags & CMAES_FLAT)
-            fprintf(stderr, "optimize: warning: flat fitness at generation %ld; sigma increased\n", s.gen);
-        if (flags & CMAES_NOCONV) fprintf(stderr, "optimize: warning: Jacobi eigensolver did not converge\n");
+            fprintf(stderr, "%s: warning: flat fitness at generation %ld; sigma increased\n", prog, s.gen);
+        if (flags & CMAES_NOCONV) fprintf(stderr, "%s: warning: Jacobi eigensolver did not converge\n", prog);
 
         /* ---- report */
         tg = now_s();
@@ -3068,7 +3079,7 @@ int main(int argc, char **argv)
         const char *why = bad ? strerror(errno) : "";
         if (fclose(logf) != 0 && !bad) bad = 1, why = strerror(errno);
         if (bad) {
-            fprintf(stderr, "optimize: writing --log %s failed: %s\n", o.log, why);
+            fprintf(stderr, "%s: writing --log %s failed: %s\n", prog, o.log, why);
             note_write(o.log, 1);
         }
     }

@@ -47,6 +47,16 @@
 #include "outfile.h"
 #include "terrain_opt.h"
 
+/* The name messages start with: "walk" run by itself, or what the gait front
+ * end passes in $GAIT_PROGNAME (the verb as the user typed it, e.g. "gait
+ * report"), so that a message names the command the user ran. */
+static const char *prog = "walk";
+static void set_prog(void)
+{
+    const char *p = getenv("GAIT_PROGNAME");
+    if (p && *p) prog = p;
+}
+
 #define BASAL_W_PER_KG 1.51     /* model.md sec. 10 */
 #define PAPER_MET_W_PER_KG 3.91 /* the paper's normal walking, incl. basal */
 #define PAPER_ANGLES_PCT 92.0   /* the paper's % within 1 SD, joint angles */
@@ -182,14 +192,14 @@ static int parse_number(const char *opt, const char *s, double *out)
     const char *h;
     for (h = s; *h; h++) /* decimal only: --load 0x10 is not 16 kg */
         if (h[0] == '0' && (h[1] == 'x' || h[1] == 'X')) {
-            fprintf(stderr, "walk: %s %s: a hexadecimal number; numbers on the command line are "
-                    "decimal\n", opt, s);
+            fprintf(stderr, "%s: %s %s: a hexadecimal number; numbers on the command line are "
+                    "decimal\n", prog, opt, s);
             return -1;
         }
     errno = 0;
     *out = strtod(s, &end);
     if (end == s || *end != '\0' || errno == ERANGE || !isfinite(*out)) {
-        fprintf(stderr, "walk: %s: not a finite number: '%s'\n", opt, s);
+        fprintf(stderr, "%s: %s: not a finite number: '%s'\n", prog, opt, s);
         return -1;
     }
     return 0;
@@ -215,7 +225,7 @@ static int parse_args(int argc, char **argv, options *o)
             continue;
         }
         if (i + 1 >= argc) {
-            fprintf(stderr, "walk: unknown option or missing value: %s\n", a);
+            fprintf(stderr, "%s: unknown option or missing value: %s\n", prog, a);
             usage(stderr);
             return -1;
         }
@@ -229,7 +239,7 @@ static int parse_args(int argc, char **argv, options *o)
             int k;
             o->band = band_find(argv[++i]);
             if (!o->band) {
-                fprintf(stderr, "walk: --band: unknown band '%s'; valid:", argv[i]);
+                fprintf(stderr, "%s: --band: unknown band '%s'; valid:", prog, argv[i]);
                 for (k = 0; k < BOVI_NBAND; k++)
                     fprintf(stderr, "%s %s", k ? "," : "", bovi_bands[k].name);
                 fprintf(stderr, "\n");
@@ -238,7 +248,7 @@ static int parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(a, "--force-threshold")) {
             if (parse_number(a, argv[++i], &o->force_threshold)) return -1;
             if (!(o->force_threshold > 0.0 && o->force_threshold < 1.0)) {
-                fprintf(stderr, "walk: --force-threshold must be in (0, 1)\n");
+                fprintf(stderr, "%s: --force-threshold must be in (0, 1)\n", prog);
                 return -1;
             }
         } else if (!strcmp(a, "--duration")) {
@@ -252,7 +262,7 @@ static int parse_args(int argc, char **argv, options *o)
             if (parse_number(a, argv[++i], &o->speed)) return -1;
             o->have_speed = 1;
         } else {
-            fprintf(stderr, "walk: unknown option: %s\n", a);
+            fprintf(stderr, "%s: unknown option: %s\n", prog, a);
             usage(stderr);
             return -1;
         }
@@ -262,7 +272,7 @@ static int parse_args(int argc, char **argv, options *o)
         size_t n = strlen(o->svg), stem = n >= 4 && !strcmp(o->svg + n - 4, ".svg") ? n - 4 : n;
         o->timing_default = malloc(stem + sizeof "_timing.svg");
         if (!o->timing_default) {
-            fprintf(stderr, "walk: out of memory\n");
+            fprintf(stderr, "%s: out of memory\n", prog);
             return -1;
         }
         memcpy(o->timing_default, o->svg, stem);
@@ -321,10 +331,10 @@ static int load_model(const options *o, gait_spec *sp, int *has)
     if (!o->model_file) return 0;
     text = read_file(o->model_file, &len);
     if (!text) {
-        fprintf(stderr, "walk: cannot read %s: %s\n", o->model_file, strerror(errno));
+        fprintf(stderr, "%s: cannot read %s: %s\n", prog, o->model_file, strerror(errno));
         return EXIT_FILE;
     }
-    st = model_error(stderr, "walk", o->model_file, text, len, sp);
+    st = model_error(stderr, prog, o->model_file, text, len, sp);
     free(text);
     if (st) return st == 3 ? EXIT_FILE : EXIT_USAGE;
     *has = 1;
@@ -343,16 +353,16 @@ static int load_params(const options *o, double *p)
     if (!o->params_file) return 0;
     text = read_file(o->params_file, &len);
     if (!text) {
-        fprintf(stderr, "walk: cannot read %s: %s\n", o->params_file, strerror(errno));
+        fprintf(stderr, "%s: cannot read %s: %s\n", prog, o->params_file, strerror(errno));
         return EXIT_FILE;
     }
-    if (input_empty(stderr, "walk", o->params_file, text, len, 0)) {
+    if (input_empty(stderr, prog, o->params_file, text, len, 0)) {
         free(text);
         return EXIT_FILE;
     }
     st = gait_params_parse_why(text, len, p, &line, &why);
     if (st != GAIT_OK) /* the reason with the word it is about (env_error.h) */
-        input_error(stderr, "walk", o->params_file, text, len, line, why ? why : gait_status_string(st),
+        input_error(stderr, prog, o->params_file, text, len, line, why ? why : gait_status_string(st),
                     "(gait presets --show level lists them)");
     free(text);
     return st == GAIT_OK ? 0 : EXIT_FILE;
@@ -798,7 +808,7 @@ static int write_csv(const char *path, const gc_recorder *r, const bovi_band *b,
     char name[64];
     int v, i, k, have = r->stride_time.n > 0;
     if (!f) {
-        fprintf(stderr, "walk: cannot write %s: %s\n", path, of.why);
+        fprintf(stderr, "%s: cannot write %s: %s\n", prog, path, of.why);
         return -1;
     }
     fprintf(f, "cycle_pct");
@@ -834,7 +844,7 @@ static int write_csv(const char *path, const gc_recorder *r, const bovi_band *b,
         fprintf(f, "\n");
     }
     if (outfile_close(&of, 1) != 0) {
-        fprintf(stderr, "walk: writing %s failed: %s\n", path, of.why);
+        fprintf(stderr, "%s: writing %s failed: %s\n", prog, path, of.why);
         return -1;
     }
     return 0;
@@ -969,7 +979,7 @@ static int write_svg(const char *path, const gc_recorder *r, const validation *v
     char title[64];
     int row, col;
     if (!f) {
-        fprintf(stderr, "walk: cannot write %s: %s\n", path, of.why);
+        fprintf(stderr, "%s: cannot write %s: %s\n", prog, path, of.why);
         return -1;
     }
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -1014,7 +1024,7 @@ static int write_svg(const char *path, const gc_recorder *r, const validation *v
             "electronic supplement (adults, %s).</text>\n", SVG_H - 16, title);
     fprintf(f, "</svg>\n");
     if (outfile_close(&of, 1) != 0) {
-        fprintf(stderr, "walk: writing %s failed: %s\n", path, of.why);
+        fprintf(stderr, "%s: writing %s failed: %s\n", prog, path, of.why);
         return -1;
     }
     return 0;
@@ -1056,7 +1066,7 @@ static int write_timing_svg(const char *path, const gc_recorder *r, const valida
     int m, i, have = r->stride_time.n > 0, h = (int)(TROW_Y0 + 8 * TROW_H + 62.0);
     double to = o->band->foot_off_pct[0];
     if (!f) {
-        fprintf(stderr, "walk: cannot write %s: %s\n", path, of.why);
+        fprintf(stderr, "%s: cannot write %s: %s\n", prog, path, of.why);
         return -1;
     }
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -1149,7 +1159,7 @@ static int write_timing_svg(const char *path, const gc_recorder *r, const valida
                 val->kappa_mean[1]);
     fprintf(f, "</svg>\n");
     if (outfile_close(&of, 1) != 0) {
-        fprintf(stderr, "walk: writing %s failed: %s\n", path, of.why);
+        fprintf(stderr, "%s: writing %s failed: %s\n", prog, path, of.why);
         return -1;
     }
     return 0;
@@ -1174,9 +1184,9 @@ static int make_env(const options *o, gait_env *env)
     if (o->have_speed) env->target_speed = o->speed;
     env->incline = o->incline_deg / GC_RAD2DEG;
     env->load = o->load;
-    if (o->terrain && (st = terrain_option(stderr, "walk", o->terrain, &env->terrain)) != 0)
+    if (o->terrain && (st = terrain_option(stderr, prog, o->terrain, &env->terrain)) != 0)
         return st == 3 ? EXIT_FILE : EXIT_USAGE;
-    if (env_error(stderr, "walk", env)) return EXIT_USAGE;
+    if (env_error(stderr, prog, env)) return EXIT_USAGE;
     return 0;
 }
 
@@ -1187,8 +1197,8 @@ static int simulate(const double *params, const gait_env *env, const gait_spec *
     double t0 = now_s();
     int st;
     if (gc_simulate(params, env, spec, rec, res, &st)) {
-        if (st) fprintf(stderr, "walk: gait_sim_init: %s\n", gait_status_string(st));
-        else fprintf(stderr, "walk: out of memory\n");
+        if (st) fprintf(stderr, "%s: gait_sim_init: %s\n", prog, gait_status_string(st));
+        else fprintf(stderr, "%s: out of memory\n", prog);
         return st ? EXIT_USAGE : EXIT_NOMEM;
     }
     *wall = now_s() - t0;
@@ -1205,6 +1215,7 @@ int main(int argc, char **argv)
     gait_spec spec;
     double params[GAIT_NPARAM], wall = 0.0;
     int st, m, bad = 0, has_model = 0;
+    set_prog();
 
     st = parse_args(argc, argv, &o);
     if (st) return st > 0 ? 0 : EXIT_USAGE;
@@ -1221,14 +1232,14 @@ int main(int argc, char **argv)
         outs[0] = o.csv, outs[1] = o.svg, outs[2] = o.timing_svg;
         for (k = 0; k < 3; k++)
             if (outfile_check(outs[k], 0, why, sizeof why) != 0) {
-                fprintf(stderr, "walk: cannot write %s: %s (nothing was simulated)\n", outs[k], why);
+                fprintf(stderr, "%s: cannot write %s: %s (nothing was simulated)\n", prog, outs[k], why);
                 free(o.timing_default);
                 return EXIT_FILE;
             }
     }
     rec = calloc(1, sizeof *rec);
     if (!rec) {
-        fprintf(stderr, "walk: out of memory\n");
+        fprintf(stderr, "%s: out of memory\n", prog);
         free(o.timing_default);
         return EXIT_NOMEM;
     }
@@ -1263,7 +1274,7 @@ int main(int argc, char **argv)
             printf("  note: one stride only, so every SD is 0\n");
     }
     if (rec->out_of_memory)
-        fprintf(stderr, "walk: out of memory: some strides were not analysed\n");
+        fprintf(stderr, "%s: out of memory: some strides were not analysed\n", prog);
     bad |= write_csv(o.csv, rec, o.band, &val);
     bad |= write_svg(o.svg, rec, &val, &o, &env, &res);
     bad |= write_timing_svg(o.timing_svg, rec, &val, &o);

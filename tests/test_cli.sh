@@ -282,6 +282,16 @@ expect "walk gives the reason" "grep -q 'perr.txt:2: a NUL or control byte' '$tm
 # the helpers' files are checked first: exit 3 as in eval
 check "optimize --params missing" 3 "$gait" optimize --params "$tmp/none.txt" --gens 1
 expect "optimize: cannot read" "grep -q 'optimize: cannot read .*none.txt' '$tmp/err'"
+# the helpers' messages name the verb the user typed (GAIT_PROGNAME from the
+# front end), and their own name when run by themselves
+expect "gait optimize: names the verb" "grep -q '^gait optimize: cannot read .*none.txt' '$tmp/err'"
+check "optimize itself: --start missing" 3 "$build/optimize" --start "$tmp/none.txt" --gens 1
+expect "optimize itself: names itself" "grep -q '^optimize: cannot read .*none.txt' '$tmp/err'"
+check "report: incline out of range" 2 "$gait" report --incline 50
+expect "gait report: names the verb" "grep -q '^gait report: invalid environment: incline = 50 deg' '$tmp/err'"
+check "optimize: h_max out of range, through gait" 2 "$gait" optimize --h-max 0.01 --gens 1 --pop 4
+expect "gait optimize: names the verb (env)" "grep -q '^gait optimize: invalid environment: h_max = 0.01' '$tmp/err'"
+expect "no message of the helper's own name" "! grep -q '^optimize:' '$tmp/err'"
 check "report --params missing" 3 "$gait" report --params "$tmp/none.txt"
 check "report --params invalid" 3 "$gait" report --params "$tmp/perr.txt"
 expect "report gives the reason" "grep -q 'report: .*perr.txt:2: a NUL or control byte' '$tmp/err'"
