@@ -1641,7 +1641,11 @@ static int write_one(const char *path, const char *what, int kind, const gx_trac
         fprintf(stderr, "%s simulate: writing %s failed: %s\n", prog, path, of.why);
         return EXIT_FILE;
     }
-    if (!quiet) fprintf(stderr, "wrote %s (%s, %ld samples)\n", path, what, tr->n);
+    if (quiet) return 0;
+    if (kind == 3 && so->static_frame >= 0) /* one picture, not an animation */
+        fprintf(stderr, "wrote %s (SVG picture of frame %d, t = %.3f s; not animated)\n", path,
+                so->static_frame, tr->s[0].f.t + so->static_frame / so->fps);
+    else fprintf(stderr, "wrote %s (%s, %ld samples)\n", path, what, tr->n);
     return 0;
 }
 

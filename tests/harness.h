@@ -3,7 +3,10 @@
  * Each tests/test_<component>.c defines one or more `void test_<name>(void)`
  * suites and lists them in tests/suites.h; tests/run.c calls every suite and
  * ends with the line "N passed, N failed". A failing check prints one line:
- * file:line: the expression and, for tolerance checks, both values. */
+ * file:line: the expression and, for tolerance checks, both values. A suite
+ * that cannot run here calls SKIP_SUITE("why") and returns: the runner
+ * prints "suite NAME skipped: why" instead of its counts, and the skipped
+ * suites are counted on the last line. */
 #ifndef GAIT_TEST_HARNESS_H
 #define GAIT_TEST_HARNESS_H
 
@@ -11,6 +14,9 @@
 #include <stdio.h>
 
 extern long harness_pass, harness_fail;
+extern const char *harness_skip_why; /* set by SKIP_SUITE, cleared per suite */
+
+#define SKIP_SUITE(why) (harness_skip_why = (why))
 
 #define CHECK(cond)                                                        \
     do {                                                                   \

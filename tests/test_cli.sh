@@ -332,6 +332,10 @@ expect "h_init: lower it too" "grep -q 'h_init = 0.0001 is above h_max = 5e-06.*
 # no silent empty output: checked before the run
 check "simulate --svg-frame 999" 2 "$gait" simulate --duration 1 --svg-frame 999 --svg "$tmp/frame.svg"
 expect "the frame range is given" "grep -q 'svg-frame 999 is past the last frame: .* 26 frames' '$tmp/err'"
+check "simulate --svg-frame 3" 0 "$gait" simulate --duration 0.3 --svg-frame 3 --svg "$tmp/frame3.svg"
+expect "one frame is a picture, not an animation" "grep -q 'frame3.svg (SVG picture of frame 3, t = 0.120 s; not animated)' '$tmp/err' && ! grep -q '<animate' '$tmp/frame3.svg'"
+check "simulate --svg" 0 "$gait" simulate --duration 0.3 --svg "$tmp/anim.svg"
+expect "the whole run is the animation" "grep -q 'anim.svg (animated SVG, 31 samples)' '$tmp/err'"
 expect "no blank picture" "[ ! -e '$tmp/frame.svg' ]"
 check "simulate --from 12 --to 15" 2 "$gait" simulate --from 12 --to 15 --csv "$tmp/late.csv"
 expect "the window is refused" "grep -q 'from 12 s is after the end of the run (duration 10 s)' '$tmp/err'"
@@ -532,6 +536,16 @@ expect "results: the fifo kept" "[ -p '$od/res/results.csv' ]"
 rm "$od/res/results.csv"
 check "results into the directory" 0 res "$od/res"
 expect "results: written, no temporary file" "[ -s '$od/res/results.md' ] && [ -z \"\$(ls '$od/res' | grep tmp)\" ]"
+
+# the test runner: a suite that cannot run says so, with the reason, instead
+# of "0 passed, 0 failed" (the locale suite without a comma-decimal locale:
+# LOCPATH at an empty directory hides the installed ones)
+if [ -x "$build/run_tests" ]; then
+    check "run_tests locale, no locales" 0 env LOCPATH="$tmp/no-locales" "$build/run_tests" locale
+    expect "the locale suite says it skipped, and why" "grep -q '^suite locale  *skipped: no comma-decimal locale installed' '$tmp/out' && grep -q '^0 passed, 0 failed, 1 suites skipped$' '$tmp/out'"
+    check "run_tests locale" 0 "$build/run_tests" locale
+    expect "the locale suite runs checks or says it skipped" "grep -Eq '^suite locale  *([1-9][0-9]* passed, 0 failed|skipped: .)' '$tmp/out'"
+fi
 
 echo "test_cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -2,8 +2,8 @@
  * comma-decimal locale (de_DE.UTF-8 or another found on the machine),
  * gait_params_format writes '.', gait_params_parse and gait_env_set read '.'
  * and reject ',', and format -> parse round-trips bit for bit. Skipped, with
- * a note, if the machine has no comma-decimal locale (.ci/run generates
- * de_DE.UTF-8). */
+ * the reason on the suite's line ("suite locale skipped: ..."), if the
+ * machine has no comma-decimal locale (.ci/run generates de_DE.UTF-8). */
 #include <locale.h>
 #include <string.h>
 #include "harness.h"
@@ -33,7 +33,8 @@ void test_locale(void)
     size_t n;
 
     if (!comma_locale()) {
-        printf("info: locale: no comma-decimal locale installed; skipped\n");
+        SKIP_SUITE("no comma-decimal locale installed (tried de_DE, fr_FR, nl_NL, ru_RU; "
+                   "`locale -a` lists them; on Debian: locale-gen de_DE.UTF-8)");
         return;
     }
     /* format: C conventions, whole text */
