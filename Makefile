@@ -20,7 +20,8 @@
 #                         (in make check): each for 10 s, skipped without libFuzzer
 #   make install          PREFIX=/usr/local, DESTDIR honoured (with the man page gait.1)
 #   make check-docs       every command of the sh blocks of README.md, docs/cli.md and
-#                         docs/fair_study.md runs
+#                         docs/fair_study.md runs; the docs' figures against the tools,
+#                         the stack and size figures against a fresh make stack-sizes
 #   make amalgamation     the library as one gait.c beside gait.h
 #   make mpi              the optimiser for MPI (where mpicc exists)
 #   make help             this list
@@ -212,11 +213,20 @@ check:
 # a temporary directory with build/gait, build/optimize and build/walk on
 # PATH as gait, gait-optimize and gait-walk (tests/check_doc_commands.sh;
 # make lines, installs and chromium/mpirun lines skipped with the reason);
-# then the figures the docs quote against the tools (tests/check_doc_figures.sh).
+# then the figures the docs quote against the tools (tests/check_doc_figures.sh);
+# then the stack and size figures (docs/generated/stack.tsv, and the marked
+# figures of gait.h, README.md and docs/ filled in from it): every compiler and
+# level of make stack-sizes measured again (builds in $(BUILD)/stack-sizes/,
+# minutes the first time), each configuration of the record with the same
+# compiler version and libc compared line for line (others skipped with the
+# reason), and the marked figures compared with the record (tests/gen_figures.sh).
 check-docs: $(BUILD)/gait $(BUILD)/optimize $(BUILD)/walk $(BUILD)/amalgamation/gait.c \
             $(BUILD)/amalgamation/gait.h
 	sh tests/check_doc_commands.sh $(BUILD) README.md docs/cli.md docs/fair_study.md
 	sh tests/check_doc_figures.sh $(BUILD)
+	STACK_CCS='$(STACK_CCS)' STACK_OPTS='$(STACK_OPTS)' MAKE='$(MAKE)' \
+	    sh tests/stack_measure.sh $(BUILD) $(BUILD)/stack-sizes-check.tsv
+	sh tests/gen_figures.sh check $(BUILD)/stack-sizes-check.tsv
 
 # The targets, from the list at the top of this file.
 help:
@@ -274,18 +284,17 @@ bench: $(BUILD)/bench $(BUILD)/optimize
 
 # Stack needed per compiler and optimisation level (docs/embedding.md, the
 # GAIT_*_STACK_SIZE of gait.h): the library and examples/stack.c built with
-# each in $(BUILD)/stack-sizes/, then run. Minutes; missing compilers skipped.
+# each in $(BUILD)/stack-sizes/, then run (tests/stack_measure.sh); the
+# figures become docs/generated/stack.tsv and fill the marked figures of
+# gait.h, README.md and docs/ (tests/gen_figures.sh; make check-docs measures
+# again and compares). Minutes; missing compilers skipped (their rows kept).
 STACK_CCS ?= gcc clang
 STACK_OPTS ?= -O0 -O2 -O3
 stack-sizes:
-	@for cc in $(STACK_CCS); do \
-	    if ! command -v $$cc >/dev/null 2>&1; then \
-	        echo "stack-sizes: $$cc not installed, skipped"; continue; fi; \
-	    for o in $(STACK_OPTS); do \
-	        $(MAKE) --no-print-directory -s BUILD=$(BUILD)/stack-sizes/$$cc$$o CC=$$cc \
-	            CFLAGS="$$o -g" $(BUILD)/stack-sizes/$$cc$$o/stack >/dev/null || exit 1; \
-	        $(BUILD)/stack-sizes/$$cc$$o/stack --label "$$cc $$o" || exit 1; \
-	    done; done
+	STACK_CCS='$(STACK_CCS)' STACK_OPTS='$(STACK_OPTS)' MAKE='$(MAKE)' \
+	    sh tests/stack_measure.sh $(BUILD) $(BUILD)/stack-sizes.tsv
+	sh tests/gen_figures.sh update $(BUILD)/stack-sizes.tsv
+	@sed -n '/<!--gen:stack.table-->/,/<!--\/gen-->/p' docs/embedding.md | sed '1d;$$d'
 
 # The paper's experiment chains, loads and inclines, re-optimised from the
 # level gait (docs/experiments.md): both chains at once, one core each,

@@ -511,8 +511,8 @@ void gait_skeleton_deriv(const gait_model *model, const double *y, const double 
                          double *dydt);
 
 /* A skeleton run: its own copy of the model, the integrator and the forces
- * held over the current interval. Pointer-free (about 5.8 kB); copy it to
- * branch a run. Read the state from ode: q = ode.y, qd = ode.y + GAIT_NQ at
+ * held over the current interval. Pointer-free (<!--gen:sizeof.gait_skeleton-->8,328<!--/gen--> B on x86-64;
+ * make stack-sizes fills in this figure); copy it to branch a run. Read the state from ode: q = ode.y, qd = ode.y + GAIT_NQ at
  * time ode.t. */
 typedef struct gait_skeleton {
     gait_model model;
@@ -930,8 +930,8 @@ enum gait_clutch {
     GAIT_CLUTCH_ENGAGED        /* the spring acts */
 };
 
-/* A running simulation: everything that evolves, pointer-free (about 28 kB;
- * copy it to branch a run). Fields are documented in src/gait_internal.h;
+/* A running simulation: everything that evolves, pointer-free (<!--gen:sizeof.gait_sim-->40,032<!--/gen--> B on
+ * x86-64, filled in by make stack-sizes; copy it to branch a run). Fields are documented in src/gait_internal.h;
  * read them through the functions below. Only gait_sim_init makes a sim:
  * every other gait_sim_ function refuses one it did not initialise (a
  * zero-filled or never-initialised object), as for a NULL sim. */
@@ -1207,15 +1207,22 @@ int gait_stability_push(const double *params, const gait_env *env, const gait_sp
 /* Stack the library needs, in bytes, with margin: enough for a thread made
  * with pthread_attr_setstacksize(attr, size) to run the call to its end
  * (glibc's thread descriptor and TLS at the top of the stack included).
- * Measured on x86-64 (examples/stack.c, `make stack-sizes`), gcc 12 and
- * clang 14 at -O0, -O2, -O3 (with the 128-point terrain in gait_env):
- * gait_eval needs at most 60,288 B (clang -O2; gcc 58,560-58,880 B), 54.8 kB
- * of it below the caller's frame; gait_eval_sim and the gait_sim_* calls at
- * most 21,440 B (16.0 kB below the caller); the skeleton fits in
- * PTHREAD_STACK_MIN (16,384 B; 11.3 kB below the caller). Sanitizer builds
+ * Measured by examples/stack.c (`make stack-sizes` fills in these figures;
+ * make check-docs measures again) with
+ * <!--gen:compilers-->gcc 12.2.0 and clang 14.0.6<!--/gen-->
+ * at <!--gen:levels-->-O0, -O2, -O3<!--/gen-->
+ * on <!--gen:machine-->x86_64, glibc 2.36<!--/gen-->:
+ * gait_eval needs at most <!--gen:max.thread.eval-->61,568<!--/gen--> B
+ * (<!--gen:max.thread.eval.at-->clang -O2, clang -O3<!--/gen-->), at most
+ * <!--gen:max.depth.eval.kB-->56.1<!--/gen--> kB below the caller's frame;
+ * gait_eval_sim and the gait_sim_* calls at most
+ * <!--gen:max.thread.sim-->21,504<!--/gen--> B
+ * (<!--gen:max.depth.sim.kB-->16.1<!--/gen--> kB below the caller); the
+ * skeleton at most <!--gen:max.thread.skel-->16,448<!--/gen--> B
+ * (<!--gen:max.depth.skel.kB-->11.4<!--/gen--> kB below the caller). Sanitizer builds
  * need more and are not covered. docs/embedding.md has the table;
  * tests/test_stack.c runs each in a thread of exactly this size.
- *   GAIT_EVAL_STACK_SIZE  gait_eval (its 38.8 kB gait_sim on the stack)
+ *   GAIT_EVAL_STACK_SIZE  gait_eval (its gait_sim on the stack)
  *   GAIT_SIM_STACK_SIZE   gait_eval_sim, and each gait_sim_* call, with the
  *                         gait_sim in static or heap storage
  *   GAIT_SKEL_STACK_SIZE  gait_skeleton_init and gait_skeleton_advance */

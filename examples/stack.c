@@ -23,11 +23,18 @@
  * The walker runs the shipped gait in the default environment for --duration
  * seconds (10, the default duration; every path the run takes is covered).
  *
- *   usage: stack [--duration S] [--label TEXT] [--no-search]
+ *   usage: stack [--duration S] [--label TEXT] [--no-search] [--tsv]
+ *
+ * --tsv prints the figures as lines "LABEL<TAB>KIND<TAB>NAME<TAB>VALUE"
+ * instead of the table: KIND compiler (NAME id: "gcc 12.2.0"), machine (arch,
+ * libc), sizeof (the public structs), depth and thread (per path; a thread
+ * of "<=16384" is PTHREAD_STACK_MIN) and stated (gait.h's sizes).
  *
  * `make stack-sizes` builds the library and this program with each compiler
- * and optimisation level and prints the table of docs/embedding.md. Exit 0,
- * or 1 if a run failed or a measurement could not be made.
+ * and optimisation level, prints the table and writes the figures to
+ * docs/generated/stack.tsv, from which tests/doc_figures.sh fills the figures
+ * of the docs (make check-docs measures again and compares). Exit 0, or 1 if
+ * a run failed or a measurement could not be made.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -38,6 +45,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/types.h>
+#include <sys/utsname.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -201,8 +209,48 @@ static size_t thread_minimum(int path, double duration, long depth)
     return hi;
 }
 
+/* The compiler as "gcc 12.2.0" or "clang 14.0.6". */
+static void compiler_id(char *buf, size_t cap)
+{
+#if defined(__clang__)
+    snprintf(buf, cap, "clang %d.%d.%d", __clang_major__, __clang_minor__, __clang_patchlevel__);
+#elif defined(__GNUC__)
+    snprintf(buf, cap, "gcc %d.%d.%d", __GNUC__, __GNUC_MINOR__, __GNUC_PATCHLEVEL__);
+#else
+    snprintf(buf, cap, "unknown");
+#endif
+}
+
+/* The figures as TSV lines (see the top of the file). */
+static void tsv_head(const char *label)
+{
+    char cc[64], libc[64] = "unknown libc";
+    struct utsname u;
+    compiler_id(cc, sizeof cc);
+#ifdef _CS_GNU_LIBC_VERSION
+    if (confstr(_CS_GNU_LIBC_VERSION, libc, sizeof libc) == 0) snprintf(libc, sizeof libc, "unknown libc");
+#endif
+    printf("%s\tcompiler\tid\t%s\n", label, cc);
+    printf("%s\tmachine\tarch\t%s\n", label, uname(&u) == 0 ? u.machine : "unknown");
+    printf("%s\tmachine\tlibc\t%s\n", label, libc);
+#define SIZE_LINE(T) printf("%s\tsizeof\t%s\t%lu\n", label, #T, (unsigned long)sizeof(T))
+    SIZE_LINE(gait_sim);
+    SIZE_LINE(gait_env);
+    SIZE_LINE(gait_terrain);
+    SIZE_LINE(gait_model);
+    SIZE_LINE(gait_spec);
+    SIZE_LINE(gait_result);
+    SIZE_LINE(gait_frame);
+    SIZE_LINE(gait_ode);
+    SIZE_LINE(gait_skeleton);
+#undef SIZE_LINE
+    printf("%s\tstated\tGAIT_EVAL_STACK_SIZE\t%ld\n", label, (long)GAIT_EVAL_STACK_SIZE);
+    printf("%s\tstated\tGAIT_SIM_STACK_SIZE\t%ld\n", label, (long)GAIT_SIM_STACK_SIZE);
+    printf("%s\tstated\tGAIT_SKEL_STACK_SIZE\t%ld\n", label, (long)GAIT_SKEL_STACK_SIZE);
+}
+
 static int parse_args(int argc, char **argv, double *duration, const char **label,
-                      int *search)
+                      int *search, int *tsv)
 {
     int i;
     for (i = 1; i < argc; i++) {
@@ -214,6 +262,8 @@ static int parse_args(int argc, char **argv, double *duration, const char **labe
             *label = argv[++i];
         } else if (!strcmp(argv[i], "--no-search")) {
             *search = 0;
+        } else if (!strcmp(argv[i], "--tsv")) {
+            *tsv = 1;
         } else {
             return 0;
         }
@@ -225,9 +275,9 @@ int main(int argc, char **argv)
 {
     double duration = 10.0;
     const char *label = "this build";
-    int search = 1, p, failed = 0;
-    if (!parse_args(argc, argv, &duration, &label, &search)) {
-        fprintf(stderr, "usage: %s [--duration S (0, 3600]] [--label TEXT] [--no-search]\n",
+    int search = 1, tsv = 0, p, failed = 0;
+    if (!parse_args(argc, argv, &duration, &label, &search, &tsv)) {
+        fprintf(stderr, "usage: %s [--duration S (0, 3600]] [--label TEXT] [--no-search] [--tsv]\n",
                 argv[0]);
         return 2;
     }
@@ -236,18 +286,19 @@ int main(int argc, char **argv)
                " inaccessible)\n");
         return 0;
     }
-    printf("stack: %s (compiler %s), %g s runs; bytes\n", label,
+    if (SANITIZED) search = 0;
+    if (tsv) tsv_head(label);
+    else {
+        printf("stack: %s (compiler %s), %g s runs; bytes\n", label,
 #ifdef __VERSION__
-           __VERSION__,
+               __VERSION__,
 #else
-           "unknown",
+               "unknown",
 #endif
-           duration);
-    if (SANITIZED) {
-        printf("  (a sanitizer build: depths only, not held against gait.h's figures)\n");
-        search = 0;
+               duration);
+        if (SANITIZED) printf("  (a sanitizer build: depths only, not held against gait.h's figures)\n");
+        printf("  %-14s %8s %9s   stated (gait.h)\n", "path", "depth", "thread");
     }
-    printf("  %-14s %8s %9s   stated (gait.h)\n", "path", "depth", "thread");
     for (p = 0; p < NPATH; p++) {
         long depth = paint_depth(p, duration);
         size_t thread = depth > 0 && search ? thread_minimum(p, duration, depth) : 0;
@@ -259,11 +310,16 @@ int main(int argc, char **argv)
         else snprintf(th, sizeof th, "%s%lu", thread == (size_t)PTHREAD_STACK_MIN ? "<=" : "",
                       (unsigned long)thread);
         if (depth <= 0 || (search && thread == 0)) failed = 1;
-        printf("  %-14s %8ld %9s   %ld%s\n", path_name[p], depth, th, stated,
-               over ? "  EXCEEDED" : "");
+        if (tsv) {
+            printf("%s\tdepth\t%s\t%ld\n", label, path_name[p], depth);
+            if (search) printf("%s\tthread\t%s\t%s\n", label, path_name[p], th);
+        } else
+            printf("  %-14s %8ld %9s   %ld%s\n", path_name[p], depth, th, stated,
+                   over ? "  EXCEEDED" : "");
         if (over) failed = 1;
     }
-    printf("  (depth: below the caller's frame; thread: smallest pthread_attr_setstacksize,"
-           " <= for PTHREAD_STACK_MIN)\n");
+    if (!tsv)
+        printf("  (depth: below the caller's frame; thread: smallest pthread_attr_setstacksize,"
+               " <= for PTHREAD_STACK_MIN)\n");
     return failed;
 }

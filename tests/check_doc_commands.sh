@@ -17,6 +17,8 @@
 # (build/amalgamation: make amalgamation; `make check-docs` makes it first),
 # and long runs whose trailing comment says "make check-docs skips it" (a
 # real search of a study; the page gives a short one beside it).
+# The outputs shown in indented blocks after "$ COMMAND" lines are compared
+# with what COMMAND prints (see the end of this file).
 # Each line is bounded by the docs themselves (short --gens, --duration);
 # a line that runs over DOC_TIMEOUT seconds (default 600) fails.
 #
@@ -110,5 +112,58 @@ while IFS="$(printf '\t')" read -r where cmd; do
     fi
 done <"$tmp/lines"
 
-echo "check_doc_commands: $runs run, $skips skipped, $fails failed"
+# The shown outputs: in an indented block (4 or more spaces), a line
+# "$ COMMAND" is run as above, and each line that follows it up to the next
+# "$ " line or the block's end must be a line of what COMMAND prints (stdout
+# and stderr), in that order; other lines may come between (a shown output
+# may be abbreviated: "..." says so and is not compared). The wall time,
+# "(N s wall)", and "N x real time" are compared as "(_ s wall)", "_ x real
+# time". The exit code is not compared (most shown outputs are refusals).
+awk -v file_list="$*" 'BEGIN { n = split(file_list, files, " ") }
+    FNR == 1 { fn = FILENAME; cmd = "" }
+    /^```/ { fence = !fence; cmd = ""; next }
+    fence { next }
+    /^     *\$ / { line = $0; sub(/^ +\$ /, "", line); cmd = line; printf "C\t%s:%d\t%s\n", fn, FNR, cmd; next }
+    cmd != "" && /^     *[^ ]/ { line = $0; sub(/^ +/, "", line); printf "W\t-\t%s\n", line; next }
+    { cmd = "" }' "$@" >"$tmp/shown"
+norm() { sed -e 's/^[[:space:]]*//' -e 's/[[:space:]]*$//' -e 's/([0-9.]* s wall)/(_ s wall)/g' \
+             -e 's/[0-9.]* x real time/_ x real time/g'; }
+shown=0 shown_fails=0
+check_shown() { # $1 where, $2 command; $tmp/want the lines
+    [ -n "$1" ] || return 0
+    shown=$((shown + 1))
+    (
+        cd "$tmp/run" || exit 125
+        unset GAIT_OPTIMIZE GAIT_WALK
+        PATH="$tmp/bin:$PATH"
+        export PATH
+        if [ "$have_timeout" -eq 1 ]; then exec timeout "$timeout_s" sh -c "$2"; fi
+        exec sh -c "$2"
+    ) 2>&1 </dev/null | norm >"$tmp/got"
+    norm <"$tmp/want" | awk -v got="$tmp/got" '
+        BEGIN { while ((getline l < got) > 0) g[++ng] = l; k = 1 }
+        $0 == "..." || $0 == "" { next }
+        { while (k <= ng && g[k] != $0) k++
+          if (k > ng) { print "  | not printed (or not in this order): " $0; bad = 1; exit } k++ }
+        END { exit bad }' >"$tmp/why"
+    if [ $? -eq 0 ]; then echo "check_doc_commands: ok   $1: the output shown for $2"
+    else
+        shown_fails=$((shown_fails + 1))
+        echo "check_doc_commands: FAIL $1: the output shown for '$2' is not what it prints:"
+        cat "$tmp/why"
+        head -5 "$tmp/got" | sed 's/^/  | prints: /'
+    fi
+}
+where= cmd= : >"$tmp/want"
+while IFS="$(printf '\t')" read -r kind w rest; do
+    if [ "$kind" = C ]; then
+        check_shown "$where" "$cmd"
+        where=$w cmd=$rest
+        : >"$tmp/want"
+    else printf '%s\n' "$rest" >>"$tmp/want"; fi
+done <"$tmp/shown"
+check_shown "$where" "$cmd"
+fails=$((fails + shown_fails))
+
+echo "check_doc_commands: $runs run, $skips skipped, $shown shown outputs compared, $fails failed"
 [ "$runs" -gt 0 ] && [ "$fails" -eq 0 ]

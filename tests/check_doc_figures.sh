@@ -9,6 +9,8 @@
 #                  tests/golden.h and against BUILD/gait eval
 #   docs/step.md   when the default gait leaves its joint range in a long
 #                  run, against BUILD/gait eval --duration 60
+#   docs/spec.md   the exoskeleton section quotes no figure of its own (they
+#                  are results.md's, which make results writes)
 # Run by make check-docs, from the top of the source tree. Exit 0 if all
 # agree, 1 with one line per difference.
 set -u
@@ -62,6 +64,16 @@ if [ "$end" = range ] && grep -q "leaves its joint range at $t1 s" docs/step.md;
 elif [ "$end" = time ] && ! grep -q "leaves its joint range at" docs/step.md; then
     ok "step.md: the default walks 60 s"
 else fail "docs/step.md: gait eval --duration 60 ends by '$end' at $t1 s"; fi
+
+# --- docs/spec.md: the exoskeleton's figures are results.md's (make results
+# writes them), not typed again: its examples/exo.c section quotes no
+# metabolic power or change and points to results.md
+exo=$(awk '/^### examples\/exo.c/ { on = 1; next } on && /^#/ { on = 0 } on' docs/spec.md)
+if [ -z "$exo" ]; then fail "docs/spec.md: no section '### examples/exo.c'"
+elif printf '%s\n' "$exo" | grep -Eq '[0-9] W\b|[0-9] W/kg|[+-][0-9.]+ %'; then
+    fail "docs/spec.md: the exoskeleton section types figures ($(printf '%s\n' "$exo" | grep -Eo '[^ ]* [0-9.]+ W[^ ]*|[+-][0-9.]+ %' | head -3 | tr '\n' ' ')); point to results.md"
+elif ! printf '%s\n' "$exo" | grep -q 'results.md'; then fail "docs/spec.md: the exoskeleton section does not point to results.md"
+else ok "spec.md: the exoskeleton's figures are results.md's"; fi
 
 [ "$bad" -eq 0 ] && echo "check_doc_figures: all figures current"
 exit "$bad"

@@ -49,7 +49,7 @@ SIM_BYTES = 1 << 20
 # 284 fields need no ctypes mirror. The library reads and writes exactly
 # sizeof(gait_spec) bytes of it; the C API has no sizeof for it, but
 # gait_model holds a gait_spec, so sizeof(gait_spec) < sizeof(gait_model)
-# (3360 bytes; `gait version` prints it, tests/test_python.py checks it
+# (`gait version` prints the sizes, tests/test_python.py checks it
 # against this). 16 kB leaves room for any growth.
 SPEC_BYTES = 1 << 14
 
