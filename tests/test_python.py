@@ -421,5 +421,21 @@ try:
 except ImportError:
     check(isinstance(arr["q"], list) and len(arr["q"]) == len(frames), "lists without NumPy")
 
+# the mean gait cycle over the strides the tools analyse: the skip is
+# gaitcycle.h's, and the example plot averages as many strides as gait-walk
+src = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+with open(os.path.join(src, "examples", "gaitcycle.h")) as f:
+    skip_c = [int(line.split()[2]) for line in f if line.startswith("#define GC_SKIP_STRIDES ")]
+check(skip_c == [gait.STRIDES_SKIPPED], "STRIDES_SKIPPED %d is gaitcycle.h's GC_SKIP_STRIDES %s"
+      % (gait.STRIDES_SKIPPED, skip_c))
+walk_out = subprocess.run([os.path.join(build, "walk"), "--csv", os.devnull, "--svg", os.devnull],
+                          capture_output=True, text=True).stdout
+walk_n = [line.split("n = ")[1].split(";")[0] for line in walk_out.splitlines() if "(strides " in line and "n = " in line]
+plot = subprocess.run([sys.executable, os.path.join(src, "examples", "python", "plot_gait_cycle.py"),
+                       "--out", os.devnull], capture_output=True, text=True, env=dict(os.environ, MPLBACKEND="Agg"))
+plot_n = [line.split()[2] for line in plot.stdout.splitlines() if line.startswith("mean of ")]
+check(len(walk_n) == 1 and plot_n == walk_n, "the example averages gait-walk's strides: %s against %s"
+      % (plot_n, walk_n))
+
 print("test_python: %d passed, %d failed" % (passed, failed))
 sys.exit(1 if failed else 0)

@@ -979,9 +979,17 @@ def frames_to_arrays(frames):
     return {k: numpy.asarray(v) for k, v in out.items()}
 
 
-def gait_cycles(frames, key, index=None, points=101, skip=2):
+# Strides left out at the start of a run, as the tools do (GC_SKIP_STRIDES of
+# examples/gaitcycle.h: the start transient, model.md sec. 12; the library
+# does not export it, tests/test_python.py checks this against that header).
+STRIDES_SKIPPED = 2
+
+
+def gait_cycles(frames, key, index=None, points=101, skip=STRIDES_SKIPPED):
     """Mean gait cycle of frames[key][index] from right heel strike to right
-    heel strike (the first `skip` strides left out), resampled to `points`.
+    heel strike (the first `skip` strides left out: by default the tools'
+    STRIDES_SKIPPED, so the mean is over the strides gait report analyses),
+    resampled to `points`.
     Returns (percent, mean, per-stride curves) as lists."""
     strikes = [i for i in range(1, len(frames))
                if frames[i]["mode"][0] == MODE_STANCE and frames[i - 1]["mode"][0] != MODE_STANCE]

@@ -33,10 +33,10 @@ curves = {}
 for label, key, i, scale in (("hip flexion", "q", gait.COORDS.index("hip_r"), gait.DEG),
                              ("knee flexion", "q", gait.COORDS.index("knee_r"), gait.DEG),
                              ("ankle dorsiflexion", "q", gait.COORDS.index("ankle_r"), gait.DEG)):
-    pct, mean, strides = gait.gait_cycles(frames, key, i, skip=1)
+    pct, mean, strides = gait.gait_cycles(frames, key, i, skip=gait.STRIDES_SKIPPED)
     curves[label] = (pct, [v * scale for v in mean], len(strides))
 weight = model.body_mass() * model.get("gravity")  # the body weight of the model in use (no load)
-pct, grf, _ = gait.gait_cycles([dict(f, grf_v=f["grf"][0][1] / weight) for f in frames], "grf_v", skip=1)
+pct, grf, _ = gait.gait_cycles([dict(f, grf_v=f["grf"][0][1] / weight) for f in frames], "grf_v", skip=gait.STRIDES_SKIPPED)
 
 n = curves["hip flexion"][2]
 print("mean of %d strides (right heel strike to right heel strike), degrees" % n)
