@@ -1673,8 +1673,12 @@ static int write_one(const char *path, const char *what, int kind, const gx_trac
         fprintf(stderr, "%s simulate: writing %s failed: %s\n", prog, path, of.why);
         return EXIT_FILE;
     }
-    if (!quiet && kind < 5) fprintf(stderr, "wrote %s (%s, %ld samples)\n", path, what, tr->n);
-    else if (!quiet) fprintf(stderr, "wrote %s (%s)\n", path, what);
+    if (quiet) return 0;
+    if (kind == 3 && so->static_frame >= 0) /* one picture, not an animation */
+        fprintf(stderr, "wrote %s (SVG picture of frame %d, t = %.3f s; not animated)\n", path,
+                so->static_frame, tr->s[0].f.t + so->static_frame / so->fps);
+    else if (kind < 5) fprintf(stderr, "wrote %s (%s, %ld samples)\n", path, what, tr->n);
+    else fprintf(stderr, "wrote %s (%s)\n", path, what);
     return 0;
 }
 
@@ -2094,10 +2098,12 @@ static int cmd_presets(int argc, char **argv)
 
 /* Runs a helper program with argv (argv[0] is replaced by the path found).
  * Looks in $envvar, then next to this program (installed name, then build
- * name), then on PATH. Returns its exit code (128 + signal if killed) or
+ * name), then on PATH. The helper gets $GAIT_PROGNAME = as (e.g. "gait
+ * optimize"), the name its messages start with, so that they name the verb
+ * the user typed. Returns its exit code (128 + signal if killed) or
  * EXIT_NOTFOUND. */
 static int run_helper(const char *argv0, const char *envvar, const char *installed,
-                      const char *built, char **args)
+                      const char *built, const char *as, char **args)
 {
     const char *slash = strrchr(argv0, '/'), *over = getenv(envvar);
     char cand[3][4096];
@@ -2125,6 +2131,7 @@ static int run_helper(const char *argv0, const char *envvar, const char *install
         return EXIT_NOMEM;
     }
     if (pid == 0) {
+        if (setenv("GAIT_PROGNAME", as, 1) != 0) _exit(EXIT_NOMEM);
         if (k < ncand) {
             args[0] = cand[k];
             execv(cand[k], args);
@@ -2425,8 +2432,8 @@ static int cmd_helper(int argc, char **argv, const char *argv0, int to_optimize)
         if (tmpm[0]) remove(tmpm);
         return rc;
     }
-    rc = to_optimize ? run_helper(argv0, "GAIT_OPTIMIZE", "gait-optimize", "optimize", args)
-                     : run_helper(argv0, "GAIT_WALK", "gait-walk", "walk", args);
+    rc = to_optimize ? run_helper(argv0, "GAIT_OPTIMIZE", "gait-optimize", "optimize", "gait optimize", args)
+                     : run_helper(argv0, "GAIT_WALK", "gait-walk", "walk", "gait report", args);
     if (tmp[0]) remove(tmp);
     if (tmpm[0]) remove(tmpm);
     free(args);

@@ -285,6 +285,16 @@ expect "walk gives the reason" "grep -q 'perr.txt:2: a NUL or control byte' '$tm
 # the helpers' files are checked first: exit 3 as in eval
 check "optimize --params missing" 3 "$gait" optimize --params "$tmp/none.txt" --gens 1
 expect "optimize: cannot read" "grep -q 'optimize: cannot read .*none.txt' '$tmp/err'"
+# the helpers' messages name the verb the user typed (GAIT_PROGNAME from the
+# front end), and their own name when run by themselves
+expect "gait optimize: names the verb" "grep -q '^gait optimize: cannot read .*none.txt' '$tmp/err'"
+check "optimize itself: --start missing" 3 "$build/optimize" --start "$tmp/none.txt" --gens 1
+expect "optimize itself: names itself" "grep -q '^optimize: cannot read .*none.txt' '$tmp/err'"
+check "report: incline out of range" 2 "$gait" report --incline 50
+expect "gait report: names the verb" "grep -q '^gait report: invalid environment: incline = 50 deg' '$tmp/err'"
+check "optimize: h_max out of range, through gait" 2 "$gait" optimize --h-max 0.01 --gens 1 --pop 4
+expect "gait optimize: names the verb (env)" "grep -q '^gait optimize: invalid environment: h_max = 0.01' '$tmp/err'"
+expect "no message of the helper's own name" "! grep -q '^optimize:' '$tmp/err'"
 check "report --params missing" 3 "$gait" report --params "$tmp/none.txt"
 check "report --params invalid" 3 "$gait" report --params "$tmp/perr.txt"
 expect "report gives the reason" "grep -q 'report: .*perr.txt:2: a NUL or control byte' '$tmp/err'"
@@ -325,6 +335,10 @@ expect "h_init: lower it too" "grep -q 'h_init = 0.0001 is above h_max = 5e-06.*
 # no silent empty output: checked before the run
 check "simulate --svg-frame 999" 2 "$gait" simulate --duration 1 --svg-frame 999 --svg "$tmp/frame.svg"
 expect "the frame range is given" "grep -q 'svg-frame 999 is past the last frame: .* 26 frames' '$tmp/err'"
+check "simulate --svg-frame 3" 0 "$gait" simulate --duration 0.3 --svg-frame 3 --svg "$tmp/frame3.svg"
+expect "one frame is a picture, not an animation" "grep -q 'frame3.svg (SVG picture of frame 3, t = 0.120 s; not animated)' '$tmp/err' && ! grep -q '<animate' '$tmp/frame3.svg'"
+check "simulate --svg" 0 "$gait" simulate --duration 0.3 --svg "$tmp/anim.svg"
+expect "the whole run is the animation" "grep -q 'anim.svg (animated SVG, 31 samples)' '$tmp/err'"
 expect "no blank picture" "[ ! -e '$tmp/frame.svg' ]"
 check "simulate --from 12 --to 15" 2 "$gait" simulate --from 12 --to 15 --csv "$tmp/late.csv"
 expect "the window is refused" "grep -q 'from 12 s is after the end of the run (duration 10 s)' '$tmp/err'"
@@ -525,6 +539,16 @@ expect "results: the fifo kept" "[ -p '$od/res/results.csv' ]"
 rm "$od/res/results.csv"
 check "results into the directory" 0 res "$od/res"
 expect "results: written, no temporary file" "[ -s '$od/res/results.md' ] && [ -z \"\$(ls '$od/res' | grep tmp)\" ]"
+
+# the test runner: a suite that cannot run says so, with the reason, instead
+# of "0 passed, 0 failed" (the locale suite without a comma-decimal locale:
+# LOCPATH at an empty directory hides the installed ones)
+if [ -x "$build/run_tests" ]; then
+    check "run_tests locale, no locales" 0 env LOCPATH="$tmp/no-locales" "$build/run_tests" locale
+    expect "the locale suite says it skipped, and why" "grep -q '^suite locale  *skipped: no comma-decimal locale installed' '$tmp/out' && grep -q '^0 passed, 0 failed, 1 suites skipped$' '$tmp/out'"
+    check "run_tests locale" 0 "$build/run_tests" locale
+    expect "the locale suite runs checks or says it skipped" "grep -Eq '^suite locale  *([1-9][0-9]* passed, 0 failed|skipped: .)' '$tmp/out'"
+fi
 
 echo "test_cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
