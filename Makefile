@@ -19,6 +19,8 @@
 #   make fuzz             libFuzzer targets (docs/hardening.md); make check-fuzz
 #                         (in make check): each for 10 s, skipped without libFuzzer
 #   make install          PREFIX=/usr/local, DESTDIR honoured (with the man page gait.1)
+#   make check-layers     which file of src/ calls which (from nm); fails on a
+#                         circle (also part of make test)
 #   make check-docs       every command of the sh blocks of README.md, docs/cli.md and
 #                         docs/fair_study.md runs
 #   make amalgamation     the library as one gait.c beside gait.h
@@ -125,7 +127,7 @@ ARCHIVE_CHECK ?= 1
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx check-stability stability \
         check-valgrind check-bits run bench reproduce reproduce-beyond results results-check model-study model-study-check ensemble ensemble-check install \
-        uninstall check-install stack-sizes clean FORCE help check-docs
+        uninstall check-install stack-sizes clean FORCE help check-docs check-layers
 
 all: lib examples
 lib: $(LIB_A) $(LIB_SO)
@@ -186,6 +188,7 @@ endif
 ifeq ($(ARCHIVE_CHECK),1)
 	NM='$(NM)' sh tests/check_archive.sh $(LIB_A)
 	NM='$(NM)' CC='$(CC)' sh tests/check_exports.sh $(LIB_SO) $(SONAME)
+	NM='$(NM)' sh tests/check_layers.sh $(LIB_A)
 endif
 	@mkdir -p $(SMOKE_TMP)
 	@export TMPDIR='$(abspath $(SMOKE_TMP))'; set -ex; $(EXAMPLE_SMOKE) :
@@ -217,6 +220,12 @@ check-docs: $(BUILD)/gait $(BUILD)/optimize $(BUILD)/walk $(BUILD)/amalgamation/
             $(BUILD)/amalgamation/gait.h
 	sh tests/check_doc_commands.sh $(BUILD) README.md docs/cli.md docs/fair_study.md
 	sh tests/check_doc_figures.sh $(BUILD)
+
+# The files of src/ call each other in layers, with no circle: the calls
+# between them from nm on the archive, then the layers (docs/embedding.md,
+# "The files of src/"); fails naming the files of a circle.
+check-layers: $(LIB_A)
+	NM='$(NM)' sh tests/check_layers.sh $(LIB_A)
 
 # The targets, from the list at the top of this file.
 help:

@@ -118,7 +118,7 @@ int gaitC_contact_terrain(const gait_model *m, const gait_terrain *tr, const gai
         if (normal) normal[i][0] = n[0], normal[i][1] = n[1];
         u = c[0] * t[0] + c[1] * t[1];
         w = c[0] * n[0] + c[1] * n[1];
-        if (!gait_isfinite(u) || !gait_isfinite(w)) continue;
+        if (!gaitF_isfinite(u) || !gaitF_isfinite(w)) continue;
         flat = gaitT_nearest(tr, u, w, r, &d, nl);
         h = r - d;
         if (!(h > 0.0)) continue;

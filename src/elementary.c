@@ -1,7 +1,7 @@
 /*
  * elementary.c - the library's own exp, log, pow, sin, cos and tan, built from
  * IEEE-754 basic arithmetic only, so that results do not depend on the host's
- * C library (docs/determinism.md).
+ * C library (docs/determinism.md), and its finite test (gaitF_isfinite).
  *
  * Every function here is a fixed sequence of +, -, *, / and exactly defined
  * operations (floor, fmod, fabs: C99 Annex F defines their results exactly;
@@ -382,6 +382,18 @@ double gaitF_tan(double x)
     double s, c;
     gaitF_sincos(x, &s, &c);
     return s / c;
+}
+
+/* ---------------------------------------------------------- finite test */
+
+/* The library's one finite test (every check of an input, a state or a
+ * result calls it): from the bits, so no floating-point operation is done. */
+int gaitF_isfinite(double x)
+{
+    const uint64_t exponent = UINT64_C(0x7ff0000000000000);
+    uint64_t bits;
+    memcpy(&bits, &x, sizeof bits);
+    return (bits & exponent) != exponent;
 }
 
 /* ---------------------------------------------------------------- probe */

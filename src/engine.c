@@ -19,7 +19,7 @@ static int finite_vec(const double *v, int n)
 {
     int i;
     for (i = 0; i < n; i++)
-        if (!gait_isfinite(v[i])) return 0;
+        if (!gaitF_isfinite(v[i])) return 0;
     return 1;
 }
 
@@ -115,14 +115,14 @@ static int model_valid(const gait_model *m)
 {
     gait_model ref;
     int b, p;
-    if (!gait_isfinite(m->incline) || !gait_isfinite(m->load) ||
+    if (!gaitF_isfinite(m->incline) || !gaitF_isfinite(m->load) ||
         gait_model_init(&ref, m->incline, m->load) != GAIT_OK)
         return 0;
     for (b = 0; b < GAIT_NBODY; b++) {
         if (m->body_parent[b] != ref.body_parent[b] || m->body_coord[b] != ref.body_coord[b] ||
             !(m->body_mass[b] > 0.0) || !(m->body_inertia[b] > 0.0) ||
             !finite_vec(m->body_com[b], 2) || !finite_vec(m->body_joint[b], 2) ||
-            !gait_isfinite(m->body_mass[b]) || !gait_isfinite(m->body_inertia[b]))
+            !gaitF_isfinite(m->body_mass[b]) || !gaitF_isfinite(m->body_inertia[b]))
             return 0;
     }
     for (p = 0; p < GAIT_NPOINT; p++)
@@ -131,8 +131,8 @@ static int model_valid(const gait_model *m)
         if (m->sphere_point[p] != ref.sphere_point[p]) return 0;
     return finite_vec(m->coord_axis, GAIT_NQ) && finite_vec(m->ground_t, 2) &&
            finite_vec(m->ground_n, 2) && m->sphere_radius > 0.0 &&
-           gait_isfinite(m->sphere_radius) && m->gravity >= 0.0 && gait_isfinite(m->gravity) &&
-           m->total_mass > 0.0 && gait_isfinite(m->total_mass);
+           gaitF_isfinite(m->sphere_radius) && m->gravity >= 0.0 && gaitF_isfinite(m->gravity) &&
+           m->total_mass > 0.0 && gaitF_isfinite(m->total_mass);
 }
 
 static int skeleton_rhs(double t, const double *y, double *dydt, void *user)
@@ -171,9 +171,9 @@ int gait_skeleton_advance(gait_skeleton *s, const double *tau, double t_end)
 {
     double t[GAIT_NQ];
     int i, st;
-    if (!s || !gait_isfinite(t_end) || s->ode.n != GAIT_SKEL_NSTATE ||
+    if (!s || !gaitF_isfinite(t_end) || s->ode.n != GAIT_SKEL_NSTATE ||
         (s->forces & ~GAIT_SKEL_ALL) != 0 || !model_valid(&s->model) ||
-        !gait_isfinite(s->ode.t) || (tau && !finite_vec(tau, GAIT_NQ)) || t_end < s->ode.t)
+        !gaitF_isfinite(s->ode.t) || (tau && !finite_vec(tau, GAIT_NQ)) || t_end < s->ode.t)
         return GAIT_EINVAL;
     if (!(t_end > s->ode.t)) return GAIT_OK;
     for (i = 0; i < GAIT_NQ; i++) t[i] = tau ? tau[i] : 0.0;

@@ -1,10 +1,20 @@
 /*
  * gait_internal.h - declarations shared by the library's source files.
  *
- * Internal prefixes: gaitK_ kinematics and dynamics, gaitC_ contact,
- * gaitM_ muscles, gaitR_ reflex controller, gaitP_ parameter table,
- * gaitD_ sensor delays, gaitF_ elementary functions, gaitT_ terrain. Nothing here is part
- * of the public API.
+ * Internal prefixes, one per file of src/: gaitF_ elementary functions and
+ * the finite test (elementary.c), gaitN_ numbers as text (text.c), gaitK_
+ * kinematics and dynamics (dynamics.c), gaitC_ contact (contact.c), gaitT_
+ * terrain (terrain.c), gaitM_ muscles (muscle.c), gaitD_ sensor delays and
+ * gaitR_ reflex controller (reflex.c), gaitX_ devices (device.c), gaitS_
+ * the model description (spec.c), gaitP_ parameter table (params.c); the
+ * simulation's (sim.c) are older names: gait_rhs_eval, gait_rhs_eval_step,
+ * gait_eval_out, and gaitS_set_duration. Nothing here is part of the public
+ * API.
+ *
+ * The files call each other in layers, with no circle (tests/check_layers.sh,
+ * make check-layers; docs/embedding.md, "The files of src/"): a service has
+ * one home (every finite test is gaitF_isfinite, every number read from text
+ * is gaitN_number), and a file never calls one that calls it back.
  */
 #ifndef GAIT_INTERNAL_H
 #define GAIT_INTERNAL_H
@@ -66,6 +76,10 @@ void gaitF_exp_n(const double *x, double *y, int n);
  * that need no reduction (|x| <= pi/4) eight at a time in one vectorisable
  * loop; x, sn and cs must not overlap. */
 void gaitF_sincos_n(const double *x, double *sn, double *cs, int n);
+/* 1 if x is finite, from its bits alone: no floating-point operation, so it
+ * raises no exception even for a signalling NaN (hosts may trap FE_INVALID).
+ * The library's one finite test. */
+int gaitF_isfinite(double x);
 /* a * b + c as written; a test calls it to see that this translation unit
  * was compiled without contraction (a fused result differs). */
 double gaitF_contract_probe(double a, double b, double c);
@@ -131,14 +145,22 @@ double gaitT_height(const gait_terrain *t, double u, double *slope);
 /* The range text of a "terrain.*" field name, or NULL. */
 const char *gaitT_range(const char *field);
 
+/* ------------------------------------------------------- numbers as text */
+
+/* One C-locale number [s, e) (the reader of every text form: parameter and
+ * model files, gait_env_set, the terrain's forms); 1 = finite, else 0 with
+ * *why (if why is not NULL) the reason: not a number (a comma: use '.'), not
+ * finite (nan, inf), out of range. */
+int gaitN_number(const char *s, const char *e, double *v, const char **why);
+/* The locale's decimal point in the NUL-terminated formatted line back to
+ * '.'; returns the new length (n, the old one, if the point is '.'). */
+size_t gaitN_point(char *line, size_t n);
+/* Moves *s forward and *e back past C white space (isspace in the C
+ * locale) at either end of [*s, *e). */
+void gaitN_trim(const char **s, const char **e);
+
 /* ------------------------------------------------------------------ spec */
 
-/* One C-locale number [s, e) (gait_params_parse's reader); 1 = finite, else
- * 0 with *why (if why is not NULL) the reason gait_params_parse_why gives:
- * not a number (a comma: use '.'), not finite (nan, inf), out of range. */
-int gaitP_number(const char *s, const char *e, double *v, const char **why);
-/* The locale's decimal point in a formatted line back to '.'; new length. */
-size_t gaitP_point(char *line, size_t n);
 /* The lever trigonometry of a spec: cos, sin of phi_max, sin(phi_ref -
  * phi_max) per MTU and lever. */
 void gaitS_lever_trig(const gait_spec *sp, double trig[8][2][3]);
@@ -319,10 +341,6 @@ enum {
     P_KD_GMAX_LS, P_KP_ILPSO_LS, P_KD_ILPSO_LS, P_THIGH_REF, P_C_V,
     P_D_SWING, P_Q0 = 56, P_QD0 = 65
 };
-
-/* 1 if x is finite, from its bits alone: no floating-point operation, so it
- * raises no exception even for a signalling NaN (hosts may trap FE_INVALID). */
-int gait_isfinite(double x);
 
 /* At the start of an input-checking function's body: keeps its floating-
  * point operations in program order, so that a comparison of a value that

@@ -54,7 +54,7 @@ static const double D1 = -12715105075.0 / 11282082432.0,
 /* Derivative calls per attempted step (stage 1 is the previous stage 7). */
 #define EVALS_PER_STEP 6
 
-/* 1 if v[0..n-1] are all finite, from the bits (as gait_isfinite): no
+/* 1 if v[0..n-1] are all finite, from the bits (as gaitF_isfinite): no
  * floating-point operation, so no FE_INVALID for an infinite or NaN stage
  * (a host may trap it). The exponent field plus one carries into the sign
  * bit only when it is all ones; an OR over the components, which the
@@ -76,13 +76,13 @@ static int all_finite(const double *v, int n)
 static int finite_pos(double x)
 {
     GAIT_STRICT_FP
-    return gait_isfinite(x) && x > 0.0;
+    return gaitF_isfinite(x) && x > 0.0;
 }
 
 static int finite_in(double x, double lo, double hi)
 {
     GAIT_STRICT_FP
-    return gait_isfinite(x) && x > lo && x < hi;
+    return gaitF_isfinite(x) && x > lo && x < hi;
 }
 
 /* 1 if gait_ode_init's arguments are valid (docs/integrator.md). */
@@ -91,22 +91,22 @@ static int init_args_ok(const gait_ode *ode, const gait_ode_options *opt, int n,
 {
     GAIT_STRICT_FP
     int i;
-    if (!ode || !opt || !y0 || !f || n < 1 || n > GAIT_ODE_MAXDIM || !gait_isfinite(t0))
+    if (!ode || !opt || !y0 || !f || n < 1 || n > GAIT_ODE_MAXDIM || !gaitF_isfinite(t0))
         return 0;
     if (!finite_pos(opt->rtol) || !finite_pos(opt->atol) ||
         !finite_pos(opt->h_init) || !finite_pos(opt->h_min) ||
         !finite_pos(opt->h_max) || !(opt->h_min <= opt->h_max) ||
         !finite_in(opt->safety, 0.0, 1.0) || !finite_in(opt->fac_min, 0.0, 1.0) ||
         !finite_pos(opt->fac_max) || !(opt->fac_max > 1.0) ||
-        !gait_isfinite(opt->beta) || !(opt->beta >= 0.0 && opt->beta <= 0.2) ||
+        !gaitF_isfinite(opt->beta) || !(opt->beta >= 0.0 && opt->beta <= 0.2) ||
         opt->max_steps < 1 || opt->max_evals < 1 ||
         (opt->method != GAIT_ODE_DOPRI5 && opt->method != GAIT_ODE_RKC) ||
         opt->rkc_max_stages < 0 || opt->rkc_max_stages == 1 ||
         opt->rkc_max_stages > 1000)
         return 0;
     for (i = 0; i < n; i++)
-        if (!gait_isfinite(opt->atol_scale[i]) || !(opt->atol_scale[i] >= 0.0) ||
-            !gait_isfinite(y0[i]))
+        if (!gaitF_isfinite(opt->atol_scale[i]) || !(opt->atol_scale[i] >= 0.0) ||
+            !gaitF_isfinite(y0[i]))
             return 0;
     return 1;
 }
@@ -117,11 +117,11 @@ static int init_args_ok(const gait_ode *ode, const gait_ode_options *opt, int n,
 static int step_args(const gait_ode *ode, gait_ode_fn f, double t_end)
 {
     GAIT_STRICT_FP
-    if (!ode || !f || !gait_isfinite(t_end) || ode->n < 1 || ode->n > GAIT_ODE_MAXDIM)
+    if (!ode || !f || !gaitF_isfinite(t_end) || ode->n < 1 || ode->n > GAIT_ODE_MAXDIM)
         return GAIT_EINVAL;
     if (!(t_end > ode->t))
         return GAIT_EDONE;
-    if (!gait_isfinite(t_end - ode->t))
+    if (!gaitF_isfinite(t_end - ode->t))
         return GAIT_EINVAL;
     return GAIT_OK;
 }
@@ -319,7 +319,7 @@ int gait_ode_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
             }
         }
         err = sqrt(sum / n);
-        if (!gait_isfinite(err))
+        if (!gaitF_isfinite(err))
             goto failed;
         /* PI step-size control (Hairer & Wanner's dopri5, "Lund stabilisation"):
          * fac = safety err^-(1/5 - 3/4 beta) err_old^beta, with err_old the
@@ -365,7 +365,7 @@ int gait_ode_dense(const gait_ode *ode, double t, double *y)
     double span, theta, theta1;
     int n, i;
 
-    if (!ode || !y || ode->n < 1 || ode->n > GAIT_ODE_MAXDIM || !gait_isfinite(t))
+    if (!ode || !y || ode->n < 1 || ode->n > GAIT_ODE_MAXDIM || !gaitF_isfinite(t))
         return GAIT_EINVAL;
     if (t < ode->t_prev || t > ode->t)
         return GAIT_ETIME;
@@ -476,7 +476,7 @@ static int rkc_rho(gait_ode *ode, gait_ode_fn f, void *user)
         }
     }
     for (i = 0; i < n; i++) ode->v[i] = v[i] - y[i];
-    if (!gait_isfinite(ode->rho))
+    if (!gaitF_isfinite(ode->rho))
         return 1;
     ode->rho_age = 0;
     return 0;
@@ -616,7 +616,7 @@ static int rkc_step(gait_ode *ode, gait_ode_fn f, void *user, double t_end)
             }
         }
         err = sqrt(sum / n);
-        if (!gait_isfinite(err))
+        if (!gaitF_isfinite(err))
             goto failed;
 
         if (err <= 1.0) {

@@ -8,17 +8,8 @@
  * Units: kg, m, kg m^2, rad. Writes every byte of gait_model.
  */
 #include <math.h>
-#include <stdint.h>
 #include <string.h>
 #include "gait_internal.h"
-
-int gait_isfinite(double x)
-{
-    const uint64_t exponent = UINT64_C(0x7ff0000000000000);
-    uint64_t bits;
-    memcpy(&bits, &x, sizeof bits);
-    return (bits & exponent) != exponent;
-}
 
 /* The tree of model.md section 2: parent and coordinate of the joint to the
  * parent of each body (the masses and geometry are the spec's). */
@@ -69,7 +60,7 @@ static const double incline_max = 0.78539816339744828, load_max = 1000.0;
 static int model_args_ok(double incline, double load)
 {
     GAIT_STRICT_FP
-    if (!gait_isfinite(incline) || !gait_isfinite(load)) return 0;
+    if (!gaitF_isfinite(incline) || !gaitF_isfinite(load)) return 0;
     return fabs(incline) <= incline_max && load >= 0.0 && load <= load_max;
 }
 

@@ -156,10 +156,10 @@ static double Q(double d, double e)
 
 static double capped(double x)
 {
-    return gait_isfinite(x) && x < term_cap ? x : term_cap;
+    return gaitF_isfinite(x) && x < term_cap ? x : term_cap;
 }
 
-/* x's exponent field plus one (gait_isfinite's test from the bits, inlined
+/* x's exponent field plus one (gaitF_isfinite's test from the bits, inlined
  * for the loops below): it carries into bit 63 only for Inf and NaN, so an
  * OR of these over many values has bit 63 set iff one is not finite. */
 static uint64_t exp_carry(double x)
@@ -429,7 +429,7 @@ int gait_sim_init_spec(gait_sim *s, const double *params, const gait_env *env,
     env = &s->env;
     if (gait_env_check(env) != GAIT_OK) return init_failed(s);
     for (i = 0; i < GAIT_NPARAM; i++)
-        if (!gait_isfinite(params[i])) return init_failed(s);
+        if (!gaitF_isfinite(params[i])) return init_failed(s);
     memset(s, 0, offsetof(gait_sim, env));
     memset((char *)s + env_end, 0, sizeof *s - env_end);
     if (gait_spec_check(&specc) != GAIT_OK) return init_failed(s);
@@ -756,7 +756,7 @@ static int not_before(double t, double lo)
 
 int gait_sim_advance(gait_sim *s, double t)
 {
-    if (!sim_ok(s) || !gait_isfinite(t)) return GAIT_EINVAL;
+    if (!sim_ok(s) || !gaitF_isfinite(t)) return GAIT_EINVAL;
     if (!not_before(t, s->t_advance)) return GAIT_ETIME;
     s->t_advance = t;
     while (s->end_reason == GAIT_END_NONE && s->ode.t < t) gait_sim_step(s);
@@ -772,7 +772,7 @@ void gaitS_set_duration(gait_sim *s, double duration)
 
 int gait_sim_extend(gait_sim *s, double duration)
 {
-    if (!sim_ok(s) || !gait_isfinite(duration)) return GAIT_EINVAL;
+    if (!sim_ok(s) || !gaitF_isfinite(duration)) return GAIT_EINVAL;
     if (!not_before(duration, s->env.duration) || duration == s->env.duration ||
         duration > 3600.0)
         return GAIT_EINVAL;
@@ -874,7 +874,7 @@ static int frame_time(const gait_sim *s, double *t)
 {
     GAIT_STRICT_FP
     int st = GAIT_OK;
-    if (!gait_isfinite(*t)) return GAIT_EINVAL;
+    if (!gaitF_isfinite(*t)) return GAIT_EINVAL;
     if (*t > s->ode.t && s->end_reason != GAIT_END_NONE) {
         *t = s->ode.t; /* after the end: the final frame */
         st = GAIT_EDONE;

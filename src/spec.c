@@ -165,7 +165,7 @@ static int field_ok(const gait_spec *sp, const struct spec_field *f)
         return (double)n >= f->lo && (double)n <= f->hi;
     }
     memcpy(&v, base, sizeof v);
-    if (!gait_isfinite(v)) return 0;
+    if (!gaitF_isfinite(v)) return 0;
     if (f->kind == SF_S) return v == 1.0 || v == -1.0;
     if (f->kind == SF_A && v == -1.0) return 1;
     if (f->lo_open ? !(v > f->lo) : !(v >= f->lo)) return 0;
@@ -230,7 +230,7 @@ static int spec_line(const char *s, const char *e, gait_spec *sp, const char **w
         *why = "no value";
         return -1;
     }
-    if (!gaitP_number(v0, t, &v, why)) return -1; /* why: as for a parameter file */
+    if (!gaitN_number(v0, t, &v, why)) return -1; /* why: as for a parameter file */
     for (s = t; s < e && is_blank(*s); s++) {}
     if (s != e && *s != '#') {
         *why = "trailing text after the value";
@@ -239,7 +239,7 @@ static int spec_line(const char *s, const char *e, gait_spec *sp, const char **w
     if (spec_fields[i].kind == SF_I) {
         int n;
         /* the range first: converting a double outside int's range is
-         * undefined behaviour (gaitP_number has refused NaN and Inf).
+         * undefined behaviour (gaitN_number has refused NaN and Inf).
          * INT_MIN is minus a power of two, so both bounds are exact
          * doubles whatever the width of int. */
         if (!(v >= (double)INT_MIN && v < -(double)INT_MIN)) {
@@ -314,7 +314,7 @@ size_t gait_spec_format(const gait_spec *sp, char *buf, size_t cap)
             n = snprintf(line, sizeof line, "%s %.17g\n", f->name, v);
         }
         if (n < 0 || (size_t)n >= sizeof line) return total;
-        n = (int)gaitP_point(line, (size_t)n);
+        n = (int)gaitN_point(line, (size_t)n);
         if (buf && total + (size_t)n < cap) memcpy(buf + total, line, (size_t)n + 1);
         else if (buf && cap) buf[total < cap ? total : cap - 1] = '\0';
         total += (size_t)n;

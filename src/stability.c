@@ -98,8 +98,8 @@ int gait_stability_multiplier(const double *params, const gait_env *env,
     int k, st;
     if (!out) return GAIT_EINVAL;
     memset(out, 0, sizeof *out);
-    if (!params || !env || !work || !gait_isfinite(settle) || !(settle >= 0.0) ||
-        !gait_isfinite(push) || push == 0.0 || !(fabs(push) <= 1e5) || strides < 3 ||
+    if (!params || !env || !work || !gaitF_isfinite(settle) || !(settle >= 0.0) ||
+        !gaitF_isfinite(push) || push == 0.0 || !(fabs(push) <= 1e5) || strides < 3 ||
         strides > GAIT_MULT_MAXSTRIDE)
         return GAIT_EINVAL;
     a = &work[0];
@@ -177,9 +177,9 @@ int gait_stability_push(const double *params, const gait_env *env, const gait_sp
     memset(out, 0, sizeof *out);
     /* f_tol at least what doubles resolve in [0, f_max] (PUSH_TOL_MIN_REL;
      * gait.h): a finer tolerance could never be reached */
-    if (!params || !env || !work || !gait_isfinite(settle) || !(settle >= 0.0) ||
-        !gait_isfinite(recover) || !(recover > 0.0) || !gait_isfinite(f_max) ||
-        !(f_max > 0.0 && f_max <= 1e5) || !gait_isfinite(f_tol) ||
+    if (!params || !env || !work || !gaitF_isfinite(settle) || !(settle >= 0.0) ||
+        !gaitF_isfinite(recover) || !(recover > 0.0) || !gaitF_isfinite(f_max) ||
+        !(f_max > 0.0 && f_max <= 1e5) || !gaitF_isfinite(f_tol) ||
         !(f_tol > 0.0 && f_tol >= f_max * PUSH_TOL_MIN_REL) || settle + 3.0 + recover > 3600.0)
         return GAIT_EINVAL;
     a = &work[0];

@@ -19,7 +19,7 @@
 #include <string.h>
 #include "gait_internal.h"
 
-/* Ranges (gait.h); double objects, not literals, for x87 hosts (params.c). */
+/* Ranges (gait.h); double objects, not literals, for x87 hosts (env.c). */
 static const double x_lim = 1e6, h_lim = 10.0, amp_lim = 1.0, cell_lo = 0.01, cell_hi = 1000.0;
 static const double step_x_hi = 1e6 - GAIT_TERRAIN_STEP_WIDTH;
 static const unsigned long seed_max = 4294967295UL;
@@ -197,7 +197,7 @@ int gaitT_nearest(const gait_terrain *t, double u, double w, double reach, doubl
 double gaitT_height(const gait_terrain *t, double u, double *slope)
 {
     double s = 0.0, h = 0.0;
-    if (t && t->kind != GAIT_TERRAIN_FLAT && gait_isfinite(u)) {
+    if (t && t->kind != GAIT_TERRAIN_FLAT && gaitF_isfinite(u)) {
         long E = last_vertex(t);
         h = piece_height(t, piece_of(t, u, E), E, u, &s);
     }
@@ -226,7 +226,7 @@ static const char R_SEED[] = "[0, 4294967295]";
 static int terrain_in_range(double v, double lo, double hi)
 {
     GAIT_STRICT_FP
-    if (!gait_isfinite(v)) return 0;
+    if (!gaitF_isfinite(v)) return 0;
     return v >= lo && v <= hi;
 }
 
@@ -311,7 +311,7 @@ static int number(const char *s, const char *e, double *v, const char **why)
         *why = "a number is missing";
         return 0;
     }
-    return gaitP_number(s, e, v, why);
+    return gaitN_number(s, e, v, why);
 }
 
 /* A decimal seed [s, e) in [0, 4294967295]. */
@@ -393,14 +393,14 @@ static int point_line(const char *s, const char *e, double *x, double *h, const 
     while (s < e && blank(*s)) s++;
     if (s == e || *s == '#') return 0;
     for (q = s; q < e && !blank(*q) && *q != '#'; q++) {}
-    if (!gaitP_number(s, q, x, why)) return -1;
+    if (!gaitN_number(s, q, x, why)) return -1;
     for (s = q; s < e && blank(*s); s++) {}
     for (q = s; q < e && !blank(*q) && *q != '#'; q++) {}
     if (q == s) {
         *why = "one number on the line (need x h)";
         return -1;
     }
-    if (!gaitP_number(s, q, h, why)) return -1;
+    if (!gaitN_number(s, q, h, why)) return -1;
     for (s = q; s < e && blank(*s); s++) {}
     if (s < e && *s != '#') {
         *why = "trailing text after the height";

@@ -1,5 +1,5 @@
 /* test_sim.c - the simulation loop, the objective and gait_eval (src/sim.c),
- * and the design-vector table and environment (src/params.c), against
+ * and the design-vector table and environment (src/params.c, src/env.c), against
  * docs/model.md sections 8, 9.1 and 11:
  *   - the initial state and start-up rules;
  *   - the objective assembled from hand-made accumulators;
@@ -624,7 +624,7 @@ static void test_eval_guess(void)
     CHECK(r.j_fail == 0.0);
     CHECK(r.heel_strikes_leg[0] >= 5 && r.heel_strikes_leg[1] >= 5);
     CHECK(r.speed > 1.0 && r.speed < 1.5);
-    CHECK(gait_isfinite(r.objective) && r.objective > 0.0);
+    CHECK(gaitF_isfinite(r.objective) && r.objective > 0.0);
     if (r.objective != golden_objective)
         printf("FAIL   guess objective %a, golden %a\n", r.objective, golden_objective);
     CHECK(r.objective == golden_objective);
@@ -655,7 +655,7 @@ static void test_eval_guess(void)
     CHECK(memcmp(&r, &r2, sizeof r) == 0);
     /* the shipped default evaluates too */
     gait_params_default(q);
-    for (i = 0; i < GAIT_NPARAM; i++) CHECK(gait_isfinite(q[i]));
+    for (i = 0; i < GAIT_NPARAM; i++) CHECK(gaitF_isfinite(q[i]));
 }
 
 /* ---------------------------------------------------------- bad input */
@@ -718,7 +718,7 @@ static void test_bad_input(void)
     CHECK(gait_eval(p, &e, &r) == GAIT_EMAXEVALS);
     CHECK(r.evals <= 7 && r.end_reason == GAIT_END_BUDGET);
     CHECK(r.end_status == GAIT_EMAXEVALS);
-    CHECK(gait_isfinite(r.objective) && r.objective > 500000.0 * 1000);
+    CHECK(gaitF_isfinite(r.objective) && r.objective > 500000.0 * 1000);
 
     /* the step API */
     CHECK(gait_sim_init(NULL, p, NULL) == GAIT_EINVAL);
@@ -753,9 +753,9 @@ static void test_extreme(void)
         }
         st = gait_eval(p, &env, &r);
         CHECK(st == (r.end_reason == GAIT_END_BUDGET ? r.end_status : GAIT_OK));
-        CHECK(gait_isfinite(r.objective) && r.objective >= 0.0);
-        CHECK(gait_isfinite(r.j_vel) && gait_isfinite(r.j_head) && gait_isfinite(r.j_effort));
-        CHECK(gait_isfinite(r.distance) && gait_isfinite(r.speed));
+        CHECK(gaitF_isfinite(r.objective) && r.objective >= 0.0);
+        CHECK(gaitF_isfinite(r.j_vel) && gaitF_isfinite(r.j_head) && gaitF_isfinite(r.j_effort));
+        CHECK(gaitF_isfinite(r.distance) && gaitF_isfinite(r.speed));
         CHECK(r.evals <= env.max_evals);
         CHECK(r.end_reason != GAIT_END_NONE);
         printf("info: extreme vector %d: objective %.6g, end %d (status %d) at %.4g s, %ld evals\n",

@@ -27,7 +27,7 @@ static int frame_finite(const gait_frame *f)
     const double *d = (const double *)f;
     size_t i, n = offsetof(gait_frame, mode) / sizeof(double);
     for (i = 0; i < n; i++)
-        if (!gait_isfinite(d[i])) return 0;
+        if (!gaitF_isfinite(d[i])) return 0;
     return 1;
 }
 
@@ -323,7 +323,7 @@ static void test_overflowing_start(void)
     CHECK(st == GAIT_ENONFINITE && !frame_finite(&f));
     CHECK(gait_eval(p, &env, &r) == GAIT_OK);
     CHECK(r.end_reason == GAIT_END_INTEGRATOR && r.end_status == GAIT_ENONFINITE);
-    CHECK(r.t_end == 0.0 && gait_isfinite(r.objective) && r.objective >= 500000.0 * 100.0);
+    CHECK(r.t_end == 0.0 && gaitF_isfinite(r.objective) && r.objective >= 500000.0 * 100.0);
     /* a large but representable start still runs, and its frames are finite */
     p[gait_param_index("q0_clearance")] = 1e6;
     CHECK(gait_sim_init(&sim, p, &env) == GAIT_OK);
