@@ -1,6 +1,7 @@
 /*
  * gaitcycle.h - the mean gait cycle of one simulation: the stride analysis of
- * examples/walk.c and examples/results.c (docs/validation.md, "What it
+ * examples/walk.c, examples/results.c, the optimiser's tracking objective and
+ * the browser page (examples/web/web.c; docs/validation.md, "What it
  * computes").
  *
  * A frame after every accepted integrator step; a stride is right heel strike
@@ -26,16 +27,25 @@
  * last rebound. Alternating gaits have no rebounds, so their analysis is the
  * same as without this rule.
  *
- * Header-only, static functions; include it from one program. Uses malloc for
- * the frames of the open stride (the library itself never allocates). The
- * browser shim (examples/web/web.c) keeps its own copy, because it runs with
- * static storage and no malloc.
+ * Storage: the frames of the open stride are kept in a buffer. With
+ * gc_init_buffer the caller owns it (static, stack or its own heap, as
+ * stb_rect_pack's nodes are the caller's): a stride of more frames than its
+ * capacity is not analysed, as one longer than GC_MAX_STRIDE_S is not, and
+ * nothing is allocated; the browser page (examples/web/web.c) runs so, with a
+ * static buffer. gc_init is the tools' convenience: the buffer grows with
+ * realloc up to GC_MAX_STRIDE_SAMPLES frames (free(r->buf) after), and
+ * gc_simulate allocates the gait_sim. Define GC_NO_MALLOC before including
+ * this header to leave both out (no <stdlib.h>).
+ *
+ * Header-only, static functions; include it from one file of a program.
  */
 #ifndef GAIT_EXAMPLES_GAITCYCLE_H
 #define GAIT_EXAMPLES_GAITCYCLE_H
 
 #include <math.h>
+#ifndef GC_NO_MALLOC
 #include <stdlib.h>
+#endif
 
 #include "gait.h"
 
@@ -44,7 +54,7 @@
 #define GC_NPT 101                    /* points per resampled stride, 0..100 % */
 #define GC_SKIP_STRIDES 2             /* transient strides left out (model.md sec. 12) */
 #define GC_MAX_STRIDE_S 5.0           /* s, a longer "stride" is standing, not walking */
-#define GC_MAX_STRIDE_SAMPLES 400000L /* frames buffered per stride, at most */
+#define GC_MAX_STRIDE_SAMPLES 400000L /* frames buffered per stride, at most (gc_init) */
 #define GC_BODY_MASS 80.0             /* kg, model.md's body (no load); gc_simulate divides
                                          by the body mass of the model in use (gc_body_mass) */
 #define GC_GRAVITY 9.81               /* m/s^2, model.md's (gc_simulate: the model's) */
@@ -89,9 +99,12 @@ static double gc_stat_sd(const gc_stat *s)
 typedef struct gc_recorder {
     double incline;        /* rad */
     double mass, weight;   /* kg, N: the body without the load (gc_init: 80 kg and
-                              its weight; gc_simulate: the model's, gc_body_mass) */
+                              its weight; gc_begin, gc_simulate: the model's) */
     gc_sample *buf;        /* frames of the open stride (from its heel strike) */
     long n, cap;
+    long max_samples;      /* frames a stride may have (gc_init: GC_MAX_STRIDE_SAMPLES,
+                              growing buf; gc_init_buffer: the caller's capacity) */
+    int grows;             /* 1: buf is the recorder's, grown by realloc (gc_init) */
     int open;              /* a right heel strike started buf */
     int prev_mode[2];
     int last_hs_leg;       /* leg of the previous heel strike, -1 none */
@@ -138,17 +151,23 @@ static void gc_sample_from_frame(const gc_recorder *r, const gait_frame *f, gc_s
     for (k = 0; k < 3; k++) s->v[GC_LIM + k] = f->limit_torque[k] / r->mass;
 }
 
+/* Appends s to the open stride: 0, or -1 if it does not fit (a caller's
+ * buffer that is full, or realloc failed: r->out_of_memory). */
 static int gc_push(gc_recorder *r, const gc_sample *s)
 {
     if (r->n == r->cap) {
+#ifndef GC_NO_MALLOC
         long cap = r->cap ? 2 * r->cap : 8192;
-        gc_sample *nb = realloc(r->buf, (size_t)cap * sizeof *nb);
+        gc_sample *nb = r->grows ? realloc(r->buf, (size_t)cap * sizeof *nb) : NULL;
         if (!nb) {
-            r->out_of_memory = 1;
+            if (r->grows) r->out_of_memory = 1;
             return -1;
         }
         r->buf = nb;
         r->cap = cap;
+#else
+        return -1;
+#endif
     }
     r->buf[r->n++] = *s;
     return 0;
@@ -240,7 +259,7 @@ static void gc_add(gc_recorder *r, const gait_frame *f)
 
     if (r->open && gc_push(r, &s) != 0) r->open = 0;
     if (r->open && !hs_r &&
-        (s.t - r->buf[0].t > GC_MAX_STRIDE_S || r->n >= GC_MAX_STRIDE_SAMPLES)) {
+        (s.t - r->buf[0].t > GC_MAX_STRIDE_S || r->n >= r->max_samples)) {
         /* standing or shuffling: this is not a stride; wait for the next one */
         r->strides++;
         r->discarded++;
@@ -277,14 +296,42 @@ static double gc_body_mass(const gait_spec *spec)
     return m;
 }
 
-/* Sets up a zeroed recorder for a run on the ground slope incline (rad). */
-static void gc_init(gc_recorder *r, double incline)
+/* Sets up a zeroed recorder for a run on the ground slope incline (rad),
+ * keeping the open stride in the caller's buf of cap >= 1 frames (a stride
+ * of cap frames or more is not analysed: r->discarded). Allocates nothing. */
+static void gc_init_buffer(gc_recorder *r, double incline, gc_sample *buf, long cap)
 {
     r->incline = incline;
     r->mass = GC_BODY_MASS;
     r->weight = GC_BODY_MASS * GC_GRAVITY;
     r->met_div = 1.0;
     r->last_hs_leg = -1;
+    r->buf = buf;
+    r->cap = cap;
+    r->max_samples = cap;
+    r->grows = 0;
+}
+
+/* Before the first gc_add of a run: moments and GRF per the body mass and
+ * weight of sim's model (the model's gravity, or GC_GRAVITY for a weightless
+ * model), and the legs' modes at its start (a frame of sim, not yet
+ * stepped). */
+static void gc_begin(gc_recorder *r, const gait_sim *sim, const gait_frame *start)
+{
+    r->mass = sim->model.body_mass_noload;
+    r->weight = r->mass * (sim->model.gravity > 0.0 ? sim->model.gravity : GC_GRAVITY);
+    r->prev_mode[0] = start->mode[0];
+    r->prev_mode[1] = start->mode[1];
+}
+
+#ifndef GC_NO_MALLOC
+/* gc_init_buffer with a buffer of the recorder's own, grown by realloc up to
+ * GC_MAX_STRIDE_SAMPLES frames (free(r->buf) when done). */
+static void gc_init(gc_recorder *r, double incline)
+{
+    gc_init_buffer(r, incline, NULL, 0);
+    r->max_samples = GC_MAX_STRIDE_SAMPLES;
+    r->grows = 1;
 }
 
 /* Simulates params in env with the model spec (NULL: model.md's), feeding a
@@ -308,11 +355,8 @@ static int gc_simulate(const double *params, const gait_env *env, const gait_spe
         free(sim);
         return -1;
     }
-    r->mass = sim->model.body_mass_noload;
-    r->weight = r->mass * (sim->model.gravity > 0.0 ? sim->model.gravity : GC_GRAVITY);
     gait_sim_frame(sim, &frame);
-    r->prev_mode[0] = frame.mode[0];
-    r->prev_mode[1] = frame.mode[1];
+    gc_begin(r, sim, &frame);
     t_last = frame.t;
     for (;;) {
         st = gait_sim_step(sim);
@@ -327,5 +371,6 @@ static int gc_simulate(const double *params, const gait_env *env, const gait_spe
     free(sim);
     return 0;
 }
+#endif /* GC_NO_MALLOC */
 
 #endif /* GAIT_EXAMPLES_GAITCYCLE_H */

@@ -3,7 +3,9 @@
  * embedded WebAssembly module (examples/web/web.c over the library), runs a
  * simulation chunk by chunk, draws the walker on a canvas and, when the run
  * ends, the gait cycle against Bovi et al. 2011. Plain JavaScript, no
- * dependencies. The offsets F and C mirror the enums of web.c.
+ * dependencies. The offsets F and C mirror the enums of web.c; the stride
+ * analysis's constants (points per cycle, strides skipped, body mass and
+ * gravity of the model) are read from the module (examples/gaitcycle.h's).
  */
 'use strict';
 (function () {
@@ -17,10 +19,10 @@
   const P = { HEAD: 0, HIP: 1, KNEE_R: 2, ANKLE_R: 3, HEEL_R: 4, BALL_R: 5, KNEE_L: 6,
               ANKLE_L: 7, HEEL_L: 8, BALL_L: 9, LOAD: 10 };
   const C = { STRIDES: 0, ALL_STRIDES: 1, DISCARDED: 2, TOE_OFF: 3, STRIDE_T: 4,
-              STRIDE_L: 5, EXP_TOE_OFF: 6, REBOUNDS: 7, PCT: 8, DATA: 16, NPT: 101, NVAR: 6 };
+              STRIDE_L: 5, EXP_TOE_OFF: 6, REBOUNDS: 7, PCT: 8, DATA: 16, NVAR: 6,
+              NPT: 0, SKIP: 0 /* from the module (load) */ };
   const END = { NONE: 0, TIME: 1, FALL: 2, RANGE: 3, INTEGRATOR: 4, BUDGET: 5 };
   const ST = { OK: 0, EINVAL: -1, EMAXSTEPS: -2, EMAXEVALS: -3, EHMIN: -4, EPARSE: -7 };
-  const BODY_MASS = 80, G = 9.81;
   const $ = (id) => document.getElementById(id);
 
   let ex = null;          /* the module's exports */
@@ -61,6 +63,8 @@
     const { instance } = await WebAssembly.instantiate(bytes, { wasi_snapshot_preview1: wasi });
     ex = instance.exports;
     if (ex._initialize) ex._initialize();
+    C.NPT = ex.web_cycle_points();
+    C.SKIP = ex.web_cycle_skip();
   }
 
   /* ------------------------------------------------------------ inputs */
@@ -429,7 +433,7 @@
     leg(P.KNEE_R, P.ANKLE_R, P.HEEL_R, P.BALL_R, '#1f4e89');
 
     /* GRF arrows: 1 body weight = 0.5 m */
-    const k = 0.5 / (BODY_MASS * G);
+    const k = 0.5 / (ex.web_body_mass() * ex.web_gravity());
     for (let L = 0; L < 2; L++) {
       const ft = f[F.GRF + 4 * L], fn = f[F.GRF + 4 * L + 1];
       if (!(fn > 1)) continue;
@@ -466,7 +470,7 @@
   }
 
   function readouts(f) {
-    const mass = BODY_MASS + f[F.LOAD];
+    const mass = ex.web_body_mass() + f[F.LOAD];
     const set = (id, v) => { $(id).textContent = v; };
     set('o-t', f[F.T].toFixed(3));
     set('o-obj', f[F.OBJ].toPrecision(8));
@@ -499,11 +503,11 @@
     g.fillStyle = '#fff';
     g.fillRect(0, 0, cv.width, cv.height);
     $('cycle-note').textContent = n > 0
-      ? '(' + n + ' strides after the first 2; stride ' + c[C.STRIDE_L].toFixed(2) + ' m in ' +
+      ? '(' + n + ' strides after the first ' + C.SKIP + '; stride ' + c[C.STRIDE_L].toFixed(2) + ' m in ' +
         c[C.STRIDE_T].toFixed(3) + ' s; toe-off at ' + c[C.TOE_OFF].toFixed(1) + ' %' +
         (c[C.REBOUNDS] > 0 ? '; ' + c[C.REBOUNDS] + ' right heel rebound' +
           (c[C.REBOUNDS] === 1 ? '' : 's') + ', no stride' : '') + ')'
-      : '(no stride left after skipping the first 2: experimental data only)';
+      : '(no stride left after skipping the first ' + C.SKIP + ': experimental data only)';
     legend(g, 20, 16);
     PANELS.forEach((p, k) => panel(g, c, p, 20 + 315 * (k % 3), 52 + 250 * Math.floor(k / 3),
       n > 0));

@@ -7,14 +7,13 @@
  * model's sliders: a gait_spec built from gait_spec_default with a few edits, run by
  * gait_sim_init_spec), advance it by a
  * chunk of simulated time, and read one flat array of doubles (the "frame")
- * with what the page draws and prints. While it advances it records the
- * right leg's joint angles and moments after every accepted step and, stride
- * by stride, builds the mean gait cycle as examples/walk.c does: right heel
- * strike to the next right heel strike with a left heel strike between (a
- * right heel strike with none since the stride began is a rebound and ends
- * no stride, as in gaitcycle.h), the first two strides skipped, each
- * stride resampled to 101 points by linear interpolation in time, mean and SD
- * across strides.
+ * with what the page draws and prints. While it advances it feeds a frame
+ * after every accepted step to examples/gaitcycle.h's recorder, the stride
+ * analysis of walk and results (right heel strike to the next with a left
+ * heel strike between, a rebound ending no stride, the first GC_SKIP_STRIDES
+ * strides skipped, GC_NPT points, mean and SD across strides), with a static
+ * buffer for the open stride (gc_init_buffer; GC_NO_MALLOC: nothing
+ * allocated). web_cycle() gives the right leg's joint angles and moments.
  *
  * Unlike the library this file keeps its state in static storage: one page,
  * one run. It uses no libc beyond what the library does (whose snprintf
@@ -25,13 +24,17 @@
  *
  * Exported functions are named web_*; JavaScript reads the arrays through
  * the pointers web_frame() and web_cycle() and writes pasted text
- * into web_text(). Offsets are the enums below (mirrored in gait.js).
+ * into web_text(). Offsets are the enums below (mirrored in gait.js); the
+ * analysis's constants it reads from web_cycle_points(), web_cycle_skip(),
+ * web_body_mass() and web_gravity().
  */
 #include <math.h>
 #include <string.h>
 
 #include "../../gait.h"
 #include "../bovi2011_medium.h"
+#define GC_NO_MALLOC
+#include "../gaitcycle.h"
 
 #if defined(__wasm__)
 #define WEB_EXPORT(name) __attribute__((export_name(#name)))
@@ -39,12 +42,7 @@
 #define WEB_EXPORT(name)
 #endif
 
-#define WEB_PI 3.14159265358979323846
-#define RAD2DEG (180.0 / WEB_PI)
-#define BODY_MASS 80.0          /* kg, moments per kg of the body without load */
-#define NPT 101                 /* points per resampled stride */
-#define SKIP_STRIDES 2          /* transient strides left out (model.md sec. 12) */
-#define MAX_STRIDE_S 5.0        /* s, a longer "stride" is standing, not walking */
+#define NPT GC_NPT              /* points per resampled stride */
 #define MAX_SAMPLES 65536       /* frames buffered per stride (~11 s of steps) */
 #define TEXT_CAP 65536          /* bytes of a pasted parameter file */
 
@@ -78,7 +76,8 @@ enum {
 
 /* ------------------------------------------------------- the gait cycle */
 
-/* Recorded variables: right hip, knee, ankle angle (deg), moment (N m/kg). */
+/* The variables of web_cycle(): gaitcycle.h's first six, the right hip,
+ * knee and ankle angle (deg) and moment (N m/kg). */
 #define NVAR 6
 
 /* web_cycle() layout: a header, then per variable NPT means, NPT SDs, NPT
@@ -92,28 +91,9 @@ enum {
     C_SIZE = C_DATA + NVAR * 4 * NPT
 };
 
-typedef struct stat {
-    long n;
-    double mean, m2;
-} stat;
-
-typedef struct sample {
-    double t, xf;
-    double v[NVAR];
-} sample;
-
-typedef struct recorder {
-    sample buf[MAX_SAMPLES];   /* frames of the open stride */
-    long n;
-    int open, strides, discarded, rebounds;
-    int prev_mode[2], prev_touch;
-    double t_lift, t_toe_off, t_left_hs;
-    stat cyc[NVAR][NPT];
-    stat toe_off, stride_time, stride_len;
-} recorder;
-
 static gait_sim sim;
-static recorder rec;
+static gc_recorder rec;
+static gc_sample rec_buf[MAX_SAMPLES]; /* the open stride (gc_init_buffer) */
 static double frame_out[F_SIZE];
 static double cycle_out[C_SIZE];
 static double params[GAIT_NPARAM];
@@ -133,106 +113,12 @@ static const double model_lo[MS_COUNT] = {0.2, 0.2, 10.0};
 static const double model_hi[MS_COUNT] = {1.0, 1.0, 40.0};
 static double model_set[MS_COUNT] = {1.0, 1.0, 20.0};
 static gait_spec spec;
-
-static void stat_add(stat *s, double x)
-{
-    double d = x - s->mean;
-    s->n++;
-    s->mean += d / (double)s->n;
-    s->m2 += d * (x - s->mean);
-}
-
-static double stat_sd(const stat *s)
-{
-    return s->n > 1 ? sqrt(s->m2 / (double)(s->n - 1)) : 0.0;
-}
+static int have_spec;           /* spec is the model of a web_setup */
 
 static double exp_mean(int v, int i)
 {
     double m = bovi2011_medium[i][2 * v];
     return v == BOVI_ANKLE_DORSI_DEG ? m + BOVI_ANKLE_OFFSET_DEG : m;
-}
-
-static void sample_from_frame(const gait_frame *f, double incline, sample *s)
-{
-    s->t = f->t;
-    s->xf = f->com[0] * cos(incline) + f->com[1] * sin(incline);
-    s->v[0] = f->q[GAIT_Q_HIP_R] * RAD2DEG;
-    s->v[1] = f->q[GAIT_Q_KNEE_R] * RAD2DEG;
-    s->v[2] = f->q[GAIT_Q_ANKLE_R] * RAD2DEG;
-    s->v[3] = f->moment[0] / BODY_MASS;
-    s->v[4] = f->moment[1] / BODY_MASS;
-    s->v[5] = f->moment[2] / BODY_MASS;
-}
-
-/* Resamples the closed stride buf[0..n-1] to NPT points into the statistics. */
-static void analyse_stride(recorder *r)
-{
-    const sample *b = r->buf;
-    double t0 = b[0].t, t1 = b[r->n - 1].t, T = t1 - t0;
-    long j = 0;
-    int i, v;
-    if (r->n < 2 || !(T > 0.0)) return;
-    for (i = 0; i < NPT; i++) {
-        double t = i == NPT - 1 ? t1 : t0 + T * (double)i / (NPT - 1), w;
-        while (j + 2 < r->n && b[j + 1].t <= t) j++;
-        w = b[j + 1].t > b[j].t ? (t - b[j].t) / (b[j + 1].t - b[j].t) : 1.0;
-        w = w < 0.0 ? 0.0 : w > 1.0 ? 1.0 : w;
-        for (v = 0; v < NVAR; v++)
-            stat_add(&r->cyc[v][i], b[j].v[v] + w * (b[j + 1].v[v] - b[j].v[v]));
-    }
-    stat_add(&r->stride_time, T);
-    stat_add(&r->stride_len, b[r->n - 1].xf - b[0].xf);
-    if (r->t_toe_off >= 0.0) stat_add(&r->toe_off, 100.0 * (r->t_toe_off - t0) / T);
-}
-
-static void push_sample(recorder *r, const sample *s)
-{
-    if (r->n < MAX_SAMPLES) r->buf[r->n++] = *s;
-    else r->open = 0; /* too long to be a stride */
-}
-
-/* Feeds one frame (after an accepted step) to the recorder; the events are
- * those of walk.c (mode changes for heel strike and toe-off, the last
- * lift-off of the right foot as the toe-off time), with gaitcycle.h's rule
- * for a rebound: a right heel strike with no left one since the stride began
- * ends no stride. */
-static void recorder_add(recorder *r, const gait_frame *f, double incline)
-{
-    sample s;
-    int hs_r = r->prev_mode[0] != GAIT_MODE_STANCE && f->mode[0] == GAIT_MODE_STANCE;
-    int hs_l = r->prev_mode[1] != GAIT_MODE_STANCE && f->mode[1] == GAIT_MODE_STANCE;
-    int to_r = r->prev_mode[0] == GAIT_MODE_STANCE && f->mode[0] != GAIT_MODE_STANCE;
-    r->prev_mode[0] = f->mode[0];
-    r->prev_mode[1] = f->mode[1];
-    sample_from_frame(f, incline, &s);
-    if (hs_l && r->open && r->t_left_hs < 0.0) r->t_left_hs = s.t;
-    if (r->open && r->prev_touch && !f->touch[0]) r->t_lift = s.t;
-    r->prev_touch = f->touch[0];
-    if (to_r && r->open && r->t_toe_off < 0.0) r->t_toe_off = r->t_lift;
-    if (r->open) push_sample(r, &s);
-    if (r->open && !hs_r && (s.t - r->buf[0].t > MAX_STRIDE_S || r->n >= MAX_SAMPLES)) {
-        /* standing, shuffling or a full buffer: not a stride (as gaitcycle.h) */
-        r->strides++;
-        r->discarded++;
-        r->open = 0;
-    }
-    if (!hs_r) return;
-    if (r->open && r->t_left_hs < 0.0) {
-        /* a rebound (gaitcycle.h): the heel landed again within the same
-         * stance; the open stride goes on and its stance restarts here */
-        r->rebounds++;
-        r->t_lift = r->t_toe_off = -1.0;
-        return;
-    }
-    if (r->open) {
-        r->strides++;
-        if (r->strides > SKIP_STRIDES) analyse_stride(r);
-    }
-    r->n = 0;
-    r->open = 1;
-    r->t_lift = r->t_toe_off = r->t_left_hs = -1.0;
-    push_sample(r, &s);
 }
 
 /* ------------------------------------------------------------ the frame */
@@ -380,6 +266,21 @@ WEB_EXPORT(web_model_range) const char *web_model_range(void)
     return model_range ? model_range : "";
 }
 WEB_EXPORT(web_version) const char *web_version(void) { return gait_version(); }
+/* The stride analysis's constants (gaitcycle.h), for the page's labels:
+ * points per cycle, strides skipped at the start. */
+WEB_EXPORT(web_cycle_points) int web_cycle_points(void) { return GC_NPT; }
+WEB_EXPORT(web_cycle_skip) int web_cycle_skip(void) { return GC_SKIP_STRIDES; }
+/* The body mass (kg, without the load) and gravity (m/s^2) of the model of
+ * the last web_setup (model.md's before any), by which web_cycle()'s moments
+ * are per kg. */
+WEB_EXPORT(web_body_mass) double web_body_mass(void) { return gc_body_mass(have_spec ? &spec : NULL); }
+WEB_EXPORT(web_gravity) double web_gravity(void)
+{
+    gait_spec d;
+    if (have_spec) return spec.gravity;
+    gait_spec_default(&d);
+    return d.gravity;
+}
 WEB_EXPORT(web_status_string) const char *web_status_string(int st)
 {
     return gait_status_string(st);
@@ -460,6 +361,7 @@ WEB_EXPORT(web_setup) int web_setup(int preset, int text_len, double incline, do
     gait_frame f;
     int st;
     memset(&rec, 0, sizeof rec);
+    gc_init_buffer(&rec, incline, rec_buf, MAX_SAMPLES);
     memset(cycle_out, 0, sizeof cycle_out);
     parse_line = 0;
     parse_why = env_field = env_range = model_field = model_range = NULL;
@@ -478,6 +380,7 @@ WEB_EXPORT(web_setup) int web_setup(int preset, int text_len, double incline, do
     env.terrain = terrain_next;
     env_field = gait_env_invalid(&env, &env_range);
     gait_preset_spec(preset, &spec); /* model.md's, or the deficit preset's */
+    have_spec = 1;
     spec.mtu[GAIT_M_SOL].fmax *= model_set[MS_PLANTAR];
     spec.mtu[GAIT_M_GAS].fmax *= model_set[MS_PLANTAR];
     spec.mtu[GAIT_M_TA].fmax *= model_set[MS_DORSI];
@@ -486,9 +389,7 @@ WEB_EXPORT(web_setup) int web_setup(int preset, int text_len, double incline, do
     st = gait_sim_init_spec(&sim, params, &env, &spec);
     if (st != GAIT_OK) return st;
     gait_sim_frame(&sim, &f);
-    rec.prev_mode[0] = f.mode[0];
-    rec.prev_mode[1] = f.mode[1];
-    rec.prev_touch = f.touch[0];
+    gc_begin(&rec, &sim, &f);
     fill_frame(&f);
     return GAIT_OK;
 }
@@ -504,7 +405,7 @@ WEB_EXPORT(web_advance) int web_advance(double dt)
         st = gait_sim_step(&sim);
         if (gait_sim_time(&sim) > t_last) {
             gait_sim_frame(&sim, &f);
-            recorder_add(&rec, &f, sim.env.incline);
+            gc_add(&rec, &f);
             t_last = f.t;
         }
     }
@@ -530,7 +431,7 @@ WEB_EXPORT(web_cycle) const double *web_cycle(void)
         int in = 0;
         for (i = 0; i < NPT; i++) {
             d[i] = rec.cyc[v][i].mean;
-            d[NPT + i] = stat_sd(&rec.cyc[v][i]);
+            d[NPT + i] = gc_stat_sd(&rec.cyc[v][i]);
             d[2 * NPT + i] = exp_mean(v, i);
             d[3 * NPT + i] = bovi2011_medium[i][2 * v + 1];
             if (fabs(d[i] - d[2 * NPT + i]) <= d[3 * NPT + i]) in++;

@@ -10,7 +10,9 @@
  *     model_objective_hex, and back at the defaults the default bits again;
  *     sliders out of range are refused; on the terrain "step:-0.1@5"
  *     (web_terrain) native's terrain_objective_hex, a fall; a bad terrain
- *     refused with its reason; no WASI import is called.
+ *     refused with its reason; the stride analysis's constants the page
+ *     reads from the module (web_cycle_points, web_cycle_skip,
+ *     web_body_mass, web_gravity) native's; no WASI import is called.
  *  2. The page's own script (gait.js, inline in the page) against a stub DOM
  *     (elements that hold value and textContent, a canvas context that
  *     accepts every call): opened as gait.html#fast it runs the default gait
@@ -61,6 +63,10 @@ async function moduleTests() {
     const g = frame();
     return { hex: hex(g[4]), hs: g[11] + ' ' + g[12] };
   };
+  const consts = [ex.web_cycle_points(), ex.web_cycle_skip(), ex.web_body_mass(), ex.web_gravity()];
+  check(consts.join() === [native.cycle_points, native.cycle_skip, native.body_mass, native.gravity].map(Number).join(),
+    'the stride analysis constants ' + consts + ', native ' +
+    [native.cycle_points, native.cycle_skip, native.body_mass, native.gravity]);
   const defaults = [0, 1, 2].map((k) => ex.web_model_default(k));
   check(defaults.join() === '1,1,20', 'model.md\'s slider values ' + defaults);
   const d = runOnce(defaults);

@@ -20,14 +20,21 @@
  *                   on that terrain must give the same bits (exit 1 if not),
  *                   and it falls; a bad terrain form and an unsorted "x h"
  *                   text are refused with their reason (and line)
+ *   cycle_points, cycle_skip, body_mass, gravity  the stride analysis's
+ *                   constants as the page reads them from the shim
+ *                   (web_cycle_points, ...): gaitcycle.h's GC_NPT,
+ *                   GC_SKIP_STRIDES and model.md's body mass and gravity
+ *                   (exit 1 if the shim's differ)
  *   rebound_*       a gait whose right heel lands again before the left one
  *                   lands (docs/runs/decline5.txt at -5 deg, a gait of model
  *                   version 1 run on incline5's preset model, read from the
  *                   working directory, the project root under make): the
  *                   page's strides, rebounds, stride time and length, toe-off
- *                   and mean cycles must be examples/gaitcycle.h's, which
- *                   walk and results use (exit 1 if not); a rebound must not
- *                   split a stride
+ *                   and mean cycles, from gaitcycle.h with the page's static
+ *                   buffer (gc_init_buffer), must be those of gaitcycle.h's
+ *                   growing buffer (gc_init, gc_simulate), which walk and
+ *                   results use (exit 1 if not); a rebound must not split a
+ *                   stride
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -55,6 +62,10 @@ double web_model_default(int k);
 int web_terrain(int text_len);
 const char *web_terrain_why(void);
 int web_terrain_line(void);
+int web_cycle_points(void);
+int web_cycle_skip(void);
+double web_body_mass(void);
+double web_gravity(void);
 
 enum { F_END_REASON = 2, F_OBJ = 4, F_HS_R = 11, F_HS_L = 12, F_INCLINE = 19, F_LOAD,
        F_TARGET, F_DURATION, F_INTEGRATOR = 30 };
@@ -198,6 +209,20 @@ int main(void)
     if (bits(eval_obj) != bits(obj)) {
         fprintf(stderr, "native: the chunked run and gait_eval differ\n");
         return 1;
+    }
+
+    /* the constants the page reads from the shim: gaitcycle.h's, and the
+       model's (model.md's body mass and gravity, the run set up above) */
+    {
+        gait_spec d;
+        gait_spec_default(&d);
+        printf("cycle_points %d\ncycle_skip %d\nbody_mass %.17g\ngravity %.17g\n", web_cycle_points(),
+               web_cycle_skip(), web_body_mass(), web_gravity());
+        if (web_cycle_points() != GC_NPT || web_cycle_skip() != GC_SKIP_STRIDES ||
+            web_body_mass() != gc_body_mass(NULL) || web_gravity() != d.gravity) {
+            fprintf(stderr, "native: the shim's stride analysis constants are not gaitcycle.h's\n");
+            return 1;
+        }
     }
 
     /* the model sliders: out of range refused, at their defaults the same
