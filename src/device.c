@@ -2,7 +2,8 @@
  * device.c - gait_spec's assistive devices at the ankles (docs/spec.md,
  * "Devices"): their generalized forces for the right-hand side, the discrete
  * state some of them keep (gait_devstate, changed at step ends as the gait
- * modes are), and the checks that relate their fields. None is in model.md;
+ * modes are); the checks that relate their fields are spec.c's (the model
+ * as data checks itself, below every file that runs it). None is in model.md;
  * all are off in gait_spec_default, and a kind that is off adds nothing and
  * changes no state, so the default model keeps its bits.
  *
@@ -166,21 +167,4 @@ void gaitX_step_end(gait_sim *s, const double cforce[GAIT_NSPHERE][2])
             s->dev.clutch[L] = GAIT_CLUTCH_FREE;
         }
     }
-}
-
-/* ---------------------------------------------------------------- checks */
-
-/* The phase profile's onset and offset inside the stride (the fields' own
- * ranges are spec_fields.def's). */
-const char *gaitX_invalid(const gait_spec *sp, const char **range)
-{
-    if (!(sp->exo_phase_peak_time - sp->exo_phase_rise >= 0.0)) {
-        if (range) *range = "(0, exo_phase_peak_time] % of the stride (the onset, peak time - rise, >= 0)";
-        return "exo_phase_rise";
-    }
-    if (!(sp->exo_phase_peak_time + sp->exo_phase_fall <= 100.0)) {
-        if (range) *range = "(0, 100 - exo_phase_peak_time] % of the stride (the offset, peak time + fall, <= 100)";
-        return "exo_phase_fall";
-    }
-    return NULL;
 }

@@ -298,9 +298,6 @@ void gaitX_forces(const gait_sim *s, const int mode[2], const double last_hs[2],
 void gaitX_init(gait_sim *s);
 void gaitX_heel_strike(gait_sim *s, int L, double t1);
 void gaitX_step_end(gait_sim *s, const double cforce[GAIT_NSPHERE][2]);
-/* The first relation between device fields that fails (the field's name,
- * *range its allowed values), or NULL; gait_spec_invalid calls it last. */
-const char *gaitX_invalid(const gait_spec *sp, const char **range);
 
 /* -------------------------------------------------------------- the sim */
 

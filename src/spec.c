@@ -154,6 +154,21 @@ void gaitS_lever_trig(const gait_spec *sp, double trig[8][2][3])
 
 /* --------------------------------------------------------------- checks */
 
+/* The phase profile's onset and offset inside the stride (the fields' own
+ * ranges are spec_fields.def's; the device kinds: device.c). */
+static const char *phase_invalid(const gait_spec *sp, const char **range)
+{
+    if (!(sp->exo_phase_peak_time - sp->exo_phase_rise >= 0.0)) {
+        if (range) *range = "(0, exo_phase_peak_time] % of the stride (the onset, peak time - rise, >= 0)";
+        return "exo_phase_rise";
+    }
+    if (!(sp->exo_phase_peak_time + sp->exo_phase_fall <= 100.0)) {
+        if (range) *range = "(0, 100 - exo_phase_peak_time] % of the stride (the offset, peak time + fall, <= 100)";
+        return "exo_phase_fall";
+    }
+    return NULL;
+}
+
 static int field_ok(const gait_spec *sp, const struct spec_field *f)
 {
     GAIT_STRICT_FP
@@ -194,7 +209,7 @@ const char *gait_spec_invalid(const gait_spec *sp, const char **range)
         if (range) *range = "[exo_peak_time, 3] s";
         return "exo_offset";
     }
-    return gaitX_invalid(sp, range); /* the device kinds' relations (device.c) */
+    return phase_invalid(sp, range);
 }
 
 int gait_spec_check(const gait_spec *sp)
