@@ -356,13 +356,13 @@ typedef struct step_record {
     int by_time;                 /* no heel strike found: sampled by time */
 } step_record;
 
-/* Generalized forces and external loads exactly as gait_rhs_eval builds them. */
+/* Generalized forces and external loads exactly as gaitE_rhs_eval builds them. */
 static void fill_inputs(snap *s)
 {
     const gait_model *m = &s->sim->model;
-    gait_eval_out o;
+    gaitE_eval_out o;
     int i, L, a;
-    gait_rhs_eval(s->sim, s->t, s->y, &o);
+    gaitE_rhs_eval(s->sim, s->t, s->y, &o);
     s->kin = o.kin;
     s->jnt = o.jnt;
     memset(s->fext, 0, sizeof s->fext);
@@ -779,16 +779,16 @@ static double eigvec(const double J[NS][NS], double complex lam, double complex 
 /* Central-difference Jacobian of the right-hand side at a recorded state. */
 static void jacobian(const snap *s, double J[NS][NS])
 {
-    gait_eval_out op, om;
+    gaitE_eval_out op, om;
     double y[NS];
     int i, j;
     memcpy(y, s->y, sizeof y);
     for (j = 0; j < NS; j++) {
         double typ = j < Y_ACT ? 0.1 : 0.01, d = 1e-6 * fmax(fabs(y[j]), typ);
         y[j] = s->y[j] + d;
-        gait_rhs_eval(s->sim, s->t, y, &op);
+        gaitE_rhs_eval(s->sim, s->t, y, &op);
         y[j] = s->y[j] - d;
-        gait_rhs_eval(s->sim, s->t, y, &om);
+        gaitE_rhs_eval(s->sim, s->t, y, &om);
         y[j] = s->y[j];
         for (i = 0; i < NS; i++) J[i][j] = (op.dy[i] - om.dy[i]) / (2.0 * d);
     }
@@ -1011,8 +1011,8 @@ static void piece_fd(const snap *s, volatile double *sink)
 
 static void piece_rhs(const snap *s, volatile double *sink)
 {
-    gait_eval_out o;
-    gait_rhs_eval(s->sim, s->t, s->y, &o);
+    gaitE_eval_out o;
+    gaitE_rhs_eval(s->sim, s->t, s->y, &o);
     *sink += o.dy[0];
 }
 
@@ -1123,9 +1123,9 @@ static void bench_breakdown(const bench_cfg *c, const step_record *rec, const ga
         sum += t;
         printf("  %-34s: %7.0f ns  %5.1f %% of the rhs\n", pieces[i].name, t, 100.0 * t / t_rhs);
     }
-    printf("  %-34s: %7.0f ns  %5.1f %% (assembly of tau, fext, dy)\n", "rest of gait_rhs_eval",
+    printf("  %-34s: %7.0f ns  %5.1f %% (assembly of tau, fext, dy)\n", "rest of gaitE_rhs_eval",
            t_rhs - sum, 100.0 * (t_rhs - sum) / t_rhs);
-    printf("  %-34s: %7.0f ns\n", "gait_rhs_eval (whole)", t_rhs);
+    printf("  %-34s: %7.0f ns\n", "gaitE_rhs_eval (whole)", t_rhs);
     printf("  %-34s: %7.0f ns  (delayed-signal sample)\n", "gaitD_signals", t_sig);
     printf("  %-34s: %7.0f ns  (without its 6 calls; y' = -y, n = 50)\n",
            "gait_ode_step, per attempt", t_att);
@@ -1351,10 +1351,10 @@ static void bench_memory(const bench_cfg *c)
     printf("\n7. Memory\n");
     printf("  sizeof             : gait_sim %lu B, gait_model %lu B, gait_env %lu B,"
            " gait_result %lu B,\n                       gait_frame %lu B,"
-           " gait_eval_out %lu B (internal), gait_ode %lu B\n",
+           " gaitE_eval_out %lu B (internal), gait_ode %lu B\n",
            (unsigned long)sizeof(gait_sim), (unsigned long)sizeof(gait_model),
            (unsigned long)sizeof(gait_env), (unsigned long)sizeof(gait_result),
-           (unsigned long)sizeof(gait_frame), (unsigned long)sizeof(gait_eval_out),
+           (unsigned long)sizeof(gait_frame), (unsigned long)sizeof(gaitE_eval_out),
            (unsigned long)sizeof(gait_ode));
     sp.c = c;
     sp.entry = NULL;

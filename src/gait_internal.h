@@ -6,10 +6,9 @@
  * kinematics and dynamics (dynamics.c), gaitC_ contact (contact.c), gaitT_
  * terrain (terrain.c), gaitM_ muscles (muscle.c), gaitD_ sensor delays and
  * gaitR_ reflex controller (reflex.c), gaitX_ devices (device.c), gaitS_
- * the model description (spec.c), gaitP_ parameter table (params.c); the
- * simulation's (sim.c) are older names: gait_rhs_eval, gait_rhs_eval_step,
- * gait_eval_out, and gaitS_set_duration. Nothing here is part of the public
- * API.
+ * the model description (spec.c), gaitP_ parameter table (params.c), gaitE_
+ * the walker's evaluation: right-hand side, events, objective (sim.c).
+ * Nothing here is part of the public API.
  *
  * The files call each other in layers, with no circle (tests/check_layers.sh,
  * make check-layers; docs/embedding.md, "The files of src/"): a service has
@@ -168,9 +167,6 @@ void gaitS_lever_trig(const gait_spec *sp, double trig[8][2][3]);
  * values rather than computed (spec.c): 1 and *deg set for i in range, else
  * 0. For the tests. */
 int gaitS_exact_angle(int i, double *deg);
-/* Sets a sim's duration and, for budgets of 0, the integrator's budgets
- * scaled to it (as gait_sim_init does); nothing else. */
-void gaitS_set_duration(gait_sim *s, double duration);
 /* model.md's spec (constant data; gait_spec_default copies it). */
 const gait_spec *gaitS_default(void);
 
@@ -302,7 +298,7 @@ void gaitX_step_end(gait_sim *s, const double cforce[GAIT_NSPHERE][2]);
 /* -------------------------------------------------------------- the sim */
 
 /* Everything the right-hand side computes, for the derivative and frames. */
-typedef struct gait_eval_out {
+typedef struct gaitE_eval_out {
     gaitK_kin kin;
     gaitM_joints jnt;
     gaitM_out mus;
@@ -314,13 +310,16 @@ typedef struct gait_eval_out {
     double dy[GAIT_NSTATE];
     double dev[GAIT_NQ];    /* generalized forces of the devices (0 without) */
     int ntouch;
-} gait_eval_out;
+} gaitE_eval_out;
 
 /* Evaluates the full right-hand side at (t, y). */
-void gait_rhs_eval(const gait_sim *s, double t, const double *y, gait_eval_out *o);
+void gaitE_rhs_eval(const gait_sim *s, double t, const double *y, gaitE_eval_out *o);
 /* The same with the gait state of the last step (gait_sim.step_mode, ...):
  * what the integrator evaluated inside that step. */
-void gait_rhs_eval_step(const gait_sim *s, double t, const double *y, gait_eval_out *o);
+void gaitE_rhs_eval_step(const gait_sim *s, double t, const double *y, gaitE_eval_out *o);
+/* Sets a sim's duration and, for budgets of 0, the integrator's budgets
+ * scaled to it (as gait_sim_init does); nothing else. */
+void gaitE_set_duration(gait_sim *s, double duration);
 
 /* gait_params_parse with the line count starting after line0 (the public
  * function passes 0), so that a test can reach the lines past INT_MAX

@@ -68,7 +68,7 @@ static int device_forces(const gait_sim *s, const int mode[2], const double last
  * derivative into dy (o->dy, or the integrator's own vector). */
 static void rhs_eval(const gait_sim *s, const int mode[2], const double last_hs[2],
                      const double th_to[2], const gait_devstate *dst, double t, const double *y,
-                     gait_eval_out *o, double *dy)
+                     gaitE_eval_out *o, double *dy)
 {
     const gait_model *m = &s->model;
     const double *q = y + Y_Q, *qd = y + Y_QD, *act = y + Y_ACT, *lce = y + Y_LCE;
@@ -121,22 +121,22 @@ static void rhs_eval(const gait_sim *s, const int mode[2], const double last_hs[
     for (i = 0; i < GAIT_NMUSCLE; i++) dy[Y_LCE + i] = o->mus.vce[i];
 }
 
-void gait_rhs_eval(const gait_sim *s, double t, const double *y, gait_eval_out *o)
+void gaitE_rhs_eval(const gait_sim *s, double t, const double *y, gaitE_eval_out *o)
 {
     rhs_eval(s, s->mode, s->last_hs, s->th_to, &s->dev, t, y, o, o->dy);
 }
 
-void gait_rhs_eval_step(const gait_sim *s, double t, const double *y, gait_eval_out *o)
+void gaitE_rhs_eval_step(const gait_sim *s, double t, const double *y, gaitE_eval_out *o)
 {
     rhs_eval(s, s->step_mode, s->step_last_hs, s->step_th_to, &s->step_dev, t, y, o, o->dy);
 }
 
-/* The integrator's derivative: gait_rhs_eval's, written straight into dydt
+/* The integrator's derivative: gaitE_rhs_eval's, written straight into dydt
  * (o.dy is left unset). */
 static int rhs(double t, const double *y, double *dydt, void *user)
 {
     const gait_sim *s = (const gait_sim *)user;
-    gait_eval_out o;
+    gaitE_eval_out o;
     rhs_eval(s, s->mode, s->last_hs, s->th_to, &s->dev, t, y, &o, dydt);
     return 0;
 }
@@ -227,7 +227,7 @@ static double com_forward(const gait_model *m, const double *y)
 }
 
 /* Metabolic power (W) and hyperextension penalty of an evaluated state. */
-static void effort_terms(const gait_model *m, const gait_eval_out *o, const double *y,
+static void effort_terms(const gait_model *m, const gaitE_eval_out *o, const double *y,
                          double *met, double *hpe)
 {
     int i, L, a;
@@ -247,9 +247,9 @@ static void effort_terms(const gait_model *m, const gait_eval_out *o, const doub
 static void take_sample(gait_sim *s, double t, const double *y)
 {
     const gait_model *m = &s->model;
-    gait_eval_out o;
+    gaitE_eval_out o;
     double hv[2], cv[2], met, hpe;
-    gait_rhs_eval(s, t, y, &o);
+    gaitE_rhs_eval(s, t, y, &o);
     gaitK_point(&o.kin, m->point_body[GAIT_PT_HEAD], m->point_local[GAIT_PT_HEAD], NULL, hv);
     gaitK_com(m, &o.kin, NULL, cv);
     effort_terms(m, &o, y, &met, &hpe);
@@ -337,7 +337,7 @@ static void initial_state(const gait_model *m, const gait_terrain *tr, const dou
 
 /* The part of the right-hand side the events need: kinematics, contact and
  * joint angles (o->kin, o->cforce, o->cpoint, o->jnt). */
-static void event_eval(const gait_sim *s, const double *y, gait_eval_out *o)
+static void event_eval(const gait_sim *s, const double *y, gaitE_eval_out *o)
 {
     const gait_model *m = &s->model;
     double fworld[GAIT_NSPHERE][2];
@@ -348,7 +348,7 @@ static void event_eval(const gait_sim *s, const double *y, gait_eval_out *o)
 }
 
 /* Which feet touch (either sphere with F_n > 0) and ankle positions along t. */
-static void foot_state(const gait_model *m, const gait_eval_out *o, int touch[2],
+static void foot_state(const gait_model *m, const gaitE_eval_out *o, int touch[2],
                        double ankle[2])
 {
     int L;
@@ -361,7 +361,7 @@ static void foot_state(const gait_model *m, const gait_eval_out *o, int touch[2]
 /* Start-up rules of model.md sec. 8. */
 static void initial_modes(gait_sim *s)
 {
-    gait_eval_out o;
+    gaitE_eval_out o;
     int touch[2], L;
     double ankle[2];
     event_eval(s, s->ode.y, &o);
@@ -481,7 +481,7 @@ int gait_sim_init_spec(gait_sim *s, const double *params, const gait_env *env,
         return GAIT_OK;
     }
     {
-        gait_eval_out o;
+        gaitE_eval_out o;
         double com[2], comv[2];
         event_eval(s, s->ode.y, &o);
         gaitK_com(&s->model, &o.kin, com, comv);
@@ -512,7 +512,7 @@ static void after_step(gait_sim *s)
 {
     const gait_model *m = &s->model;
     double t1 = s->ode.t, y[GAIT_NSTATE], ankle[2], com[2], comv[2], x;
-    gait_eval_out o;
+    gaitE_eval_out o;
     int touch[2], L, a;
 
     /* objective samples with the modes that held during the step */
@@ -597,7 +597,7 @@ static void after_step(gait_sim *s)
  * the same conditions as after_step's. */
 static int leg_events(const gait_sim *s, int L, double t, const double *y)
 {
-    gait_eval_out o;
+    gaitE_eval_out o;
     int touch[2], ev = 0;
     double ankle[2], com[2];
     event_eval(s, y, &o);
@@ -763,7 +763,7 @@ int gait_sim_advance(gait_sim *s, double t)
     return s->end_reason == GAIT_END_NONE ? GAIT_OK : GAIT_EDONE;
 }
 
-void gaitS_set_duration(gait_sim *s, double duration)
+void gaitE_set_duration(gait_sim *s, double duration)
 {
     s->env.duration = duration;
     s->ode.opt.max_steps = auto_budget(s->env.max_steps, (double)GAIT_STEPS_PER_S, 2.0, &s->env);
@@ -777,7 +777,7 @@ int gait_sim_extend(gait_sim *s, double duration)
         duration > 3600.0)
         return GAIT_EINVAL;
     if (s->end_reason != GAIT_END_TIME) return GAIT_EDONE;
-    gaitS_set_duration(s, duration);
+    gaitE_set_duration(s, duration);
     s->step_t0 = s->end_step_t0;
     s->step_x0 = s->end_step_x0;
     s->jvel_sum = s->end_jvel_sum;
@@ -832,13 +832,13 @@ static int frame_finite(const gait_frame *f)
 static void frame_of(const gait_sim *s, double t, const double *y, int inside, gait_frame *f)
 {
     const gait_model *m = &s->model;
-    gait_eval_out o;
+    gaitE_eval_out o;
     double hpe;
     int i, L, a;
     memset(f, 0, sizeof *f);
     f->t = t;
-    if (inside) gait_rhs_eval_step(s, t, y, &o);
-    else gait_rhs_eval(s, t, y, &o);
+    if (inside) gaitE_rhs_eval_step(s, t, y, &o);
+    else gaitE_rhs_eval(s, t, y, &o);
     memcpy(f->q, y + Y_Q, sizeof f->q);
     memcpy(f->qd, y + Y_QD, sizeof f->qd);
     for (L = 0; L < 2; L++)

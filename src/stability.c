@@ -109,7 +109,7 @@ int gait_stability_multiplier(const double *params, const gait_env *env,
     /* long enough for the strides at a stride of up to 3 s */
     span = settle + 3.0 * (strides + 2);
     if (span > 3600.0) return GAIT_EINVAL;
-    gaitS_set_duration(a, span);
+    gaitE_set_duration(a, span);
     if (next_section(a, settle, &t0, ya) != GAIT_OK) return GAIT_EDONE;
     *b = *a;
     b->env.push_fx = push;
@@ -161,7 +161,7 @@ static int recovers(const gait_sim *a, gait_sim *b, double f, double recover)
     b->env.push_fy = 0.0;
     b->env.push_start = a->ode.t;
     b->env.push_duration = PUSH_DURATION;
-    if (end > b->env.duration) gaitS_set_duration(b, end);
+    if (end > b->env.duration) gaitE_set_duration(b, end);
     while (b->end_reason == GAIT_END_NONE && b->ode.t < end) gait_sim_step(b);
     return b->end_reason == GAIT_END_NONE || b->end_reason == GAIT_END_TIME;
 }
@@ -186,7 +186,7 @@ int gait_stability_push(const double *params, const gait_env *env, const gait_sp
     b = &work[1];
     st = gait_sim_init_spec(a, params, env, spec);
     if (st != GAIT_OK) return st;
-    gaitS_set_duration(a, settle + 3.0 + PUSH_DURATION + recover);
+    gaitE_set_duration(a, settle + 3.0 + PUSH_DURATION + recover);
     /* the first right heel strike after settle, and the stride before it */
     hs = -1.0;
     stride = 0.0;

@@ -1,7 +1,7 @@
 #!/bin/sh
 # check_exports.sh - the shared library's interface (docs/embedding.md): its
 # SONAME, and that the functions it exports are exactly those gait.h
-# declares (no internal gaitK_/gaitM_/... or gait_rhs_eval, none missing).
+# declares (no internal gaitK_/gaitM_/... or gaitE_rhs_eval, none missing).
 #
 #   usage: tests/check_exports.sh build/libgait.so SONAME   (from the clone's
 #          top; NM, CC, READELF and HEADER=gait.h may be overridden)

@@ -199,7 +199,7 @@ static void test_phase_run(void)
     CHECK(gait_sim_init_spec(&sim, p, &env, &sp) == GAIT_OK);
     CHECK(sim.dev.stride[0] == 0.0 && sim.dev.stride[1] == 0.0);
     while (gait_sim_step(&sim) == GAIT_OK) {
-        gait_eval_out o;
+        gaitE_eval_out o;
         for (L = 0; L < 2; L++)
             if (sim.heel_strikes[L] != hs[L]) {
                 double want = hs[L] == 0 ? 0.873 : sim.last_hs[L] - hs_prev[L];
@@ -209,7 +209,7 @@ static void test_phase_run(void)
                 checked++;
             }
         /* the torque with the state after the step's events */
-        gait_rhs_eval(&sim, sim.ode.t, sim.ode.y, &o);
+        gaitE_rhs_eval(&sim, sim.ode.t, sim.ode.y, &o);
         for (L = 0; L < 2; L++) {
             double want = -gaitX_phase_torque(&sp, 80.0, sim.ode.t - sim.last_hs[L], sim.dev.stride[L]);
             if (hs[L] == 1 && sim.dev.stride[L] != 0.873) bad++; /* the first stride: nominal */
@@ -244,7 +244,7 @@ static void test_emg_run(void)
     sp.exo_emg_gain = 0.0917, sp.exo_emg_max = 0.0251, sp.exo_emg_delay = 0.0137;
     CHECK(gait_sim_init_spec(&sim, p, &env, &sp) == GAIT_OK);
     while (gait_sim_step(&sim) == GAIT_OK) {
-        gait_eval_out o;
+        gaitE_eval_out o;
         gait_frame f;
         double t = sim.ode.t, tm = 0.5 * (sim.ode.t_prev + sim.ode.t);
         int k;
@@ -265,7 +265,7 @@ static void test_emg_run(void)
                 if (e > worst) worst = e;
                 nread++;
             }
-        gait_rhs_eval(&sim, t, sim.ode.y, &o);
+        gaitE_rhs_eval(&sim, t, sim.ode.y, &o);
         for (L = 0; L < 2; L++) {
             double a = gaitD_read(&sim, GAIT_SIG_ACT_SOL + L, t - sp.exo_emg_delay), tq = 0.0917 * a;
             double want = -(tq > 0.0251 ? 0.0251 : tq) * 80.0;

@@ -357,7 +357,7 @@ static void test_eval_and_signs(void)
 static void test_rhs_signs(void)
 {
     static gait_sim s;
-    static gait_eval_out o0, o1;
+    static gaitE_eval_out o0, o1;
     double p[GAIT_NPARAM], y[GAIT_NSTATE], q[GAIT_NQ], M[GAIT_NQ * GAIT_NQ];
     double lmtu[GAIT_NMUSCLE];
     gaitM_joints j;
@@ -375,7 +375,7 @@ static void test_rhs_signs(void)
     gaitM_joints_from_q(q, y + GAIT_NQ, &j);
     gaitM_lengths(TM, &j, lmtu);
     stretch(lmtu, -1, 0, y + 2 * GAIT_NQ + GAIT_NMUSCLE);
-    gait_rhs_eval(&s, 0.0, y, &o0);
+    gaitE_rhs_eval(&s, 0.0, y, &o0);
     CHECK(o0.ntouch == 0);
     gait_mass_matrix(&s.model, q, M);
 
@@ -384,7 +384,7 @@ static void test_rhs_signs(void)
         int L = i / 8, a;
         memcpy(yi, y, sizeof yi);
         stretch(lmtu, i, 0.0287, yi + 2 * GAIT_NQ + GAIT_NMUSCLE);
-        gait_rhs_eval(&s, 0.0, yi, &o1);
+        gaitE_rhs_eval(&s, 0.0, yi, &o1);
         for (r = 0; r < GAIT_NQ; r++) {
             tau[r] = 0.0;
             for (c = 0; c < GAIT_NQ; c++)

@@ -101,8 +101,8 @@ static void test_advance_60hz(void)
 /* The right-hand side of a sim, for an integrator of the test's own. */
 static int sim_rhs(double t, const double *y, double *dydt, void *user)
 {
-    gait_eval_out o;
-    gait_rhs_eval((const gait_sim *)user, t, y, &o);
+    gaitE_eval_out o;
+    gaitE_rhs_eval((const gait_sim *)user, t, y, &o);
     memcpy(dydt, o.dy, sizeof o.dy);
     return 0;
 }
@@ -118,7 +118,7 @@ static void test_frames_inside(void)
     static gait_ode ode;
     double p[GAIT_NPARAM], q_end[GAIT_NQ], yd[GAIT_NSTATE], t_end = 0.0, err = 0.0, hold = 0.0;
     gait_env env;
-    gait_eval_out o;
+    gaitE_eval_out o;
     int i, n = 0, exact = 1, have = 0, ok = 1, u_same = 0, events = 0;
     gait_params_guess(p);
     gait_env_default(&env);
@@ -149,7 +149,7 @@ static void test_frames_inside(void)
         /* the excitations are those the integrator's right-hand side had
          * there: with the gait state of the step, not the one its end set */
         gait_ode_dense(&sim.ode, t, yd);
-        gait_rhs_eval(&before, t, yd, &o);
+        gaitE_rhs_eval(&before, t, yd, &o);
         u_same += memcmp(o.u, f.muscle_exc, sizeof o.u) == 0 && f.mode[0] == before.mode[0] &&
                   f.mode[1] == before.mode[1];
         events += sim.mode[0] != before.mode[0] || sim.mode[1] != before.mode[1];
