@@ -1,10 +1,19 @@
 /*
  * gait_internal.h - declarations shared by the library's source files.
  *
- * Internal prefixes: gaitK_ kinematics and dynamics, gaitC_ contact,
- * gaitM_ muscles, gaitR_ reflex controller, gaitP_ parameter table,
- * gaitD_ sensor delays, gaitF_ elementary functions, gaitT_ terrain. Nothing here is part
- * of the public API.
+ * Internal prefixes, one per file of src/: gaitF_ elementary functions and
+ * the finite test (elementary.c), gaitN_ numbers as text (text.c), gaitK_
+ * kinematics and dynamics (dynamics.c), gaitC_ contact (contact.c), gaitT_
+ * terrain (terrain.c), gaitM_ muscles (muscle.c), gaitD_ sensor delays and
+ * gaitR_ reflex controller (reflex.c), gaitX_ devices (device.c), gaitS_
+ * the model description (spec.c), gaitP_ parameter table (params.c), gaitE_
+ * the walker's evaluation: right-hand side, events, objective (sim.c).
+ * Nothing here is part of the public API.
+ *
+ * The files call each other in layers, with no circle (tests/check_layers.sh,
+ * make check-layers; docs/embedding.md, "The files of src/"): a service has
+ * one home (every finite test is gaitF_isfinite, every number read from text
+ * is gaitN_number), and a file never calls one that calls it back.
  */
 #ifndef GAIT_INTERNAL_H
 #define GAIT_INTERNAL_H
@@ -66,6 +75,10 @@ void gaitF_exp_n(const double *x, double *y, int n);
  * that need no reduction (|x| <= pi/4) eight at a time in one vectorisable
  * loop; x, sn and cs must not overlap. */
 void gaitF_sincos_n(const double *x, double *sn, double *cs, int n);
+/* 1 if x is finite, from its bits alone: no floating-point operation, so it
+ * raises no exception even for a signalling NaN (hosts may trap FE_INVALID).
+ * The library's one finite test. */
+int gaitF_isfinite(double x);
 /* a * b + c as written; a test calls it to see that this translation unit
  * was compiled without contraction (a fused result differs). */
 double gaitF_contract_probe(double a, double b, double c);
@@ -131,14 +144,22 @@ double gaitT_height(const gait_terrain *t, double u, double *slope);
 /* The range text of a "terrain.*" field name, or NULL. */
 const char *gaitT_range(const char *field);
 
+/* ------------------------------------------------------- numbers as text */
+
+/* One C-locale number [s, e) (the reader of every text form: parameter and
+ * model files, gait_env_set, the terrain's forms); 1 = finite, else 0 with
+ * *why (if why is not NULL) the reason: not a number (a comma: use '.'), not
+ * finite (nan, inf), out of range. */
+int gaitN_number(const char *s, const char *e, double *v, const char **why);
+/* The locale's decimal point in the NUL-terminated formatted line back to
+ * '.'; returns the new length (n, the old one, if the point is '.'). */
+size_t gaitN_point(char *line, size_t n);
+/* Moves *s forward and *e back past C white space (isspace in the C
+ * locale) at either end of [*s, *e). */
+void gaitN_trim(const char **s, const char **e);
+
 /* ------------------------------------------------------------------ spec */
 
-/* One C-locale number [s, e) (gait_params_parse's reader); 1 = finite, else
- * 0 with *why (if why is not NULL) the reason gait_params_parse_why gives:
- * not a number (a comma: use '.'), not finite (nan, inf), out of range. */
-int gaitP_number(const char *s, const char *e, double *v, const char **why);
-/* The locale's decimal point in a formatted line back to '.'; new length. */
-size_t gaitP_point(char *line, size_t n);
 /* The lever trigonometry of a spec: cos, sin of phi_max, sin(phi_ref -
  * phi_max) per MTU and lever. */
 void gaitS_lever_trig(const gait_spec *sp, double trig[8][2][3]);
@@ -146,9 +167,6 @@ void gaitS_lever_trig(const gait_spec *sp, double trig[8][2][3]);
  * values rather than computed (spec.c): 1 and *deg set for i in range, else
  * 0. For the tests. */
 int gaitS_exact_angle(int i, double *deg);
-/* Sets a sim's duration and, for budgets of 0, the integrator's budgets
- * scaled to it (as gait_sim_init does); nothing else. */
-void gaitS_set_duration(gait_sim *s, double duration);
 /* model.md's spec (constant data; gait_spec_default copies it). */
 const gait_spec *gaitS_default(void);
 
@@ -276,14 +294,11 @@ void gaitX_forces(const gait_sim *s, const int mode[2], const double last_hs[2],
 void gaitX_init(gait_sim *s);
 void gaitX_heel_strike(gait_sim *s, int L, double t1);
 void gaitX_step_end(gait_sim *s, const double cforce[GAIT_NSPHERE][2]);
-/* The first relation between device fields that fails (the field's name,
- * *range its allowed values), or NULL; gait_spec_invalid calls it last. */
-const char *gaitX_invalid(const gait_spec *sp, const char **range);
 
 /* -------------------------------------------------------------- the sim */
 
 /* Everything the right-hand side computes, for the derivative and frames. */
-typedef struct gait_eval_out {
+typedef struct gaitE_eval_out {
     gaitK_kin kin;
     gaitM_joints jnt;
     gaitM_out mus;
@@ -295,13 +310,16 @@ typedef struct gait_eval_out {
     double dy[GAIT_NSTATE];
     double dev[GAIT_NQ];    /* generalized forces of the devices (0 without) */
     int ntouch;
-} gait_eval_out;
+} gaitE_eval_out;
 
 /* Evaluates the full right-hand side at (t, y). */
-void gait_rhs_eval(const gait_sim *s, double t, const double *y, gait_eval_out *o);
+void gaitE_rhs_eval(const gait_sim *s, double t, const double *y, gaitE_eval_out *o);
 /* The same with the gait state of the last step (gait_sim.step_mode, ...):
  * what the integrator evaluated inside that step. */
-void gait_rhs_eval_step(const gait_sim *s, double t, const double *y, gait_eval_out *o);
+void gaitE_rhs_eval_step(const gait_sim *s, double t, const double *y, gaitE_eval_out *o);
+/* Sets a sim's duration and, for budgets of 0, the integrator's budgets
+ * scaled to it (as gait_sim_init does); nothing else. */
+void gaitE_set_duration(gait_sim *s, double duration);
 
 /* gait_params_parse with the line count starting after line0 (the public
  * function passes 0), so that a test can reach the lines past INT_MAX
@@ -319,10 +337,6 @@ enum {
     P_KD_GMAX_LS, P_KP_ILPSO_LS, P_KD_ILPSO_LS, P_THIGH_REF, P_C_V,
     P_D_SWING, P_Q0 = 56, P_QD0 = 65
 };
-
-/* 1 if x is finite, from its bits alone: no floating-point operation, so it
- * raises no exception even for a signalling NaN (hosts may trap FE_INVALID). */
-int gait_isfinite(double x);
 
 /* At the start of an input-checking function's body: keeps its floating-
  * point operations in program order, so that a comparison of a value that

@@ -154,6 +154,21 @@ void gaitS_lever_trig(const gait_spec *sp, double trig[8][2][3])
 
 /* --------------------------------------------------------------- checks */
 
+/* The phase profile's onset and offset inside the stride (the fields' own
+ * ranges are spec_fields.def's; the device kinds: device.c). */
+static const char *phase_invalid(const gait_spec *sp, const char **range)
+{
+    if (!(sp->exo_phase_peak_time - sp->exo_phase_rise >= 0.0)) {
+        if (range) *range = "(0, exo_phase_peak_time] % of the stride (the onset, peak time - rise, >= 0)";
+        return "exo_phase_rise";
+    }
+    if (!(sp->exo_phase_peak_time + sp->exo_phase_fall <= 100.0)) {
+        if (range) *range = "(0, 100 - exo_phase_peak_time] % of the stride (the offset, peak time + fall, <= 100)";
+        return "exo_phase_fall";
+    }
+    return NULL;
+}
+
 static int field_ok(const gait_spec *sp, const struct spec_field *f)
 {
     GAIT_STRICT_FP
@@ -165,7 +180,7 @@ static int field_ok(const gait_spec *sp, const struct spec_field *f)
         return (double)n >= f->lo && (double)n <= f->hi;
     }
     memcpy(&v, base, sizeof v);
-    if (!gait_isfinite(v)) return 0;
+    if (!gaitF_isfinite(v)) return 0;
     if (f->kind == SF_S) return v == 1.0 || v == -1.0;
     if (f->kind == SF_A && v == -1.0) return 1;
     if (f->lo_open ? !(v > f->lo) : !(v >= f->lo)) return 0;
@@ -194,7 +209,7 @@ const char *gait_spec_invalid(const gait_spec *sp, const char **range)
         if (range) *range = "[exo_peak_time, 3] s";
         return "exo_offset";
     }
-    return gaitX_invalid(sp, range); /* the device kinds' relations (device.c) */
+    return phase_invalid(sp, range);
 }
 
 int gait_spec_check(const gait_spec *sp)
@@ -230,7 +245,7 @@ static int spec_line(const char *s, const char *e, gait_spec *sp, const char **w
         *why = "no value";
         return -1;
     }
-    if (!gaitP_number(v0, t, &v, why)) return -1; /* why: as for a parameter file */
+    if (!gaitN_number(v0, t, &v, why)) return -1; /* why: as for a parameter file */
     for (s = t; s < e && is_blank(*s); s++) {}
     if (s != e && *s != '#') {
         *why = "trailing text after the value";
@@ -239,7 +254,7 @@ static int spec_line(const char *s, const char *e, gait_spec *sp, const char **w
     if (spec_fields[i].kind == SF_I) {
         int n;
         /* the range first: converting a double outside int's range is
-         * undefined behaviour (gaitP_number has refused NaN and Inf).
+         * undefined behaviour (gaitN_number has refused NaN and Inf).
          * INT_MIN is minus a power of two, so both bounds are exact
          * doubles whatever the width of int. */
         if (!(v >= (double)INT_MIN && v < -(double)INT_MIN)) {
@@ -314,7 +329,7 @@ size_t gait_spec_format(const gait_spec *sp, char *buf, size_t cap)
             n = snprintf(line, sizeof line, "%s %.17g\n", f->name, v);
         }
         if (n < 0 || (size_t)n >= sizeof line) return total;
-        n = (int)gaitP_point(line, (size_t)n);
+        n = (int)gaitN_point(line, (size_t)n);
         if (buf && total + (size_t)n < cap) memcpy(buf + total, line, (size_t)n + 1);
         else if (buf && cap) buf[total < cap ? total : cap - 1] = '\0';
         total += (size_t)n;
