@@ -15,6 +15,7 @@
 #                         (make model-study-check: the committed ones are current)
 #   make ensemble         docs/ensemble.md from the independent searches of docs/runs/ensemble/
 #                         (make ensemble-check: the committed page is current)
+#   make basins           the generated tables of docs/basins.md (issue 30; make basins-check)
 #   make web              the page build/web/gait.html (docs/web.md); make check-web
 #   make fuzz             libFuzzer targets (docs/hardening.md); make check-fuzz
 #                         (in make check): each for 10 s, skipped without libFuzzer
@@ -128,7 +129,7 @@ ARCHIVE_CHECK ?= 1
 .SUFFIXES:
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx check-stability stability \
-        check-valgrind check-bits run bench reproduce reproduce-beyond results results-check model-study model-study-check ensemble ensemble-check install \
+        check-valgrind check-bits run bench reproduce reproduce-beyond results results-check model-study model-study-check ensemble ensemble-check basins basins-check install \
         uninstall check-install stack-sizes clean FORCE help check-docs check-layers
 
 all: lib examples
@@ -210,6 +211,7 @@ check:
 	$(MAKE) results-check
 	$(MAKE) model-study-check
 	$(MAKE) ensemble-check
+	$(MAKE) basins-check
 	$(MAKE) check-stability
 
 # Every command line of the ```sh blocks of README.md, docs/cli.md,
@@ -377,6 +379,14 @@ ensemble-check: $(BUILD)/walk
 	sh examples/ensemble_table.sh $(BUILD) docs/runs/ensemble $(BUILD)/ensemble-check/ensemble.md
 	cmp $(BUILD)/ensemble-check/ensemble.md docs/ensemble.md
 	@echo "ensemble-check: docs/ensemble.md is up to date"
+
+# The generated tables of docs/basins.md (issue 30) from the committed runs
+# (examples/basins_page.sh; seconds); basins-check compares without writing.
+basins: $(BUILD)/walk $(BUILD)/gait
+	sh examples/basins_page.sh $(BUILD)
+
+basins-check: $(BUILD)/walk $(BUILD)/gait
+	sh examples/basins_page.sh $(BUILD) --check
 
 # Fails if docs/ is not what `make results` would write now (a stale page).
 results-check: $(BUILD)/results $(BUILD)/exo
