@@ -2704,13 +2704,14 @@ static int write_readme_table(const char *path, const condition *c, int n)
     int i;
     char b[4][32];
     if (!f) return -1;
-    fprintf(f, "| preset | condition | objective | speed (m/s) | metabolic, with basal (W/kg body) | "
+    fprintf(f, "| preset | condition | objective R (the 10 s run) | speed, analysed strides (m/s) | "
+               "metabolic with basal, analysed strides (W/kg body) | "
                "peak late-stance vertical GRF (BW) |\n|---|---|---|---|---|---|\n");
     for (i = 0; i < n; i++) {
         const condition *k = &c[i];
         if (strcmp(k->source, "preset")) continue;
         fprintf(f, "| %s | %s | %s | %s | %s | %s |\n", k->name, k->desc,
-                num(k, k->res.objective, 3, b[0], 32), num(k, k->res.speed, 3, b[1], 32),
+                num(k, k->res.objective, 3, b[0], 32), num(k, k->s.speed, 3, b[1], 32),
                 num(k, k->s.met_basal_kg, 2, b[2], 32), num(k, k->s.grf_late, 3, b[3], 32));
     }
     return out_close(f) ? -1 : 0;
