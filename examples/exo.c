@@ -39,6 +39,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "gait.h"
+#include "toolkit.h"
 
 /* The assist profile: N m of plantarflexion at a time since heel strike. */
 typedef struct profile {
@@ -74,28 +75,12 @@ static void report(const char *what, const gait_result *r, double base_met, doub
            r->device_power, r->device_power_pos, r->objective);
 }
 
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    char *buf;
-    long n;
-    if (!f) return NULL;
-    if (fseek(f, 0, SEEK_END) != 0 || (n = ftell(f)) < 0 || fseek(f, 0, SEEK_SET) != 0 ||
-        !(buf = malloc((size_t)n + 1))) {
-        fclose(f);
-        return NULL;
-    }
-    *len = fread(buf, 1, (size_t)n, f);
-    fclose(f);
-    return buf;
-}
-
 /* Reads the parameter file path over p; 0, or -1 with the message printed. */
 static int read_params(const char *path, double *p)
 {
     size_t len = 0;
     int line = 0;
-    char *text = slurp(path, &len);
+    char *text = tk_read_file(path, 0, &len);
     if (!text || gait_params_parse(text, len, p, &line) != GAIT_OK) {
         fprintf(stderr, "exo: cannot read %s (line %d)\n", path, line);
         free(text);
@@ -138,7 +123,7 @@ int main(int argc, char **argv)
     if (model_file) {
         size_t len = 0;
         int line = 0;
-        char *text = slurp(model_file, &len);
+        char *text = tk_read_file(model_file, 0, &len);
         if (!text || gait_spec_parse(text, len, &spec, &line, NULL) != GAIT_OK) {
             fprintf(stderr, "exo: cannot read the model %s (line %d)\n", model_file, line);
             free(text);

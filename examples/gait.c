@@ -43,6 +43,7 @@
 #include "measures.h"
 #include "outfile.h"
 #include "terrain_opt.h"
+#include "toolkit.h"
 #include "robustness.h"
 
 #define EXIT_FELL 1
@@ -145,37 +146,6 @@ static void progress_cb(void *ctx, double t, double duration)
     progress_update((progress *)ctx, t, duration);
 }
 
-/* Reads a whole file ("-" = standard input) into a malloc'd buffer. */
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = strcmp(path, "-") ? fopen(path, "rb") : stdin;
-    char *buf = NULL;
-    size_t n = 0, cap = 0;
-    if (!f) return NULL;
-    for (;;) {
-        size_t got;
-        if (n == cap) {
-            char *nb = realloc(buf, cap = cap ? 2 * cap : 4096);
-            if (!nb) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = nb;
-        }
-        got = fread(buf + n, 1, cap - n, f);
-        n += got;
-        if (got == 0) break;
-    }
-    if (buf && ferror(f)) {
-        free(buf);
-        buf = NULL;
-    }
-    if (f != stdin) fclose(f);
-    *len = n;
-    return buf;
-}
-
 /* Reads and parses a parameter file over p (- = stdin). Returns 0 or
  * EXIT_FILE (message printed: unreadable, or the line, the reason and the
  * word of a parse error). */
@@ -184,7 +154,7 @@ static int load_params(const char *verb, const char *path, double *p)
     size_t len;
     int line = 0, st;
     const char *why = NULL;
-    char prefix[64], *text = slurp(path, &len);
+    char prefix[64], *text = tk_read_file(path, TK_DASH_STDIN, &len);
     if (!text) {
         fprintf(stderr, "%s %s: cannot read %s: %s\n", prog, verb, path, strerror(errno));
         return EXIT_FILE;
@@ -428,7 +398,7 @@ static int load_model_over(const char *verb, const char *path, gait_spec *sp)
     int st;
     char prefix[64], *text;
     if (!path) return 0;
-    text = slurp(path, &len);
+    text = tk_read_file(path, TK_DASH_STDIN, &len);
     if (!text) {
         fprintf(stderr, "%s %s: cannot read %s: %s\n", prog, verb, path, strerror(errno));
         return EXIT_FILE;

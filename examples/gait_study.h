@@ -335,18 +335,9 @@ static int gs_recipe(const char *verb, gs_gait *G)
     int k;
     snprintf(path, sizeof path, "%s.recipe", G->head);
     if (access(path, F_OK) != 0) return 0;
-    if (!(G->recipe = slurp(path, &len))) {
+    if (!(G->recipe = tk_read_file(path, 0, &len))) { /* NUL-terminated */
         fprintf(stderr, "%s %s: cannot read %s: %s\n", prog, verb, path, strerror(errno));
         return EXIT_FILE;
-    }
-    {   /* NUL-terminated */
-        char *t = realloc(G->recipe, len + 1);
-        if (!t) {
-            errmsg(verb, "%s", "out of memory");
-            return EXIT_NOMEM;
-        }
-        G->recipe = t;
-        G->recipe[len] = '\0';
     }
     for (tok = strtok_r(G->recipe, " \t\r\n", &save); tok; tok = strtok_r(NULL, " \t\r\n", &save)) {
         int is_env = -1;

@@ -71,6 +71,7 @@
 #include "bovi2011_medium.h" /* --track: the experimental means and SDs it tracks */
 #include "outfile.h"
 #include "terrain_opt.h"     /* --terrain */
+#include "toolkit.h"
 
 #ifdef GAIT_MPI
 #include <mpi.h>
@@ -722,34 +723,6 @@ static void engine_init(state *s, int lambda, uint64_t seed)
     if (cmaes_init(&s->es, s->n, lambda, 1.0, seed, NULL, NULL, NULL) != 0) die("%s", "out of memory");
 }
 
-/* ============================================================ file helpers */
-
-static char *read_file(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    char *buf = NULL;
-    size_t cap = 0, n = 0;
-    if (!f) return NULL;
-    for (;;) {
-        size_t got;
-        if (cap - n < 65536) {
-            char *nb;
-            cap = cap ? 2 * cap : 131072;
-            nb = realloc(buf, cap + 1);
-            if (!nb) { free(buf); fclose(f); return NULL; }
-            buf = nb;
-        }
-        got = fread(buf + n, 1, cap - n, f);
-        n += got;
-        if (got == 0) break;
-    }
-    if (ferror(f)) { free(buf); fclose(f); return NULL; }
-    fclose(f);
-    buf[n] = '\0';
-    if (len) *len = n;
-    return buf;
-}
-
 /* ============================================== co-optimised model fields */
 
 /* The model of candidate x: the search's, with x's co-optimised fields
@@ -1264,7 +1237,7 @@ static void rd_terrain(reader *r, options *o)
 static int load_checkpoint(const char *path, options *o, state *s)
 {
     size_t len;
-    char *buf = read_file(path, &len), *str;
+    char *buf = tk_read_file(path, 0, &len), *str;
     reader r;
     int i, n, nx;
     long version;
@@ -2447,7 +2420,7 @@ static void setup_problem(const options *o, state *s)
     if (o->start_file) {
         size_t len;
         int line = 0, st;
-        char *text = read_file(o->start_file, &len);
+        char *text = tk_read_file(o->start_file, 0, &len);
         if (!text) { /* a file error: exit 3, as the gait tool's (docs/cli.md) */
             fprintf(stderr, "%s: cannot read --start file '%s'\n", prog, o->start_file);
             exit(3);
@@ -2795,7 +2768,7 @@ int main(int argc, char **argv)
     if (o.model_file) { /* the model (--model; re-read on --resume) */
         size_t len;
         int bad;
-        char *text = read_file(o.model_file, &len);
+        char *text = tk_read_file(o.model_file, 0, &len);
         if (!text) {
             fprintf(stderr, "%s: cannot read --model file '%s'\n", prog, o.model_file);
             exit(3);

@@ -41,6 +41,7 @@
 #include "emg_onoff.h"
 #include "dorn2015_reported.h"
 #include "outfile.h"
+#include "toolkit.h"
 
 #define BASAL_W_PER_KG 1.51  /* model.md sec. 10, per kg of the body (no load) */
 #define MAX_COND 64
@@ -120,41 +121,6 @@ static double now_s(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* Reads a whole file into a malloc'd, NUL-terminated buffer; NULL on failure. */
-static char *read_file(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    char *buf = NULL;
-    size_t n = 0, cap = 0;
-    if (!f) return NULL;
-    for (;;) {
-        size_t got;
-        if (n + 1 >= cap) {
-            char *nb;
-            cap = cap ? 2 * cap : 4096;
-            nb = realloc(buf, cap);
-            if (!nb) {
-                free(buf);
-                fclose(f);
-                return NULL;
-            }
-            buf = nb;
-        }
-        got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0) break;
-    }
-    if (ferror(f)) {
-        free(buf);
-        fclose(f);
-        return NULL;
-    }
-    fclose(f);
-    buf[n] = '\0';
-    if (len) *len = n;
-    return buf;
 }
 
 static int parse_double(const char *s, double *out)
@@ -307,7 +273,7 @@ static int add_extra(condition *c, const char *arg)
     snprintf(c->model, sizeof c->model, "model.md");
     if (f[4] && f[4][0]) {
         size_t len;
-        char *text = read_file(f[4], &len);
+        char *text = tk_read_file(f[4], 0, &len);
         if (!text) {
             fprintf(stderr, "results: cannot read %s: %s\n", f[4], strerror(errno));
             return -1;
@@ -345,7 +311,7 @@ static int add_extra(condition *c, const char *arg)
     gait_params_default(c->params);
     if (f[3][0]) {
         size_t len;
-        char *text = read_file(f[3], &len);
+        char *text = tk_read_file(f[3], 0, &len);
         if (!text) {
             fprintf(stderr, "results: %s: cannot read %s: %s\n", c->name, f[3], strerror(errno));
             return -1;
@@ -854,7 +820,7 @@ static int recipe_matches(const condition *c, const char *dir)
     gait_env_default(&e);
     speed = e.target_speed;
     if (snprintf(path, sizeof path, "%s/%s.recipe", dir, c->recipe) >= (int)sizeof path ||
-        !(text = read_file(path, &len))) {
+        !(text = tk_read_file(path, 0, &len))) {
         fprintf(stderr, "results: %s: no recipe %s/%s.recipe\n", c->name, dir, c->recipe);
         return -1;
     }
@@ -885,7 +851,7 @@ static int recipe_matches(const condition *c, const char *dir)
         gait_spec_default(spec);
         if (model) {
             size_t ml;
-            char *mt = read_file(model, &ml);
+            char *mt = tk_read_file(model, 0, &ml);
             if (!mt || gait_spec_parse(mt, ml, spec, &line, NULL) != GAIT_OK) {
                 fprintf(stderr, "results: %s: recipe %s: cannot read its model %s\n", c->name,
                         path, model);
@@ -969,7 +935,7 @@ static int spread_gather(condition *c, const char *dir, const options *o)
         size_t len, sl = strlen(c->sp_seeds);
         int line = 0, st, same, k;
         if (snprintf(path, sizeof path, "%s/%s", dir, names[i]) >= (int)sizeof path ||
-            !(text = read_file(path, &len))) {
+            !(text = tk_read_file(path, 0, &len))) {
             fprintf(stderr, "results: %s: cannot read %s/%s\n", c->name, dir, names[i]);
             bad = 1;
             break;
@@ -2087,7 +2053,7 @@ static int note_placeholder(const char *p, size_t len, const condition *c, int n
 static int copy_notes(FILE *out, const char *path, const condition *c, int n, const series *ls)
 {
     size_t len, i = 0;
-    char *text = read_file(path, &len);
+    char *text = tk_read_file(path, 0, &len);
     int bad = 0, line = 1;
     if (!text) {
         fprintf(stderr, "results: cannot read %s: %s\n", path, strerror(errno));
@@ -2166,7 +2132,7 @@ static void stab_cell(FILE *f, const char *text, int dec, double scale)
 static int write_stability(FILE *f, const char *path, const condition *c, int n)
 {
     size_t len;
-    char *text = read_file(path, &len), *line, *next, *field[32];
+    char *text = tk_read_file(path, 0, &len), *line, *next, *field[32];
     int col[9], k, nf, row = 0, bad = 0, lineno = 1;
     if (!text) {
         if (errno == ENOENT) return 1;
@@ -2249,7 +2215,7 @@ static int write_stability(FILE *f, const char *path, const condition *c, int n)
 static int write_exo(FILE *f, const char *path)
 {
     size_t len;
-    char *text = read_file(path, &len), *line;
+    char *text = tk_read_file(path, 0, &len), *line;
     double pct = NAN;
     if (!text) {
         fprintf(stderr, "results: cannot read %s: %s\n", path, strerror(errno));

@@ -76,7 +76,7 @@ static int read_run_files(const char *dir, const char *stem, run_files *rf)
     rf->elapsed = -1.0;
     if (out_path(path, sizeof path, dir, stem) || strlen(path) + 5 >= sizeof path) return -1;
     strcat(path, ".csv");
-    text = read_file(path, &len);
+    text = tk_read_file(path, 0, &len);
     if (!text) return 1;
     for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
         long g, e;
@@ -115,7 +115,7 @@ static int read_run_files(const char *dir, const char *stem, run_files *rf)
     /* the stop reason (the last one, after resumes) and the reproduce line */
     if (!out_path(path, sizeof path, dir, stem) && strlen(path) + 5 < sizeof path) {
         strcat(path, ".out");
-        text = read_file(path, &len);
+        text = tk_read_file(path, 0, &len);
         have_out = text != NULL;
         if (text) {
             save = NULL;
@@ -149,7 +149,7 @@ static int summarise_one(const char *dir, const char *name, const char *start)
     /* the .time file has one line per (resumed) run of the condition */
     if (!out_path(path, sizeof path, dir, name) && strlen(path) + 6 < sizeof path) {
         strcat(path, ".time");
-        text = read_file(path, &len);
+        text = tk_read_file(path, 0, &len);
         if (text) {
             char *p = text;
             for (;;) {
@@ -205,7 +205,7 @@ static int summarise_runs(const char *dir)
 static int read_runs(const char *path, run_record *r, int *n)
 {
     size_t len;
-    char *text = read_file(path, &len), *line, *save = NULL;
+    char *text = tk_read_file(path, 0, &len), *line, *save = NULL;
     int lineno = 0;
     *n = 0;
     if (!text) return -1;

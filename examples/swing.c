@@ -30,27 +30,7 @@
 
 #include "gait.h"
 #include "env_error.h"
-
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    char *buf;
-    long n;
-    if (!f) return NULL;
-    if (fseek(f, 0, SEEK_END) != 0 || (n = ftell(f)) < 0 || fseek(f, 0, SEEK_SET) != 0) {
-        fclose(f);
-        return NULL;
-    }
-    buf = malloc((size_t)n + 1);
-    if (buf && fread(buf, 1, (size_t)n, f) != (size_t)n) {
-        free(buf);
-        buf = NULL;
-    }
-    fclose(f);
-    if (buf) buf[n] = '\0';
-    *len = (size_t)n;
-    return buf;
-}
+#include "toolkit.h"
 
 static int number(const char *s, double *v)
 {
@@ -87,7 +67,7 @@ int main(int argc, char **argv)
             size_t len;
             int line = 0;
             const char *why = NULL;
-            char *text = slurp(argv[++i], &len);
+            char *text = tk_read_file(argv[++i], 0, &len);
             if (!text) {
                 fprintf(stderr, "swing: cannot read %s\n", argv[i]);
                 return 3;

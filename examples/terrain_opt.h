@@ -23,39 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "gait.h"
-
-/* Reads a whole file ("-": standard input) into a malloc'd buffer (NULL on
- * an error: errno says which; ENOMEM when out of memory). */
-static char *terrain_read(const char *path, size_t *len)
-{
-    FILE *f = strcmp(path, "-") ? fopen(path, "rb") : stdin;
-    char *buf = NULL, *nb;
-    size_t n = 0, cap = 0, got;
-    if (!f) return NULL;
-    for (;;) {
-        if (n == cap) {
-            nb = realloc(buf, cap = cap ? 2 * cap : 4096);
-            if (!nb) {
-                free(buf);
-                buf = NULL;
-                errno = ENOMEM;
-                break;
-            }
-            buf = nb;
-        }
-        got = fread(buf + n, 1, cap - n, f);
-        n += got;
-        if (got == 0) break;
-    }
-    if (buf && ferror(f)) {
-        free(buf);
-        buf = NULL;
-        errno = EIO;
-    }
-    if (f != stdin) fclose(f);
-    *len = n;
-    return buf;
-}
+#include "toolkit.h"
 
 /* Line `line` (1-based) of text, at most 60 bytes, non-printable bytes as
  * \xNN, into buf. */
@@ -89,7 +57,7 @@ static int terrain_option(FILE *err, const char *prefix, const char *val, gait_t
             fprintf(err, "%s: --terrain file: needs a path (file:PATH)\n", prefix);
             return 2;
         }
-        text = terrain_read(path, &len);
+        text = tk_read_file(path, TK_DASH_STDIN, &len);
         if (!text) {
             fprintf(err, "%s: --terrain: cannot read %s: %s\n", prefix, shown, strerror(errno));
             return 3;

@@ -46,6 +46,7 @@
 #include "emg_onoff.h"
 #include "outfile.h"
 #include "terrain_opt.h"
+#include "toolkit.h"
 
 /* The name messages start with: "walk" run by itself, or what the gait front
  * end passes in $GAIT_PROGNAME (the verb as the user typed it, e.g. "gait
@@ -282,35 +283,6 @@ static int parse_args(int argc, char **argv, options *o)
     return 0;
 }
 
-/* Reads a whole file into a malloc'd buffer; returns NULL on failure. */
-static char *read_file(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    char *buf = NULL;
-    size_t n = 0, cap = 0;
-    if (!f) return NULL;
-    for (;;) {
-        size_t got;
-        if (n == cap) {
-            char *nb;
-            cap = cap ? 2 * cap : 4096;
-            nb = realloc(buf, cap);
-            if (!nb) break;
-            buf = nb;
-        }
-        got = fread(buf + n, 1, cap - n, f);
-        n += got;
-        if (got == 0) break;
-    }
-    if (ferror(f) || n > cap || !buf) {
-        free(buf);
-        buf = NULL;
-    }
-    fclose(f);
-    *len = n;
-    return buf;
-}
-
 /* The exit codes, the table of docs/cli.md (the gait tool's). */
 #define EXIT_FELL 1
 #define EXIT_USAGE 2
@@ -329,7 +301,7 @@ static int load_model(const options *o, gait_spec *sp, int *has)
     gait_spec_default(sp);
     *has = 0;
     if (!o->model_file) return 0;
-    text = read_file(o->model_file, &len);
+    text = tk_read_file(o->model_file, 0, &len);
     if (!text) {
         fprintf(stderr, "%s: cannot read %s: %s\n", prog, o->model_file, strerror(errno));
         return EXIT_FILE;
@@ -351,7 +323,7 @@ static int load_params(const options *o, double *p)
     const char *why = NULL;
     gait_params_default(p);
     if (!o->params_file) return 0;
-    text = read_file(o->params_file, &len);
+    text = tk_read_file(o->params_file, 0, &len);
     if (!text) {
         fprintf(stderr, "%s: cannot read %s: %s\n", prog, o->params_file, strerror(errno));
         return EXIT_FILE;
