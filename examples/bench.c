@@ -38,6 +38,7 @@
 
 #include "../gait.h"
 #include "../src/gait_internal.h"
+#include "toolkit.h"
 
 #define NS GAIT_NSTATE          /* 50 states */
 #define Y_QD GAIT_NQ
@@ -61,13 +62,6 @@
 #define NTOL 5
 
 /* ================================================================ helpers */
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* CPU time of the calling thread (s): unlike wall time it does not count the
  * time the thread waits for a core, so it is steadier on a loaded machine. */
@@ -187,9 +181,9 @@ static void print_machine(const bench_cfg *c)
 /* Wall time (s) of one evaluation; its CPU time into *cpu if not NULL. */
 static double time_eval(const double *p, const gait_env *env, gait_result *r, double *cpu)
 {
-    double t0 = now_s(), c0 = cpu_s(), t;
+    double t0 = tk_now(), c0 = cpu_s(), t;
     gait_eval(p, env, r);
-    t = now_s() - t0;
+    t = tk_now() - t0;
     if (cpu) *cpu = cpu_s() - c0;
     return t;
 }
@@ -284,12 +278,12 @@ static double run_batch(batch_job *j, int nthread)
     double t0;
     int i, started = 0;
     j->next = 0;
-    t0 = now_s();
+    t0 = tk_now();
     for (i = 0; i < nthread; i++)
         if (pthread_create(&th[i], NULL, batch_worker, j) == 0) started++;
     if (started == 0) batch_worker(j);
     for (i = 0; i < started; i++) pthread_join(th[i], NULL);
-    return now_s() - t0;
+    return tk_now() - t0;
 }
 
 static void bench_throughput(const bench_cfg *c)
@@ -1416,7 +1410,7 @@ int main(int argc, char **argv)
     static step_record rec;
     bench_cfg c;
     gait_result r;
-    double t0 = now_s(), t_eval, h_mean;
+    double t0 = tk_now(), t_eval, h_mean;
     int st, i;
 
     memset(&c, 0, sizeof c);
@@ -1444,7 +1438,7 @@ int main(int argc, char **argv)
     if (!c.quick) bench_sweep(&c);
     bench_memory(&c);
     bench_methods(&c);
-    printf("\nbench: %.1f s wall in total%s\n", now_s() - t0,
+    printf("\nbench: %.1f s wall in total%s\n", tk_now() - t0,
            c.quick ? "" : "; re-measure on an idle machine for publishable figures");
     for (i = 0; i < rec.nsnap; i++) free(rec.snaps[i].sim);
     free(rec.h);

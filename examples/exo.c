@@ -35,6 +35,8 @@
  * is not charged to J_effort: the objective scores what the muscles spend.
  * Exit 0, or 1 if a run does not walk its duration, 2 on a bad command line.
  */
+#define _POSIX_C_SOURCE 200809L /* toolkit.h: its clock */
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

@@ -66,22 +66,12 @@ static void errmsg(const char *verb, const char *fmt, const char *arg)
     fputc('\n', stderr);
 }
 
-/* 1 if s holds a hexadecimal number (0x..., which strtod and the library's
- * reader take): numbers on the command line are decimal only, so that
- * --load 0x10 is an error and not 16 kg. */
-static int has_hex(const char *s)
-{
-    for (; *s; s++)
-        if (s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) return 1;
-    return 0;
-}
-
 /* A hexadecimal number as the value of option opt: says so and returns 1.
  * (--env KEY=VALUE: the value.) */
 static int hex_refused(const char *verb, const char *opt, const char *val)
 {
     const char *num = !strcmp(opt, "--env") && strchr(val, '=') ? strchr(val, '=') + 1 : val;
-    if (!has_hex(num)) return 0;
+    if (!tk_has_hex(num)) return 0;
     fprintf(stderr, "%s %s: %s %s: a hexadecimal number; numbers on the command line are decimal", prog,
             verb, opt, val);
     if (strcmp(opt, "--push")) fprintf(stderr, " (write %.17g)", strtod(num, NULL));
@@ -89,20 +79,10 @@ static int hex_refused(const char *verb, const char *opt, const char *val)
     return 1;
 }
 
+/* A number of the command line: decimal only (toolkit.h). */
 static int parse_double(const char *s, double *v)
 {
-    char *end;
-    if (has_hex(s)) return -1;
-    errno = 0;
-    *v = strtod(s, &end);
-    return end != s && *end == '\0' && errno != ERANGE && isfinite(*v) ? 0 : -1;
-}
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+    return tk_has_hex(s) ? -1 : tk_number(s, v);
 }
 
 /* Progress of a long run on a terminal: "t = 4.0 of 10 s" on stderr, from
@@ -118,14 +98,14 @@ static void progress_start(progress *pg, int enabled)
 {
     memset(pg, 0, sizeof *pg);
     pg->on = enabled && isatty(STDERR_FILENO);
-    pg->t0 = pg->last = now_s();
+    pg->t0 = pg->last = tk_now();
 }
 
 static void progress_update(progress *pg, double t, double duration)
 {
     double w;
     if (!pg->on || (++pg->calls & 63) != 0) return;
-    w = now_s();
+    w = tk_now();
     if (w - pg->t0 < 1.0 || w - pg->last < 0.2) return;
     pg->last = w;
     pg->shown = 1;
@@ -631,7 +611,7 @@ static int run_gait(const double *p, const gait_env *env, const gait_spec *spec,
                     strides *sd, measures *m, double *wall, int show_progress)
 {
     gait_sim *sim = malloc(sizeof *sim);
-    double t_prev = 0.0, x_prev = 0.0, t0 = now_s();
+    double t_prev = 0.0, x_prev = 0.0, t0 = tk_now();
     int n_hs = 0, seen = 0, st;
     progress pg;
     if (!sim) return -1;
@@ -682,7 +662,7 @@ static int run_gait(const double *p, const gait_env *env, const gait_spec *spec,
     progress_end(&pg);
     gait_sim_result(sim, r);
     free(sim);
-    *wall = now_s() - t0;
+    *wall = tk_now() - t0;
     if (sd->n) {
         sd->length /= sd->n;
         sd->time /= sd->n;
@@ -1110,7 +1090,7 @@ static int cmd_robustness(int argc, char **argv)
         errmsg("robustness", "%s", "out of memory");
         return EXIT_NOMEM;
     }
-    t0 = now_s();
+    t0 = tk_now();
     rb_measure(p, &env, &g.spec, &o, work, &res);
     free(work);
     if (json) {
@@ -1137,7 +1117,7 @@ static int cmd_robustness(int argc, char **argv)
         rb_json_bound(stdout, "fmax_stronger", &res.stronger, 0);
         printf(",\n \"push_forward\": %.17g, \"push_forward_fail\": %.17g, \"push_backward\": %.17g, "
                "\"push_backward_fail\": %.17g, \"runs\": %d, \"wall_s\": %.3f}\n", res.push.forward,
-               res.push.forward_fail, res.push.backward, res.push.backward_fail, res.runs, now_s() - t0);
+               res.push.forward_fail, res.push.backward, res.push.backward_fail, res.runs, tk_now() - t0);
         return res.ok ? 0 : EXIT_FELL;
     }
     printf("gait %s robustness: %s; incline %g deg, load %g kg\n", gait_version(), source,
@@ -1184,7 +1164,7 @@ static int cmd_robustness(int argc, char **argv)
     } else if (o.pushes) {
         printf("pushes: the reference run fell before the push\n");
     }
-    printf("%d runs, %.1f s wall\n", res.runs, now_s() - t0);
+    printf("%d runs, %.1f s wall\n", res.runs, tk_now() - t0);
     return 0;
 }
 
@@ -1260,7 +1240,7 @@ static int cmd_stability(int argc, char **argv)
         errmsg("stability", "%s", "out of memory");
         return EXIT_NOMEM;
     }
-    t0 = now_s();
+    t0 = tk_now();
     if (!tsv) {
         printf("gait %s stability: %s; incline %g deg, load %g kg", gait_version(), source,
                env.incline * GX_DEG, env.load);
@@ -1377,7 +1357,7 @@ static int cmd_stability(int argc, char **argv)
                    "estimates agree below %.2f (%.3f, %.3f, %.3f)", cap, STABLE_MULT, mult[0], mult[1],
                    mult[2]);
         else printf("verdict: walks %g s under all three settings; not shown: %s", cap, why);
-        printf(" (%.1f s wall)\n", now_s() - t0);
+        printf(" (%.1f s wall)\n", tk_now() - t0);
     }
     return rc;
 }
@@ -1813,7 +1793,7 @@ static int cmd_simulate(int argc, char **argv)
                 "not hold: inverse dynamics of these files shows it as a residual force on the pelvis\n",
                 prog);
 
-    wall = now_s();
+    wall = tk_now();
     progress_start(&pg, !quiet);
     st = gx_record_ex(p, &env, g.has_model ? &g.spec : NULL, rate, t_from, t_to, &tr, &r, &t_steady,
                       progress_cb, &pg);
@@ -1830,7 +1810,7 @@ static int cmd_simulate(int argc, char **argv)
     }
     if (!quiet)
         fprintf(stderr, "%s: %s at t = %.3f s, objective %.10g, speed %.3f m/s (%.2f s wall)\n", source,
-                end_text(&r), r.t_end, r.objective, r.speed, now_s() - wall);
+                end_text(&r), r.t_end, r.objective, r.speed, tk_now() - wall);
     meta.source = source;
     meta.incline = env.incline;
     meta.load = env.load;

@@ -326,15 +326,6 @@ static void usage(FILE *f)
 "      or whose last write failed\n");
 }
 
-static int parse_double(const char *s, double *v)
-{
-    char *end;
-    errno = 0;
-    *v = strtod(s, &end);
-    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(*v)) return -1;
-    return 0;
-}
-
 static int parse_long(const char *s, long *v)
 {
     char *end;
@@ -406,7 +397,7 @@ static void coopt_add_arg(coopt *co, const char *val)
     memcpy(name, val, (size_t)(c1 - val));
     name[c1 - val] = '\0';
     lo = strtod(c1 + 1, &e);
-    if (e != c2 || !isfinite(lo) || parse_double(c2 + 1, &hi)) die("bad --co-opt '%s' (need FIELD:LO:HI)", val);
+    if (e != c2 || !isfinite(lo) || tk_number(c2 + 1, &hi)) die("bad --co-opt '%s' (need FIELD:LO:HI)", val);
     coopt_add(co, name, lo, hi);
 }
 
@@ -508,28 +499,28 @@ static void parse_args(int argc, char **argv, options *o)
             o->lambda = (int)l;
             o->search_given = 1;
         } else if (!strcmp(name, "--sigma-rel")) {
-            if (parse_double(val, &d) || !(d > 0)) die("bad --sigma-rel '%s'", val);
+            if (tk_number(val, &d) || !(d > 0)) die("bad --sigma-rel '%s'", val);
             o->sigma_rel = d;
             o->search_given = 1;
         } else if (!strcmp(name, "--seed")) {
             if (parse_u64(val, &o->seed)) die("bad --seed '%s'", val);
             o->search_given = 1;
         } else if (!strcmp(name, "--duration")) {
-            if (parse_double(val, &d)) die("bad --duration '%s'", val);
+            if (tk_number(val, &d)) die("bad --duration '%s'", val);
             o->env.duration = d;
             o->search_given = 1;
         } else if (!strcmp(name, "--incline")) {
-            if (parse_double(val, &d)) die("bad --incline '%s'", val);
+            if (tk_number(val, &d)) die("bad --incline '%s'", val);
             o->incline_deg = d;
             o->have_incline_deg = 1;
             o->env.incline = d * (OPT_PI / 180.0);
             o->search_given = 1;
         } else if (!strcmp(name, "--load")) {
-            if (parse_double(val, &d)) die("bad --load '%s'", val);
+            if (tk_number(val, &d)) die("bad --load '%s'", val);
             o->env.load = d;
             o->search_given = 1;
         } else if (!strcmp(name, "--speed")) {
-            if (parse_double(val, &d)) die("bad --speed '%s'", val);
+            if (tk_number(val, &d)) die("bad --speed '%s'", val);
             o->env.target_speed = d;
             o->search_given = 1;
         } else if (!strcmp(name, "--env")) {
@@ -554,12 +545,12 @@ static void parse_args(int argc, char **argv, options *o)
             o->gens = l;
             o->gens_given = 1;
         } else if (!strcmp(name, "--target-objective")) {
-            if (parse_double(val, &d)) die("bad --target-objective '%s'", val);
+            if (tk_number(val, &d)) die("bad --target-objective '%s'", val);
             o->target = d;
             o->have_target = 1;
             o->target_given = 1;
         } else if (!strcmp(name, "--tol-x")) {
-            if (parse_double(val, &d) || d < 0) die("bad --tol-x '%s'", val);
+            if (tk_number(val, &d) || d < 0) die("bad --tol-x '%s'", val);
             o->tolx = d;
             o->tolx_given = 1;
         } else if (!strcmp(name, "--patience")) {
@@ -567,26 +558,26 @@ static void parse_args(int argc, char **argv, options *o)
             o->patience = l;
             o->patience_given = 1;
         } else if (!strcmp(name, "--verify-multiplier")) {
-            if (parse_double(val, &d) || !(d >= 0 && d <= 10)) die("bad --verify-multiplier '%s' (need 0 <= X <= 10)", val);
+            if (tk_number(val, &d) || !(d >= 0 && d <= 10)) die("bad --verify-multiplier '%s' (need 0 <= X <= 10)", val);
             o->verify_mult = d;
             o->verify_mult_given = 1;
         } else if (!strcmp(name, "--verify-horizon")) {
-            if (parse_double(val, &d) || !(d >= 0 && d <= 3600)) die("bad --verify-horizon '%s' (need 0 <= S <= 3600)", val);
+            if (tk_number(val, &d) || !(d >= 0 && d <= 3600)) die("bad --verify-horizon '%s' (need 0 <= S <= 3600)", val);
             o->verify_horizon = d;
             o->verify_horizon_given = 1;
         } else if (!strcmp(name, "--horizon")) {
-            if (parse_double(val, &d) || !(d >= 0 && d <= 3600)) die("bad --horizon '%s' (need 0 <= S <= 3600)", val);
+            if (tk_number(val, &d) || !(d >= 0 && d <= 3600)) die("bad --horizon '%s' (need 0 <= S <= 3600)", val);
             o->horizon = d;
             o->horizon_given = 1;
         } else if (!strcmp(name, "--speed-band")) {
             char *e2;
             o->speed_lo = strtod(val, &e2);
             if (e2 == val || *e2 != ':') die("bad --speed-band '%s' (need LO:HI)", val);
-            if (parse_double(e2 + 1, &o->speed_hi) || !(o->speed_lo >= 0 && o->speed_hi > o->speed_lo))
+            if (tk_number(e2 + 1, &o->speed_hi) || !(o->speed_lo >= 0 && o->speed_hi > o->speed_lo))
                 die("bad --speed-band '%s' (need 0 <= LO < HI)", val);
             o->speed_band_given = 1;
         } else if (!strcmp(name, "--patience-tol")) {
-            if (parse_double(val, &d) || !(d >= 0 && d < 1)) die("bad --patience-tol '%s' (need 0 <= T < 1)", val);
+            if (tk_number(val, &d) || !(d >= 0 && d < 1)) die("bad --patience-tol '%s' (need 0 <= T < 1)", val);
             o->patience_tol = d;
             o->patience_tol_given = 1;
         } else if (!strcmp(name, "--tol-flat")) {
@@ -602,14 +593,14 @@ static void parse_args(int argc, char **argv, options *o)
             o->max_evals = l;
             o->max_evals_given = 1;
         } else if (!strcmp(name, "--max-time")) {
-            if (parse_double(val, &d) || !(d >= 0)) die("bad --max-time '%s' (need S >= 0 s)", val);
+            if (tk_number(val, &d) || !(d >= 0)) die("bad --max-time '%s' (need S >= 0 s)", val);
             o->max_time = d;
         } else if (!strcmp(name, "--max-calls")) {
             /* each candidate's budget: gait_env.max_evals, stored with the env */
             if (gait_env_set(&o->env, "max_evals", val) != GAIT_OK) die("bad --max-calls '%s'", val);
             o->search_given = 1;
         } else if (!strcmp(name, "--ipop-factor")) {
-            if (parse_double(val, &d) || !(d >= 1 && d <= 10)) die("bad --ipop-factor '%s' (need 1..10)", val);
+            if (tk_number(val, &d) || !(d >= 1 && d <= 10)) die("bad --ipop-factor '%s' (need 1..10)", val);
             o->ipop_factor = d;
             o->search_given = 1;
         } else if (!strcmp(name, "--restart-from")) {
@@ -638,7 +629,7 @@ static void parse_args(int argc, char **argv, options *o)
             double *dst = name[9] == 'r' ? &o->rb.rough : name[9] == 's' ? &o->rb.step
                         : name[9] == 'p' ? &o->rb.push : &o->rb.fmax;
             double hi = name[9] == 'r' ? 0.1 : name[9] == 's' ? 0.2 : name[9] == 'p' ? 2000.0 : 0.5;
-            if (parse_double(val, &d) || !(d >= 0 && d <= hi)) {
+            if (tk_number(val, &d) || !(d >= 0 && d <= hi)) {
                 char msg[96];
                 snprintf(msg, sizeof msg, "bad %s '%s' (need 0..%g)", name, val, hi);
                 die("%s", msg);
@@ -2227,13 +2218,6 @@ static void backend_start(int *argc, char ***argv) { (void)argc; (void)argv; }
 
 /* ================================================================ helpers */
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static int cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
@@ -2729,7 +2713,7 @@ int main(int argc, char **argv)
     FILE *logf = NULL;
     const char *stop = NULL;
     char stopbuf[256], runbuf[256];
-    double t_session0 = now_s(), elapsed0, t_start = t_session0;
+    double t_session0 = tk_now(), elapsed0, t_start = t_session0;
     long nevals_session0;
     set_prog();
 
@@ -2873,7 +2857,7 @@ int main(int argc, char **argv)
     } else {
         /* generation 0: the start vector itself (does not enter CMA-ES) */
         int st;
-        double t0 = now_s();
+        double t0 = tk_now();
         outcome out0;
         gait_spec cs0; /* the start's model (with --co-opt, its fields) */
         coopt_spec(&o.spec, &o.co, s.start, &cs0);
@@ -2910,7 +2894,7 @@ int main(int argc, char **argv)
         s.ref_gen = 0;
         s.best_eval = 1;
         memcpy(s.best_x, s.start, sizeof s.best_x);
-        s.elapsed = now_s() - t0;
+        s.elapsed = tk_now() - t0;
         printf("gen %4d  start objective %.10g  (%.2f s)  ", 0, s.best_f, s.elapsed);
         print_terms(&s.best_res);
         printf("\n");
@@ -2921,7 +2905,7 @@ int main(int argc, char **argv)
         write_checkpoint(&s, &o);
     }
     elapsed0 = s.elapsed;
-    t_session0 = now_s();
+    t_session0 = tk_now();
     nevals_session0 = s.nevals;
 
     for (;;) {
@@ -2968,16 +2952,16 @@ int main(int argc, char **argv)
         /* the session's wall-clock limit, between generations: the state
          * (and the checkpoint written after the last generation) is that
          * of a generation's end */
-        if (o.max_time > 0 && now_s() - t_start >= o.max_time) {
+        if (o.max_time > 0 && tk_now() - t_start >= o.max_time) {
             snprintf(stopbuf, sizeof stopbuf, "wall-clock limit reached (--max-time %g s: %.1f s in this "
-                     "session)%s", o.max_time, now_s() - t_start,
+                     "session)%s", o.max_time, tk_now() - t_start,
                      o.checkpoint ? "; --resume continues the search from its checkpoint, bit for bit"
                                   : "; no --checkpoint, so the search cannot be continued");
             stop = stopbuf;
             break;
         }
 
-        tg0 = now_s();
+        tg0 = tk_now();
         s.gen++;
 
         /* ---- sample lambda candidates (main thread; fixed order): the
@@ -3138,7 +3122,7 @@ int main(int argc, char **argv)
         if (flags & CMAES_NOCONV) fprintf(stderr, "%s: warning: Jacobi eigensolver did not converge\n", prog);
 
         /* ---- report */
-        tg = now_s();
+        tg = tk_now();
         s.elapsed = elapsed0 + (tg - t_session0);
         rate = lambda / fmax(tg - tg0, 1e-9);
         {

@@ -116,21 +116,6 @@ typedef struct options {
     const char *recipe[MAX_COND];
 } options;
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int parse_double(const char *s, double *out)
-{
-    char *end;
-    errno = 0;
-    *out = strtod(s, &end);
-    return end == s || *end != '\0' || errno == ERANGE || !isfinite(*out) ? -1 : 0;
-}
-
 /* The plantarflexor deficits of c's model against model.md's, of SOL and
  * GAS each: weakness = the F_max loss, contracture = the l_opt shortening
  * (or, for a muscle that keeps l_opt, its l_slack shortening), in %. A
@@ -292,14 +277,14 @@ static int add_extra(condition *c, const char *arg)
         return -1;
     }
     snprintf(c->name, sizeof c->name, "%s", f[0]);
-    if (parse_double(f[1], &c->incline_deg) || parse_double(f[2], &c->load)) {
+    if (tk_number(f[1], &c->incline_deg) || tk_number(f[2], &c->load)) {
         fprintf(stderr, "results: %s: incline and load must be numbers\n", c->name);
         return -1;
     }
     gait_env_default(&c->env);
     c->env.incline = c->incline_deg / GC_RAD2DEG;
     c->env.load = c->load;
-    if (target && parse_double(target, &c->env.target_speed)) {
+    if (target && tk_number(target, &c->env.target_speed)) {
         fprintf(stderr, "results: %s: the target speed must be a number\n", c->name);
         return -1;
     }
@@ -425,7 +410,7 @@ static void summarise(condition *c, const gc_recorder *r)
 static int evaluate(condition *c, const options *o)
 {
     gc_recorder *r = calloc(1, sizeof *r);
-    double t0 = now_s();
+    double t0 = tk_now();
     int st;
     if (!r) return -1;
     if (o->have_duration) c->env.duration = o->duration;
@@ -437,7 +422,7 @@ static int evaluate(condition *c, const options *o)
         free(r);
         return -1;
     }
-    c->wall = now_s() - t0;
+    c->wall = tk_now() - t0;
     c->evaluated = 1;
     c->walks = c->res.end_reason == GAIT_END_TIME;
     c->nonalternating = r->nonalternating;
@@ -832,7 +817,7 @@ static int recipe_matches(const condition *c, const char *dir)
         v = strtok_r(NULL, " \t\r\n", &save);
         if (!v) break;
         if (!strcmp(tok, "--model")) model = v;
-        else if (parse_double(v, !strcmp(tok, "--incline") ? &incline
+        else if (tk_number(v, !strcmp(tok, "--incline") ? &incline
                               : !strcmp(tok, "--load") ? &load : &speed)) st = -1;
     }
     if (st || fabs(incline - c->incline_deg) > 1e-9 || fabs(load - c->load) > 1e-9 ||
@@ -2007,7 +1992,7 @@ static int note_placeholder(const char *p, size_t len, const condition *c, int n
         }
         memcpy(tmp, r, rl);
         tmp[rl] = '\0';
-        if (parse_double(tmp, &ref)) {
+        if (tk_number(tmp, &ref)) {
             refc = note_condition(c, n, r, rl);
             if (!refc) {
                 snprintf(buf, cap, "{{%.*s}}: no condition or number '%s'", (int)len, p, tmp);
@@ -2112,7 +2097,7 @@ static int split_tabs(char *line, char **field, int cap)
 static void stab_cell(FILE *f, const char *text, int dec, double scale)
 {
     double v;
-    if (parse_double(text, &v)) {
+    if (tk_number(text, &v)) {
         fprintf(f, " n/a |");
         return;
     }
@@ -2589,7 +2574,7 @@ static int parse_args(int argc, char **argv, options *o, condition *c, int *n)
                 o->recipe[o->nrecipe++] = v;
             }
             else if (!strcmp(a, "--duration")) {
-                if (parse_double(argv[++i], &o->duration) || !(o->duration > 0.0)) {
+                if (tk_number(argv[++i], &o->duration) || !(o->duration > 0.0)) {
                     fprintf(stderr, "results: --duration: need a positive number\n");
                     return -1;
                 }
@@ -2802,7 +2787,7 @@ int main(int argc, char **argv)
     options o;
     condition *c = calloc(MAX_COND, sizeof *c);
     int n = 0, i, st, bad = 0;
-    double t0 = now_s();
+    double t0 = tk_now();
     if (!c) return 1;
     st = parse_args(argc, argv, &o, c, &n);
     if (st) {
@@ -2840,7 +2825,7 @@ int main(int argc, char **argv)
                    end_text(&c[i], e, sizeof e), c[i].res.speed, c[i].s.strides, c[i].wall);
     }
     if (o.ensemble) {
-        double t1 = now_s();
+        double t1 = tk_now();
         int searches = 0;
         for (i = 0; i < n; i++) {
             if (!c[i].evaluated) continue;
@@ -2848,11 +2833,11 @@ int main(int argc, char **argv)
             searches += c[i].sp_n;
         }
         if (!o.quiet) printf("the spread: %d searches of %s read (%.1f s)\n", searches, o.ensemble,
-                             now_s() - t1);
+                             tk_now() - t1);
     }
     set_body_phrase(c, n);
     if (write_all(&o, c, n)) bad = 3; /* a file error before a failed condition */
-    if (!o.quiet) printf("%d conditions in %.1f s\n", n, now_s() - t0);
+    if (!o.quiet) printf("%d conditions in %.1f s\n", n, tk_now() - t0);
     free(c);
     return bad;
 }

@@ -23,6 +23,8 @@
  * the gait did not walk its duration, 2 bad command line, 3 a file
  * unreadable or invalid, 5 out of memory.
  */
+#define _POSIX_C_SOURCE 200809L /* toolkit.h: its clock */
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -31,13 +33,6 @@
 #include "gait.h"
 #include "env_error.h"
 #include "toolkit.h"
-
-static int number(const char *s, double *v)
-{
-    char *end;
-    *v = strtod(s, &end);
-    return end != s && *end == '\0' && isfinite(*v);
-}
 
 int main(int argc, char **argv)
 {
@@ -92,7 +87,7 @@ int main(int argc, char **argv)
             pfile = argv[i];
         } else if (!strcmp(a, "--incline") || !strcmp(a, "--load") || !strcmp(a, "--duration")) {
             double v;
-            if (!number(argv[++i], &v)) {
+            if (tk_number(argv[++i], &v)) {
                 fprintf(stderr, "swing: %s: not a number: %s\n", a, argv[i]);
                 return 2;
             }

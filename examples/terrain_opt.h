@@ -71,14 +71,10 @@ static int terrain_option(FILE *err, const char *prefix, const char *val, gait_t
         free(text);
         return st == GAIT_OK ? 0 : 3;
     }
-    {
-        const char *s;
-        for (s = val; *s; s++)
-            if (s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
-                fprintf(err, "%s: --terrain %s: a hexadecimal number; numbers on the command line are "
-                        "decimal\n", prefix, val);
-                return 2;
-            }
+    if (tk_has_hex(val)) {
+        fprintf(err, "%s: --terrain %s: a hexadecimal number; numbers on the command line are "
+                "decimal\n", prefix, val);
+        return 2;
     }
     if (gait_terrain_set(t, val, &why) != GAIT_OK) {
         fprintf(err, "%s: --terrain %s: %s\n", prefix, val, why ? why : "not a terrain");

@@ -1,8 +1,10 @@
 /*
  * toolkit.h - what every tool needs, written once (style.md, "The tools":
- * Lua's lauxlib, Box2D's shared/): reading a whole file. Used by
- * examples/gait.c, optimize.c, walk.c, results.c, exo.c, swing.c (and the
- * headers they include: terrain_opt.h, gait_study.h, results_experiments.h).
+ * Lua's lauxlib, Box2D's shared/): reading a whole file, reading a number
+ * from the command line, a clock. Used by examples/gait.c, optimize.c,
+ * walk.c, results.c, exo.c, swing.c, bench.c (and the headers they include:
+ * terrain_opt.h, gait_study.h, results_experiments.h). The including file
+ * defines _POSIX_C_SOURCE 200809L before its first #include (the clock).
  * Header-only, every function static inline (a tool that leaves one unused
  * gets no warning), C99 against libc; tool-side code (it allocates), never
  * part of the library. Each tool keeps its own messages: these functions
@@ -11,10 +13,49 @@
 #ifndef GAIT_TOOLKIT_H
 #define GAIT_TOOLKIT_H
 
+#if !defined(_POSIX_C_SOURCE) || _POSIX_C_SOURCE < 199309L
+#error "toolkit.h: define _POSIX_C_SOURCE 200809L before the first #include (tk_now's clock)"
+/* 1 if s holds a hexadecimal number (0x... or 0X..., which strtod reads):
+ * numbers on the command line are decimal, so that a tool can refuse
+ * --load 0x10 rather than take it for 16 kg. */
+static inline int tk_has_hex(const char *s)
+{
+    for (; *s; s++)
+        if (s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) return 1;
+    return 0;
+}
+
+/* The number s, as strtod reads it (in the C locale: no tool calls
+ * setlocale), all of s (leading white space allowed, nothing after), finite
+ * and inside a double's range: strtod's ERANGE (an overflow, or an underflow
+ * to zero or a subnormal) is refused. Hexadecimal is read: a tool that wants
+ * decimal only asks tk_has_hex first. Returns 0, or -1; *v holds strtod's
+ * value either way (for a message). */
+static inline int tk_number(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    *v = strtod(s, &end);
+    return end == s || *end != '\0' || errno == ERANGE || !isfinite(*v) ? -1 : 0;
+}
+
+/* Seconds on the monotonic clock, from an arbitrary origin: for elapsed
+ * wall time (differences), never for a date. */
+static inline double tk_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+#endif
+
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #define TK_DASH_STDIN 1 /* tk_read_file: "-" is standard input (else a file named "-") */
 
@@ -59,6 +100,39 @@ static inline char *tk_read_file(const char *path, int flags, size_t *len)
     buf[n] = '\0';
     if (len) *len = n;
     return buf;
+}
+
+/* 1 if s holds a hexadecimal number (0x... or 0X..., which strtod reads):
+ * numbers on the command line are decimal, so that a tool can refuse
+ * --load 0x10 rather than take it for 16 kg. */
+static inline int tk_has_hex(const char *s)
+{
+    for (; *s; s++)
+        if (s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) return 1;
+    return 0;
+}
+
+/* The number s, as strtod reads it (in the C locale: no tool calls
+ * setlocale), all of s (leading white space allowed, nothing after), finite
+ * and inside a double's range: strtod's ERANGE (an overflow, or an underflow
+ * to zero or a subnormal) is refused. Hexadecimal is read: a tool that wants
+ * decimal only asks tk_has_hex first. Returns 0, or -1; *v holds strtod's
+ * value either way (for a message). */
+static inline int tk_number(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    *v = strtod(s, &end);
+    return end == s || *end != '\0' || errno == ERANGE || !isfinite(*v) ? -1 : 0;
+}
+
+/* Seconds on the monotonic clock, from an arbitrary origin: for elapsed
+ * wall time (differences), never for a date. */
+static inline double tk_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 #endif

@@ -189,17 +189,12 @@ static void usage(FILE *out)
 
 static int parse_number(const char *opt, const char *s, double *out)
 {
-    char *end;
-    const char *h;
-    for (h = s; *h; h++) /* decimal only: --load 0x10 is not 16 kg */
-        if (h[0] == '0' && (h[1] == 'x' || h[1] == 'X')) {
-            fprintf(stderr, "%s: %s %s: a hexadecimal number; numbers on the command line are "
-                    "decimal\n", prog, opt, s);
-            return -1;
-        }
-    errno = 0;
-    *out = strtod(s, &end);
-    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(*out)) {
+    if (tk_has_hex(s)) { /* decimal only: --load 0x10 is not 16 kg */
+        fprintf(stderr, "%s: %s %s: a hexadecimal number; numbers on the command line are "
+                "decimal\n", prog, opt, s);
+        return -1;
+    }
+    if (tk_number(s, out)) {
         fprintf(stderr, "%s: %s: not a finite number: '%s'\n", prog, opt, s);
         return -1;
     }
@@ -1139,13 +1134,6 @@ static int write_timing_svg(const char *path, const gc_recorder *r, const valida
 
 /* ==================================================================== main */
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* Returns 0, EXIT_USAGE (a bad option or environment) or EXIT_FILE (a
  * --terrain file that cannot be read or parsed); message printed. */
 static int make_env(const options *o, gait_env *env)
@@ -1166,14 +1154,14 @@ static int make_env(const options *o, gait_env *env)
 static int simulate(const double *params, const gait_env *env, const gait_spec *spec,
                     gc_recorder *rec, gait_result *res, double *wall)
 {
-    double t0 = now_s();
+    double t0 = tk_now();
     int st;
     if (gc_simulate(params, env, spec, rec, res, &st)) {
         if (st) fprintf(stderr, "%s: gait_sim_init: %s\n", prog, gait_status_string(st));
         else fprintf(stderr, "%s: out of memory\n", prog);
         return st ? EXIT_USAGE : EXIT_NOMEM;
     }
-    *wall = now_s() - t0;
+    *wall = tk_now() - t0;
     return 0;
 }
 
