@@ -9,8 +9,9 @@
  * The incline is shown in degrees, as the tools' --incline takes it. And
  * the same for a model file (model_error): its parse error with the line and
  * the reason, or its first field out of range with the range. Header only
- * (static functions), for examples/gait.c, walk.c, optimize.c, results.c,
- * swing.c.
+ * (static inline functions: a tool that leaves one unused gets no warning),
+ * for examples/gait.c, walk.c, optimize.c, results.c, swing.c and
+ * toolkit.h's loaders (so every tool that includes toolkit.h).
  */
 #ifndef GAIT_ENV_ERROR_H
 #define GAIT_ENV_ERROR_H
@@ -23,7 +24,7 @@
 /* Writes the value of a gait_env field, by name, into buf ("?" for a name
  * not in the table: tests/test_envmsg.c checks that every field of the
  * library's table, src/env_fields.def, is in it). */
-static void env_error_value(const gait_env *env, const char *field, char *buf, size_t cap)
+static inline void env_error_value(const gait_env *env, const char *field, char *buf, size_t cap)
 {
     static const struct {
         const char *name;
@@ -67,7 +68,7 @@ static void env_error_value(const gait_env *env, const char *field, char *buf, s
 
 /* If env is invalid, prints "PREFIX: invalid environment: FIELD = VALUE is
  * outside RANGE" to f and returns 1; returns 0 for a valid env. */
-static int env_error(FILE *f, const char *prefix, const gait_env *env)
+static inline int env_error(FILE *f, const char *prefix, const gait_env *env)
 {
     const char *range = NULL, *field = gait_env_invalid(env, &range);
     char value[64];
@@ -109,8 +110,8 @@ static int env_error(FILE *f, const char *prefix, const gait_env *env)
  * empty pipe: gait presets --show nope | gait eval --params -), so the tools
  * refuse it: prints "PREFIX: PATH: empty ..." and returns 1 if text is such
  * an input (is_model: a model file, else a parameter file), 0 otherwise. */
-static int input_empty(FILE *f, const char *prefix, const char *path, const char *text, size_t len,
-                       int is_model)
+static inline int input_empty(FILE *f, const char *prefix, const char *path, const char *text, size_t len,
+                              int is_model)
 {
     size_t i = 0;
     while (i < len) {
@@ -127,7 +128,7 @@ static int input_empty(FILE *f, const char *prefix, const char *path, const char
 
 /* The word [s, e) for a message: at most 40 bytes, a byte that is not
  * printable ASCII as \xNN. */
-static const char *input_show(const char *s, const char *e, char *buf, size_t cap)
+static inline const char *input_show(const char *s, const char *e, char *buf, size_t cap)
 {
     size_t n = 0;
     int k;
@@ -144,11 +145,11 @@ static const char *input_show(const char *s, const char *e, char *buf, size_t ca
     return buf;
 }
 
-static int input_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+static inline int input_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
 /* The words of line `line` (1-based) of text as the parsers split it: w[0]
  * the name, w[1] the value, w[2] what follows (to a '#'), each [start, end). */
-static void input_words(const char *text, size_t len, int line, const char *w[3][2])
+static inline void input_words(const char *text, size_t len, int line, const char *w[3][2])
 {
     const char *s = text, *end = text + len, *e;
     int k;
@@ -175,8 +176,8 @@ static void input_words(const char *text, size_t len, int line, const char *w[3]
  * "PREFIX: PATH:LINE: " and the library's reason why (gait_params_parse_why,
  * gait_spec_parse: static texts) with the word it is about quoted; hint
  * follows an unknown name (where the names are listed). */
-static void input_error(FILE *f, const char *prefix, const char *path, const char *text, size_t len,
-                        int line, const char *why, const char *hint)
+static inline void input_error(FILE *f, const char *prefix, const char *path, const char *text, size_t len,
+                               int line, const char *why, const char *hint)
 {
     const char *w[3][2];
     char a[200];
@@ -198,7 +199,7 @@ static void input_error(FILE *f, const char *prefix, const char *path, const cha
 }
 
 /* The last line of text whose name is field (0 if none). */
-static int input_field_line(const char *text, size_t len, const char *field)
+static inline int input_field_line(const char *text, size_t len, const char *field)
 {
     const char *w[3][2];
     int line, lines = 1, found = 0;
@@ -217,8 +218,8 @@ static int input_field_line(const char *text, size_t len, const char *field)
  * file, input_empty), "PREFIX: PATH:
  * model field F out of range (allowed: R)" and returns 2 for a field out of
  * range (the tools' exit codes, docs/cli.md); 0 for a good model. */
-static int model_error(FILE *f, const char *prefix, const char *path, const char *text, size_t len,
-                       gait_spec *sp)
+static inline int model_error(FILE *f, const char *prefix, const char *path, const char *text, size_t len,
+                              gait_spec *sp)
 {
     int line = 0, st;
     const char *why = NULL, *field, *range = NULL;

@@ -131,25 +131,9 @@ static void progress_cb(void *ctx, double t, double duration)
  * word of a parse error). */
 static int load_params(const char *verb, const char *path, double *p)
 {
-    size_t len;
-    int line = 0, st;
-    const char *why = NULL;
-    char prefix[64], *text = tk_read_file(path, TK_DASH_STDIN, &len);
-    if (!text) {
-        fprintf(stderr, "%s %s: cannot read %s: %s\n", prog, verb, path, strerror(errno));
-        return EXIT_FILE;
-    }
+    char prefix[64];
     snprintf(prefix, sizeof prefix, "%s %s", prog, verb);
-    if (input_empty(stderr, prefix, path, text, len, 0)) {
-        free(text);
-        return EXIT_FILE;
-    }
-    st = gait_params_parse_why(text, len, p, &line, &why);
-    if (st != GAIT_OK)
-        input_error(stderr, prefix, path, text, len, line, why,
-                    "(gait presets --show level lists them)");
-    free(text);
-    return st == GAIT_OK ? 0 : EXIT_FILE;
+    return tk_load_params(prefix, path, TK_DASH_STDIN, p);
 }
 
 static const char *end_name(int reason)
@@ -374,19 +358,10 @@ static int load_model(const char *verb, const char *path, gait_spec *sp)
 /* load_model over the model already in *sp (a preset's). */
 static int load_model_over(const char *verb, const char *path, gait_spec *sp)
 {
-    size_t len;
-    int st;
-    char prefix[64], *text;
+    char prefix[64];
     if (!path) return 0;
-    text = tk_read_file(path, TK_DASH_STDIN, &len);
-    if (!text) {
-        fprintf(stderr, "%s %s: cannot read %s: %s\n", prog, verb, path, strerror(errno));
-        return EXIT_FILE;
-    }
     snprintf(prefix, sizeof prefix, "%s %s", prog, verb);
-    st = model_error(stderr, prefix, path, text, len, sp);
-    free(text);
-    return st == 3 ? EXIT_FILE : st == 2 ? EXIT_USAGE : 0;
+    return tk_load_model(prefix, path, TK_DASH_STDIN, sp);
 }
 
 /* 1 if the options of g set the gait_env field key through --env KEY=... */

@@ -257,15 +257,7 @@ static int add_extra(condition *c, const char *arg)
     gait_spec_default(&c->spec);
     snprintf(c->model, sizeof c->model, "model.md");
     if (f[4] && f[4][0]) {
-        size_t len;
-        char *text = tk_read_file(f[4], 0, &len);
-        if (!text) {
-            fprintf(stderr, "results: cannot read %s: %s\n", f[4], strerror(errno));
-            return -1;
-        }
-        st = model_error(stderr, "results", f[4], text, len, &c->spec);
-        free(text);
-        if (st) return -1;
+        if (tk_load_model("results", f[4], 0, &c->spec)) return -1;
         c->has_model = 1;
         snprintf(c->model, sizeof c->model, "%s", f[4]);
     }

@@ -1,7 +1,8 @@
 /*
  * toolkit.h - what every tool needs, written once (style.md, "The tools":
  * Lua's lauxlib, Box2D's shared/): reading a whole file, reading a number
- * from the command line, a clock. Used by examples/gait.c, optimize.c,
+ * from the command line, a clock, loading a parameter or a model file (with
+ * env_error.h's messages). Used by examples/gait.c, optimize.c,
  * walk.c, results.c, exo.c, swing.c, bench.c (and the headers they include:
  * terrain_opt.h, gait_study.h, results_experiments.h). The including file
  * defines _POSIX_C_SOURCE 200809L before its first #include (the clock).
@@ -48,6 +49,53 @@ static inline double tk_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* Reads the parameter file path ("-": standard input, with TK_DASH_STDIN)
+ * over p (names it does not set keep their values). Returns 0, or 3 (the
+ * tools' file error, docs/cli.md) with the message printed after "PREFIX: ":
+ * "cannot read PATH: REASON", an input with no "name value" line
+ * (input_empty), or a parse error with its line, reason and word
+ * (input_error). */
+static inline int tk_load_params(const char *prefix, const char *path, int flags, double *p)
+{
+    size_t len;
+    int line = 0, st;
+    const char *why = NULL;
+    char *text = tk_read_file(path, flags, &len);
+    if (!text) {
+        fprintf(stderr, "%s: cannot read %s: %s\n", prefix, path, strerror(errno));
+        return 3;
+    }
+    if (input_empty(stderr, prefix, path, text, len, 0)) {
+        free(text);
+        return 3;
+    }
+    st = gait_params_parse_why(text, len, p, &line, &why);
+    if (st != GAIT_OK) /* the reason with the word it is about */
+        input_error(stderr, prefix, path, text, len, line, why ? why : gait_status_string(st),
+                    "(gait presets --show level lists them)");
+    free(text);
+    return st == GAIT_OK ? 0 : 3;
+}
+
+/* Reads the model file path (flags as tk_load_params) over *sp (fields it
+ * does not set keep their values) and checks it (model_error). Returns 0,
+ * 3 (unreadable: "PREFIX: cannot read PATH: REASON"; empty; a parse error)
+ * or 2 (a field out of range, named with its range: the usage error);
+ * message printed. */
+static inline int tk_load_model(const char *prefix, const char *path, int flags, gait_spec *sp)
+{
+    size_t len;
+    int st;
+    char *text = tk_read_file(path, flags, &len);
+    if (!text) {
+        fprintf(stderr, "%s: cannot read %s: %s\n", prefix, path, strerror(errno));
+        return 3;
+    }
+    st = model_error(stderr, prefix, path, text, len, sp);
+    free(text);
+    return st;
+}
+
 #endif
 
 #include <errno.h>
@@ -56,6 +104,8 @@ static inline double tk_now(void)
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include "gait.h"
+#include "env_error.h"
 
 #define TK_DASH_STDIN 1 /* tk_read_file: "-" is standard input (else a file named "-") */
 
@@ -133,6 +183,53 @@ static inline double tk_now(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Reads the parameter file path ("-": standard input, with TK_DASH_STDIN)
+ * over p (names it does not set keep their values). Returns 0, or 3 (the
+ * tools' file error, docs/cli.md) with the message printed after "PREFIX: ":
+ * "cannot read PATH: REASON", an input with no "name value" line
+ * (input_empty), or a parse error with its line, reason and word
+ * (input_error). */
+static inline int tk_load_params(const char *prefix, const char *path, int flags, double *p)
+{
+    size_t len;
+    int line = 0, st;
+    const char *why = NULL;
+    char *text = tk_read_file(path, flags, &len);
+    if (!text) {
+        fprintf(stderr, "%s: cannot read %s: %s\n", prefix, path, strerror(errno));
+        return 3;
+    }
+    if (input_empty(stderr, prefix, path, text, len, 0)) {
+        free(text);
+        return 3;
+    }
+    st = gait_params_parse_why(text, len, p, &line, &why);
+    if (st != GAIT_OK) /* the reason with the word it is about */
+        input_error(stderr, prefix, path, text, len, line, why ? why : gait_status_string(st),
+                    "(gait presets --show level lists them)");
+    free(text);
+    return st == GAIT_OK ? 0 : 3;
+}
+
+/* Reads the model file path (flags as tk_load_params) over *sp (fields it
+ * does not set keep their values) and checks it (model_error). Returns 0,
+ * 3 (unreadable: "PREFIX: cannot read PATH: REASON"; empty; a parse error)
+ * or 2 (a field out of range, named with its range: the usage error);
+ * message printed. */
+static inline int tk_load_model(const char *prefix, const char *path, int flags, gait_spec *sp)
+{
+    size_t len;
+    int st;
+    char *text = tk_read_file(path, flags, &len);
+    if (!text) {
+        fprintf(stderr, "%s: cannot read %s: %s\n", prefix, path, strerror(errno));
+        return 3;
+    }
+    st = model_error(stderr, prefix, path, text, len, sp);
+    free(text);
+    return st;
 }
 
 #endif

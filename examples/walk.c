@@ -290,20 +290,11 @@ static int parse_args(int argc, char **argv, options *o)
  * EXIT_USAGE (a field out of range, named with its range). */
 static int load_model(const options *o, gait_spec *sp, int *has)
 {
-    char *text;
-    size_t len;
     int st;
     gait_spec_default(sp);
     *has = 0;
     if (!o->model_file) return 0;
-    text = tk_read_file(o->model_file, 0, &len);
-    if (!text) {
-        fprintf(stderr, "%s: cannot read %s: %s\n", prog, o->model_file, strerror(errno));
-        return EXIT_FILE;
-    }
-    st = model_error(stderr, prog, o->model_file, text, len, sp);
-    free(text);
-    if (st) return st == 3 ? EXIT_FILE : EXIT_USAGE;
+    if ((st = tk_load_model(prog, o->model_file, 0, sp)) != 0) return st;
     *has = 1;
     return 0;
 }
@@ -312,27 +303,8 @@ static int load_model(const options *o, gait_spec *sp, int *has)
  * (unreadable, or a parse error: its line, the reason and the line's text). */
 static int load_params(const options *o, double *p)
 {
-    char *text;
-    size_t len;
-    int line = 0, st;
-    const char *why = NULL;
     gait_params_default(p);
-    if (!o->params_file) return 0;
-    text = tk_read_file(o->params_file, 0, &len);
-    if (!text) {
-        fprintf(stderr, "%s: cannot read %s: %s\n", prog, o->params_file, strerror(errno));
-        return EXIT_FILE;
-    }
-    if (input_empty(stderr, prog, o->params_file, text, len, 0)) {
-        free(text);
-        return EXIT_FILE;
-    }
-    st = gait_params_parse_why(text, len, p, &line, &why);
-    if (st != GAIT_OK) /* the reason with the word it is about (env_error.h) */
-        input_error(stderr, prog, o->params_file, text, len, line, why ? why : gait_status_string(st),
-                    "(gait presets --show level lists them)");
-    free(text);
-    return st == GAIT_OK ? 0 : EXIT_FILE;
+    return o->params_file ? tk_load_params(prog, o->params_file, 0, p) : 0;
 }
 
 /* ============================================================= validation */
