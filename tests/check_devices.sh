@@ -9,17 +9,9 @@
 # controller alone for a fixed device (--model) reports the device's run,
 # which gait eval of the same model repeats to the bit; gait eval reports a
 # device's power (text and JSON). Run by `make test`.
-set -u
-build=${1:-build}
-gait="$build/gait"
-opt="$build/optimize"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-passes=0
-
 suite=check_devices
-. "$(dirname "$0")/cli_harness.sh" # check, expect
+. "$(dirname "$0")/cli_harness.sh" # build, gait, tmp, the counters; check, expect, finish
+opt="$build/optimize"
 
 check "model --show" 0 "$gait" model --show
 for f in 'exo_phase_peak 0' 'exo_phase_peak_time 50' 'exo_phase_rise 25' 'exo_phase_fall 10' \
@@ -79,5 +71,4 @@ expect "no device line without a device" "! grep -q '^device' '$tmp/out'"
 check "gait eval --json: the device's power" 0 "$gait" eval --model "$tmp/dev.txt" --duration 2 --json
 expect "JSON device_power_pos_w > 0" "grep -q '\"device_power_pos_w\": [1-9]\|\"device_power_pos_w\": 0\.[0-9]*[1-9]' '$tmp/out'"
 
-echo "check_devices: $passes passed, $fails failed"
-[ $fails -eq 0 ]
+finish

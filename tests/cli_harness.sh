@@ -1,9 +1,21 @@
-# cli_harness.sh - check and expect for the shell tests of the tools
-# (tests/test_cli.sh, tests/test_study.sh), sourced after the test has set
-# suite (its name in FAIL lines), tmp (a scratch directory), fails and passes.
+# cli_harness.sh - what the shell tests of the tools share (tests/test_cli.sh,
+# test_study.sh, test_compare.sh, test_terrain_cli.sh, check_devices.sh),
+# sourced once the test has set suite (its name in FAIL lines and the summary):
+#   build  the test's first argument (default build), gait  $build/gait,
+#   tmp    a scratch directory, removed on exit, fails, passes  the counters;
 #   check DESCRIPTION EXPECTED-EXIT COMMAND...  runs COMMAND (stdout in
 #       $tmp/out, stderr in $tmp/err) and counts it passed if its exit is the one expected
 #   expect DESCRIPTION SHELL-CONDITION          counts it passed if the condition holds
+#   finish  the last line of a test: prints "SUITE: N passed, N failed" and
+#       returns 0 if none failed (the test's exit status)
+set -u
+build=${1:-build}
+gait="$build/gait"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+passes=0
+
 check() {
     what=$1 want=$2
     shift 2
@@ -23,4 +35,9 @@ expect() {
         fails=$((fails + 1))
         echo "FAIL $suite: $1: $2"
     fi
+}
+
+finish() {
+    echo "$suite: $passes passed, $fails failed"
+    [ "$fails" -eq 0 ]
 }

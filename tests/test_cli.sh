@@ -5,16 +5,8 @@
 # optimize),
 # eval's objective bits against `presets --eval`, the files of `simulate`, and
 # `optimize` / `report` running the built helpers. Run by `make test`.
-set -u
-build=${1:-build}
-gait="$build/gait"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-passes=0
-
 suite=test_cli
-. "$(dirname "$0")/cli_harness.sh" # check, expect
+. "$(dirname "$0")/cli_harness.sh" # build, gait, tmp, the counters; check, expect, finish
 
 # help and usage
 check "gait --help" 0 "$gait" --help
@@ -550,5 +542,4 @@ if [ -x "$build/run_tests" ]; then
     expect "the locale suite runs checks or says it skipped" "grep -Eq '^suite locale  *([1-9][0-9]* passed, 0 failed|skipped: .)' '$tmp/out'"
 fi
 
-echo "test_cli: $passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

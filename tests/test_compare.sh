@@ -8,16 +8,8 @@
 # point checked before anything runs, and --reoptimise with a tiny budget
 # (population 4, 2 generations, 1 s). Run by `make test`, from the top of the
 # source tree (it reads docs/runs/ and docs/models/).
-set -u
-build=${1:-build}
-gait="$build/gait"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-passes=0
-
 suite=test_compare
-. "$(dirname "$0")/cli_harness.sh" # check, expect
+. "$(dirname "$0")/cli_harness.sh" # build, gait, tmp, the counters; check, expect, finish
 
 # ev FILE KEY: a top-level number of a gait eval --json object
 ev() { sed -n "s/.*\"$2\": \([-0-9.eE+]*\)[,}].*/\1/p" "$1" | head -1; }
@@ -292,5 +284,4 @@ export GAIT_OPTIMIZE
 check "sweep --reoptimise without the optimiser: 127" 127 "$gait" sweep --duration 1 --env-field load 0:1:2 --reoptimise 1 --pop 4
 unset GAIT_OPTIMIZE
 
-echo "test_compare: $passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

@@ -4,16 +4,8 @@
 # names the muscles a model changes (a soleus-only weakness is not
 # "SOL+GAS") and divides by the model's body mass, eval's figures per kg are
 # of the model's body. Run by `make test`.
-set -u
-build=${1:-build}
-gait="$build/gait"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-passes=0
-
 suite=test_study
-. "$(dirname "$0")/cli_harness.sh" # check, expect
+. "$(dirname "$0")/cli_harness.sh" # build, gait, tmp, the counters; check, expect, finish
 
 "$gait" presets --show weak60 >"$tmp/weak60.txt"
 # model version 1's foot (the presets' own models carry it), then the deficits
@@ -194,5 +186,4 @@ check "eval --params weak60's vector --model its model" 0 "$gait" eval --params 
     --model "$tmp/weak60_model.txt" --duration 1
 expect "no note with a model" "! grep -q 'note:' '$tmp/err'"
 
-echo "test_study: $passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

@@ -7,16 +7,8 @@
 # draws the profile; optimize stores the terrain in its checkpoint and keeps
 # it on --resume (and in its reproduce line), report and optimize check a
 # terrain before running their helper; gait robustness, short. Run by `make test`.
-set -u
-build=${1:-build}
-gait="$build/gait"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-passes=0
-
 suite=test_terrain_cli
-. "$(dirname "$0")/cli_harness.sh" # check, expect
+. "$(dirname "$0")/cli_harness.sh" # build, gait, tmp, the counters; check, expect, finish
 
 obj() { sed -n 's/^objective *\([^ ]*\) .*/\1/p' "$tmp/out"; }
 
@@ -111,5 +103,4 @@ check "robustness refuses --terrain" 2 "$gait" robustness --terrain flat
 check "robustness: a bad --seeds" 2 "$gait" robustness --seeds 17
 check "robustness of a gait that falls" 1 "$gait" robustness --quick --incline 12
 
-echo "$suite: $passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish
