@@ -8,94 +8,15 @@
  * defines _POSIX_C_SOURCE 200809L before its first #include (the clock).
  * Header-only, every function static inline (a tool that leaves one unused
  * gets no warning), C99 against libc; tool-side code (it allocates), never
- * part of the library. Each tool keeps its own messages: these functions
- * print nothing and leave the wording to the caller.
+ * part of the library. The reader, the number and the clock print nothing:
+ * each tool keeps its own messages; the loaders print the messages the tools
+ * share ("PREFIX: ..." on stderr).
  */
 #ifndef GAIT_TOOLKIT_H
 #define GAIT_TOOLKIT_H
 
 #if !defined(_POSIX_C_SOURCE) || _POSIX_C_SOURCE < 199309L
 #error "toolkit.h: define _POSIX_C_SOURCE 200809L before the first #include (tk_now's clock)"
-/* 1 if s holds a hexadecimal number (0x... or 0X..., which strtod reads):
- * numbers on the command line are decimal, so that a tool can refuse
- * --load 0x10 rather than take it for 16 kg. */
-static inline int tk_has_hex(const char *s)
-{
-    for (; *s; s++)
-        if (s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) return 1;
-    return 0;
-}
-
-/* The number s, as strtod reads it (in the C locale: no tool calls
- * setlocale), all of s (leading white space allowed, nothing after), finite
- * and inside a double's range: strtod's ERANGE (an overflow, or an underflow
- * to zero or a subnormal) is refused. Hexadecimal is read: a tool that wants
- * decimal only asks tk_has_hex first. Returns 0, or -1; *v holds strtod's
- * value either way (for a message). */
-static inline int tk_number(const char *s, double *v)
-{
-    char *end;
-    errno = 0;
-    *v = strtod(s, &end);
-    return end == s || *end != '\0' || errno == ERANGE || !isfinite(*v) ? -1 : 0;
-}
-
-/* Seconds on the monotonic clock, from an arbitrary origin: for elapsed
- * wall time (differences), never for a date. */
-static inline double tk_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* Reads the parameter file path ("-": standard input, with TK_DASH_STDIN)
- * over p (names it does not set keep their values). Returns 0, or 3 (the
- * tools' file error, docs/cli.md) with the message printed after "PREFIX: ":
- * "cannot read PATH: REASON", an input with no "name value" line
- * (input_empty), or a parse error with its line, reason and word
- * (input_error). */
-static inline int tk_load_params(const char *prefix, const char *path, int flags, double *p)
-{
-    size_t len;
-    int line = 0, st;
-    const char *why = NULL;
-    char *text = tk_read_file(path, flags, &len);
-    if (!text) {
-        fprintf(stderr, "%s: cannot read %s: %s\n", prefix, path, strerror(errno));
-        return 3;
-    }
-    if (input_empty(stderr, prefix, path, text, len, 0)) {
-        free(text);
-        return 3;
-    }
-    st = gait_params_parse_why(text, len, p, &line, &why);
-    if (st != GAIT_OK) /* the reason with the word it is about */
-        input_error(stderr, prefix, path, text, len, line, why ? why : gait_status_string(st),
-                    "(gait presets --show level lists them)");
-    free(text);
-    return st == GAIT_OK ? 0 : 3;
-}
-
-/* Reads the model file path (flags as tk_load_params) over *sp (fields it
- * does not set keep their values) and checks it (model_error). Returns 0,
- * 3 (unreadable: "PREFIX: cannot read PATH: REASON"; empty; a parse error)
- * or 2 (a field out of range, named with its range: the usage error);
- * message printed. */
-static inline int tk_load_model(const char *prefix, const char *path, int flags, gait_spec *sp)
-{
-    size_t len;
-    int st;
-    char *text = tk_read_file(path, flags, &len);
-    if (!text) {
-        fprintf(stderr, "%s: cannot read %s: %s\n", prefix, path, strerror(errno));
-        return 3;
-    }
-    st = model_error(stderr, prefix, path, text, len, sp);
-    free(text);
-    return st;
-}
-
 #endif
 
 #include <errno.h>
