@@ -41,6 +41,7 @@
 #include "emg_onoff.h"
 #include "dorn2015_reported.h"
 #include "outfile.h"
+#include "toolkit.h"
 
 #define BASAL_W_PER_KG 1.51  /* model.md sec. 10, per kg of the body (no load) */
 #define MAX_COND 64
@@ -114,56 +115,6 @@ typedef struct options {
     int nrecipe;                  /* --recipe COND=RECIPE pairs */
     const char *recipe[MAX_COND];
 } options;
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* Reads a whole file into a malloc'd, NUL-terminated buffer; NULL on failure. */
-static char *read_file(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    char *buf = NULL;
-    size_t n = 0, cap = 0;
-    if (!f) return NULL;
-    for (;;) {
-        size_t got;
-        if (n + 1 >= cap) {
-            char *nb;
-            cap = cap ? 2 * cap : 4096;
-            nb = realloc(buf, cap);
-            if (!nb) {
-                free(buf);
-                fclose(f);
-                return NULL;
-            }
-            buf = nb;
-        }
-        got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0) break;
-    }
-    if (ferror(f)) {
-        free(buf);
-        fclose(f);
-        return NULL;
-    }
-    fclose(f);
-    buf[n] = '\0';
-    if (len) *len = n;
-    return buf;
-}
-
-static int parse_double(const char *s, double *out)
-{
-    char *end;
-    errno = 0;
-    *out = strtod(s, &end);
-    return end == s || *end != '\0' || errno == ERANGE || !isfinite(*out) ? -1 : 0;
-}
 
 /* The plantarflexor deficits of c's model against model.md's, of SOL and
  * GAS each: weakness = the F_max loss, contracture = the l_opt shortening
@@ -306,15 +257,7 @@ static int add_extra(condition *c, const char *arg)
     gait_spec_default(&c->spec);
     snprintf(c->model, sizeof c->model, "model.md");
     if (f[4] && f[4][0]) {
-        size_t len;
-        char *text = read_file(f[4], &len);
-        if (!text) {
-            fprintf(stderr, "results: cannot read %s: %s\n", f[4], strerror(errno));
-            return -1;
-        }
-        st = model_error(stderr, "results", f[4], text, len, &c->spec);
-        free(text);
-        if (st) return -1;
+        if (tk_load_model("results", f[4], 0, &c->spec)) return -1;
         c->has_model = 1;
         snprintf(c->model, sizeof c->model, "%s", f[4]);
     }
@@ -326,14 +269,14 @@ static int add_extra(condition *c, const char *arg)
         return -1;
     }
     snprintf(c->name, sizeof c->name, "%s", f[0]);
-    if (parse_double(f[1], &c->incline_deg) || parse_double(f[2], &c->load)) {
+    if (tk_number(f[1], &c->incline_deg) || tk_number(f[2], &c->load)) {
         fprintf(stderr, "results: %s: incline and load must be numbers\n", c->name);
         return -1;
     }
     gait_env_default(&c->env);
     c->env.incline = c->incline_deg / GC_RAD2DEG;
     c->env.load = c->load;
-    if (target && parse_double(target, &c->env.target_speed)) {
+    if (target && tk_number(target, &c->env.target_speed)) {
         fprintf(stderr, "results: %s: the target speed must be a number\n", c->name);
         return -1;
     }
@@ -345,7 +288,7 @@ static int add_extra(condition *c, const char *arg)
     gait_params_default(c->params);
     if (f[3][0]) {
         size_t len;
-        char *text = read_file(f[3], &len);
+        char *text = tk_read_file(f[3], 0, &len);
         if (!text) {
             fprintf(stderr, "results: %s: cannot read %s: %s\n", c->name, f[3], strerror(errno));
             return -1;
@@ -459,7 +402,7 @@ static void summarise(condition *c, const gc_recorder *r)
 static int evaluate(condition *c, const options *o)
 {
     gc_recorder *r = calloc(1, sizeof *r);
-    double t0 = now_s();
+    double t0 = tk_now();
     int st;
     if (!r) return -1;
     if (o->have_duration) c->env.duration = o->duration;
@@ -471,7 +414,7 @@ static int evaluate(condition *c, const options *o)
         free(r);
         return -1;
     }
-    c->wall = now_s() - t0;
+    c->wall = tk_now() - t0;
     c->evaluated = 1;
     c->walks = c->res.end_reason == GAIT_END_TIME;
     c->nonalternating = r->nonalternating;
@@ -854,7 +797,7 @@ static int recipe_matches(const condition *c, const char *dir)
     gait_env_default(&e);
     speed = e.target_speed;
     if (snprintf(path, sizeof path, "%s/%s.recipe", dir, c->recipe) >= (int)sizeof path ||
-        !(text = read_file(path, &len))) {
+        !(text = tk_read_file(path, 0, &len))) {
         fprintf(stderr, "results: %s: no recipe %s/%s.recipe\n", c->name, dir, c->recipe);
         return -1;
     }
@@ -866,7 +809,7 @@ static int recipe_matches(const condition *c, const char *dir)
         v = strtok_r(NULL, " \t\r\n", &save);
         if (!v) break;
         if (!strcmp(tok, "--model")) model = v;
-        else if (parse_double(v, !strcmp(tok, "--incline") ? &incline
+        else if (tk_number(v, !strcmp(tok, "--incline") ? &incline
                               : !strcmp(tok, "--load") ? &load : &speed)) st = -1;
     }
     if (st || fabs(incline - c->incline_deg) > 1e-9 || fabs(load - c->load) > 1e-9 ||
@@ -885,7 +828,7 @@ static int recipe_matches(const condition *c, const char *dir)
         gait_spec_default(spec);
         if (model) {
             size_t ml;
-            char *mt = read_file(model, &ml);
+            char *mt = tk_read_file(model, 0, &ml);
             if (!mt || gait_spec_parse(mt, ml, spec, &line, NULL) != GAIT_OK) {
                 fprintf(stderr, "results: %s: recipe %s: cannot read its model %s\n", c->name,
                         path, model);
@@ -969,7 +912,7 @@ static int spread_gather(condition *c, const char *dir, const options *o)
         size_t len, sl = strlen(c->sp_seeds);
         int line = 0, st, same, k;
         if (snprintf(path, sizeof path, "%s/%s", dir, names[i]) >= (int)sizeof path ||
-            !(text = read_file(path, &len))) {
+            !(text = tk_read_file(path, 0, &len))) {
             fprintf(stderr, "results: %s: cannot read %s/%s\n", c->name, dir, names[i]);
             bad = 1;
             break;
@@ -2041,7 +1984,7 @@ static int note_placeholder(const char *p, size_t len, const condition *c, int n
         }
         memcpy(tmp, r, rl);
         tmp[rl] = '\0';
-        if (parse_double(tmp, &ref)) {
+        if (tk_number(tmp, &ref)) {
             refc = note_condition(c, n, r, rl);
             if (!refc) {
                 snprintf(buf, cap, "{{%.*s}}: no condition or number '%s'", (int)len, p, tmp);
@@ -2087,7 +2030,7 @@ static int note_placeholder(const char *p, size_t len, const condition *c, int n
 static int copy_notes(FILE *out, const char *path, const condition *c, int n, const series *ls)
 {
     size_t len, i = 0;
-    char *text = read_file(path, &len);
+    char *text = tk_read_file(path, 0, &len);
     int bad = 0, line = 1;
     if (!text) {
         fprintf(stderr, "results: cannot read %s: %s\n", path, strerror(errno));
@@ -2146,7 +2089,7 @@ static int split_tabs(char *line, char **field, int cap)
 static void stab_cell(FILE *f, const char *text, int dec, double scale)
 {
     double v;
-    if (parse_double(text, &v)) {
+    if (tk_number(text, &v)) {
         fprintf(f, " n/a |");
         return;
     }
@@ -2166,7 +2109,7 @@ static void stab_cell(FILE *f, const char *text, int dec, double scale)
 static int write_stability(FILE *f, const char *path, const condition *c, int n)
 {
     size_t len;
-    char *text = read_file(path, &len), *line, *next, *field[32];
+    char *text = tk_read_file(path, 0, &len), *line, *next, *field[32];
     int col[9], k, nf, row = 0, bad = 0, lineno = 1;
     if (!text) {
         if (errno == ENOENT) return 1;
@@ -2249,7 +2192,7 @@ static int write_stability(FILE *f, const char *path, const condition *c, int n)
 static int write_exo(FILE *f, const char *path)
 {
     size_t len;
-    char *text = read_file(path, &len), *line;
+    char *text = tk_read_file(path, 0, &len), *line;
     double pct = NAN;
     if (!text) {
         fprintf(stderr, "results: cannot read %s: %s\n", path, strerror(errno));
@@ -2623,7 +2566,7 @@ static int parse_args(int argc, char **argv, options *o, condition *c, int *n)
                 o->recipe[o->nrecipe++] = v;
             }
             else if (!strcmp(a, "--duration")) {
-                if (parse_double(argv[++i], &o->duration) || !(o->duration > 0.0)) {
+                if (tk_number(argv[++i], &o->duration) || !(o->duration > 0.0)) {
                     fprintf(stderr, "results: --duration: need a positive number\n");
                     return -1;
                 }
@@ -2837,7 +2780,7 @@ int main(int argc, char **argv)
     options o;
     condition *c = calloc(MAX_COND, sizeof *c);
     int n = 0, i, st, bad = 0;
-    double t0 = now_s();
+    double t0 = tk_now();
     if (!c) return 1;
     st = parse_args(argc, argv, &o, c, &n);
     if (st) {
@@ -2875,7 +2818,7 @@ int main(int argc, char **argv)
                    end_text(&c[i], e, sizeof e), c[i].res.speed, c[i].s.strides, c[i].wall);
     }
     if (o.ensemble) {
-        double t1 = now_s();
+        double t1 = tk_now();
         int searches = 0;
         for (i = 0; i < n; i++) {
             if (!c[i].evaluated) continue;
@@ -2883,11 +2826,11 @@ int main(int argc, char **argv)
             searches += c[i].sp_n;
         }
         if (!o.quiet) printf("the spread: %d searches of %s read (%.1f s)\n", searches, o.ensemble,
-                             now_s() - t1);
+                             tk_now() - t1);
     }
     set_body_phrase(c, n);
     if (write_all(&o, c, n)) bad = 3; /* a file error before a failed condition */
-    if (!o.quiet) printf("%d conditions in %.1f s\n", n, now_s() - t0);
+    if (!o.quiet) printf("%d conditions in %.1f s\n", n, tk_now() - t0);
     free(c);
     return bad;
 }

@@ -23,6 +23,8 @@
  * the gait did not walk its duration, 2 bad command line, 3 a file
  * unreadable or invalid, 5 out of memory.
  */
+#define _POSIX_C_SOURCE 200809L /* toolkit.h: its clock */
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -30,34 +32,7 @@
 
 #include "gait.h"
 #include "env_error.h"
-
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    char *buf;
-    long n;
-    if (!f) return NULL;
-    if (fseek(f, 0, SEEK_END) != 0 || (n = ftell(f)) < 0 || fseek(f, 0, SEEK_SET) != 0) {
-        fclose(f);
-        return NULL;
-    }
-    buf = malloc((size_t)n + 1);
-    if (buf && fread(buf, 1, (size_t)n, f) != (size_t)n) {
-        free(buf);
-        buf = NULL;
-    }
-    fclose(f);
-    if (buf) buf[n] = '\0';
-    *len = (size_t)n;
-    return buf;
-}
-
-static int number(const char *s, double *v)
-{
-    char *end;
-    *v = strtod(s, &end);
-    return end != s && *end == '\0' && isfinite(*v);
-}
+#include "toolkit.h"
 
 int main(int argc, char **argv)
 {
@@ -87,7 +62,7 @@ int main(int argc, char **argv)
             size_t len;
             int line = 0;
             const char *why = NULL;
-            char *text = slurp(argv[++i], &len);
+            char *text = tk_read_file(argv[++i], 0, &len);
             if (!text) {
                 fprintf(stderr, "swing: cannot read %s\n", argv[i]);
                 return 3;
@@ -112,7 +87,7 @@ int main(int argc, char **argv)
             pfile = argv[i];
         } else if (!strcmp(a, "--incline") || !strcmp(a, "--load") || !strcmp(a, "--duration")) {
             double v;
-            if (!number(argv[++i], &v)) {
+            if (tk_number(argv[++i], &v)) {
                 fprintf(stderr, "swing: %s: not a number: %s\n", a, argv[i]);
                 return 2;
             }

@@ -46,6 +46,7 @@
 #include "emg_onoff.h"
 #include "outfile.h"
 #include "terrain_opt.h"
+#include "toolkit.h"
 
 /* The name messages start with: "walk" run by itself, or what the gait front
  * end passes in $GAIT_PROGNAME (the verb as the user typed it, e.g. "gait
@@ -188,17 +189,12 @@ static void usage(FILE *out)
 
 static int parse_number(const char *opt, const char *s, double *out)
 {
-    char *end;
-    const char *h;
-    for (h = s; *h; h++) /* decimal only: --load 0x10 is not 16 kg */
-        if (h[0] == '0' && (h[1] == 'x' || h[1] == 'X')) {
-            fprintf(stderr, "%s: %s %s: a hexadecimal number; numbers on the command line are "
-                    "decimal\n", prog, opt, s);
-            return -1;
-        }
-    errno = 0;
-    *out = strtod(s, &end);
-    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(*out)) {
+    if (tk_has_hex(s)) { /* decimal only: --load 0x10 is not 16 kg */
+        fprintf(stderr, "%s: %s %s: a hexadecimal number; numbers on the command line are "
+                "decimal\n", prog, opt, s);
+        return -1;
+    }
+    if (tk_number(s, out)) {
         fprintf(stderr, "%s: %s: not a finite number: '%s'\n", prog, opt, s);
         return -1;
     }
@@ -282,35 +278,6 @@ static int parse_args(int argc, char **argv, options *o)
     return 0;
 }
 
-/* Reads a whole file into a malloc'd buffer; returns NULL on failure. */
-static char *read_file(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    char *buf = NULL;
-    size_t n = 0, cap = 0;
-    if (!f) return NULL;
-    for (;;) {
-        size_t got;
-        if (n == cap) {
-            char *nb;
-            cap = cap ? 2 * cap : 4096;
-            nb = realloc(buf, cap);
-            if (!nb) break;
-            buf = nb;
-        }
-        got = fread(buf + n, 1, cap - n, f);
-        n += got;
-        if (got == 0) break;
-    }
-    if (ferror(f) || n > cap || !buf) {
-        free(buf);
-        buf = NULL;
-    }
-    fclose(f);
-    *len = n;
-    return buf;
-}
-
 /* The exit codes, the table of docs/cli.md (the gait tool's). */
 #define EXIT_FELL 1
 #define EXIT_USAGE 2
@@ -323,20 +290,11 @@ static char *read_file(const char *path, size_t *len)
  * EXIT_USAGE (a field out of range, named with its range). */
 static int load_model(const options *o, gait_spec *sp, int *has)
 {
-    char *text;
-    size_t len;
     int st;
     gait_spec_default(sp);
     *has = 0;
     if (!o->model_file) return 0;
-    text = read_file(o->model_file, &len);
-    if (!text) {
-        fprintf(stderr, "%s: cannot read %s: %s\n", prog, o->model_file, strerror(errno));
-        return EXIT_FILE;
-    }
-    st = model_error(stderr, prog, o->model_file, text, len, sp);
-    free(text);
-    if (st) return st == 3 ? EXIT_FILE : EXIT_USAGE;
+    if ((st = tk_load_model(prog, o->model_file, 0, sp)) != 0) return st;
     *has = 1;
     return 0;
 }
@@ -345,27 +303,8 @@ static int load_model(const options *o, gait_spec *sp, int *has)
  * (unreadable, or a parse error: its line, the reason and the line's text). */
 static int load_params(const options *o, double *p)
 {
-    char *text;
-    size_t len;
-    int line = 0, st;
-    const char *why = NULL;
     gait_params_default(p);
-    if (!o->params_file) return 0;
-    text = read_file(o->params_file, &len);
-    if (!text) {
-        fprintf(stderr, "%s: cannot read %s: %s\n", prog, o->params_file, strerror(errno));
-        return EXIT_FILE;
-    }
-    if (input_empty(stderr, prog, o->params_file, text, len, 0)) {
-        free(text);
-        return EXIT_FILE;
-    }
-    st = gait_params_parse_why(text, len, p, &line, &why);
-    if (st != GAIT_OK) /* the reason with the word it is about (env_error.h) */
-        input_error(stderr, prog, o->params_file, text, len, line, why ? why : gait_status_string(st),
-                    "(gait presets --show level lists them)");
-    free(text);
-    return st == GAIT_OK ? 0 : EXIT_FILE;
+    return o->params_file ? tk_load_params(prog, o->params_file, 0, p) : 0;
 }
 
 /* ============================================================= validation */
@@ -1167,13 +1106,6 @@ static int write_timing_svg(const char *path, const gc_recorder *r, const valida
 
 /* ==================================================================== main */
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* Returns 0, EXIT_USAGE (a bad option or environment) or EXIT_FILE (a
  * --terrain file that cannot be read or parsed); message printed. */
 static int make_env(const options *o, gait_env *env)
@@ -1194,14 +1126,14 @@ static int make_env(const options *o, gait_env *env)
 static int simulate(const double *params, const gait_env *env, const gait_spec *spec,
                     gc_recorder *rec, gait_result *res, double *wall)
 {
-    double t0 = now_s();
+    double t0 = tk_now();
     int st;
     if (gc_simulate(params, env, spec, rec, res, &st)) {
         if (st) fprintf(stderr, "%s: gait_sim_init: %s\n", prog, gait_status_string(st));
         else fprintf(stderr, "%s: out of memory\n", prog);
         return st ? EXIT_USAGE : EXIT_NOMEM;
     }
-    *wall = now_s() - t0;
+    *wall = tk_now() - t0;
     return 0;
 }
 
