@@ -741,6 +741,12 @@ typedef struct gait_env {
                             derivative re-evaluated with the new modes
                             (docs/stability.md); with RKC its 1 ms step cap
                             then no longer applies */
+    double device_off_t; /* s, in [0, 3600]; 0 (the default): never. From
+                            this time on every device (gait_spec's kinds and
+                            a gait_sim_set_device callback) puts no torque
+                            into the joints: a device that fails mid-walk
+                            (issue 31; docs/spec.md, "Devices"). 0 is the
+                            run of today, bit for bit */
     gait_terrain terrain;/* the ground's profile on the incline (above);
                             flat (zero-filled, the default) is the plane of
                             today, bit for bit. Contact uses it, and the

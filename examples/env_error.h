@@ -47,6 +47,7 @@ static void env_error_value(const gait_env *env, const char *field, char *buf, s
         {"push_start", offsetof(gait_env, push_start), 0},
         {"push_duration", offsetof(gait_env, push_duration), 0},
         {"locate_events", offsetof(gait_env, locate_events), 1},
+        {"device_off_t", offsetof(gait_env, device_off_t), 0},
     };
     size_t i;
     snprintf(buf, cap, "?");

@@ -590,6 +590,8 @@ static void print_env(FILE *f, const gait_env *env)
         fprintf(f, "; ");
         print_push(f, env);
     }
+    if (env->device_off_t > 0.0) /* the devices fail (docs/spec.md, "Devices") */
+        fprintf(f, "; devices off from %g s", env->device_off_t);
 }
 
 /* A push that cannot change the run is named, on stderr (the run goes on):

@@ -540,6 +540,11 @@ static void parse_args(int argc, char **argv, options *o)
             key[e - val] = '\0';
             st = gait_env_set(&o->env, key, e + 1);
             if (st != GAIT_OK) die("--env: cannot set '%s'", val);
+            /* a device that fails is a test of a gait (gait eval), not a
+             * search condition: the checkpoint and --verify do not carry it */
+            if (!strcmp(key, "device_off_t") && o->env.device_off_t != 0.0)
+                die("--env %s: the devices switched off mid-run is a test of a gait (gait eval --env "
+                    "device_off_t=T), not a search condition", val);
             if (!strcmp(key, "incline")) o->have_incline_deg = 0;
             o->search_given = 1;
         } else if (!strcmp(name, "--terrain")) {

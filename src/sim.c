@@ -39,13 +39,17 @@ static const double term_cap = 1e100;      /* bound on any accumulated term */
 /* ------------------------------------------------------- right-hand side */
 
 /* The devices' generalized forces (gait_spec's kinds, device.c, then the
- * caller's callback) into dev[GAIT_NQ]; 1 if there is any device. */
+ * caller's callback) into dev[GAIT_NQ]; 1 if there is any device. From
+ * env.device_off_t on (when it is set, > 0) there is none: every device has
+ * failed, its forces are 0 and so is its power (its events still run, so a
+ * kind's state goes on as its sensors would; nothing reads it). */
 static int device_forces(const gait_sim *s, const int mode[2], const double last_hs[2],
                          const gait_devstate *dst, double t, const double *q, const double *qd,
                          double dev[GAIT_NQ])
 {
     int any = gaitX_any(&s->model.spec);
     memset(dev, 0, sizeof(double) * GAIT_NQ);
+    if (s->env.device_off_t > 0.0 && t >= s->env.device_off_t) return 0;
     if (any) gaitX_forces(s, mode, last_hs, dst, t, q, dev);
     if (s->device) {
         gait_device_state ds;

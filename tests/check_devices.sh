@@ -8,7 +8,8 @@
 # or with LO >= HI, and an unknown --device-vars kind; a search of the
 # controller alone for a fixed device (--model) reports the device's run,
 # which gait eval of the same model repeats to the bit; gait eval reports a
-# device's power (text and JSON). Run by `make test`.
+# device's power (text and JSON); --env device_off_t switches every device
+# off mid-run (the same bits when past the end). Run by `make test`.
 set -u
 build=${1:-build}
 gait="$build/gait"
@@ -78,6 +79,23 @@ check "gait eval without a device" 0 "$gait" eval --duration 1
 expect "no device line without a device" "! grep -q '^device' '$tmp/out'"
 check "gait eval --json: the device's power" 0 "$gait" eval --model "$tmp/dev.txt" --duration 2 --json
 expect "JSON device_power_pos_w > 0" "grep -q '\"device_power_pos_w\": [1-9]\|\"device_power_pos_w\": 0\.[0-9]*[1-9]' '$tmp/out'"
+
+# the devices switched off mid-walk (gait_env.device_off_t): past the run's
+# end the same bits, set the header says so and the device's work stops;
+# refused out of range
+check "eval: devices off past the end" 0 "$gait" eval --model "$tmp/dev.txt" --duration 2 --env device_off_t=2.5
+r_late=$(sed -n 's/^objective  *\([^ ]*\) .*/\1/p' "$tmp/out")
+check "eval: the device on" 0 "$gait" eval --model "$tmp/dev.txt" --duration 2
+r_on=$(sed -n 's/^objective  *\([^ ]*\) .*/\1/p' "$tmp/out")
+w_on=$(sed -n 's/^device .* (about \([0-9.]*\) J of positive work).*/\1/p' "$tmp/out")
+expect "devices off past the end: the same objective ($r_late, $r_on)" "[ -n '$r_on' ] && [ '$r_late' = '$r_on' ]"
+check "eval: devices off at 1 s" 0 "$gait" eval --model "$tmp/dev.txt" --duration 2 --env device_off_t=1
+expect "the header names it" "grep -q 'devices off from 1 s' '$tmp/out'"
+w_off=$(sed -n 's/^device .* (about \([0-9.]*\) J of positive work).*/\1/p' "$tmp/out")
+expect "less positive work with the devices off from 1 s ($w_off < $w_on J)" "awk -v a='$w_off' -v b='$w_on' 'BEGIN { exit !(a + 0 < b + 0) }'"
+coerr "--env device_off_t" "not a search condition" --env device_off_t=5
+check "eval: devices off at -1 s refused" 2 "$gait" eval --duration 1 --env device_off_t=-1
+expect "the refusal names device_off_t" "grep -q 'device_off_t' '$tmp/err'"
 
 echo "check_devices: $passes passed, $fails failed"
 [ $fails -eq 0 ]

@@ -18,7 +18,12 @@
  *     output's), and never above the cap; the clutch engages at foot flat,
  *     releases after toe-off at zero force, and its work over each engaged-
  *     released cycle is 0 (integrated inside the steps from the dense
- *     output) while it takes in and gives back much more. */
+ *     output) while it takes in and gives back much more;
+ *   - the device failing mid-walk (gait_env.device_off_t): unset, or set past
+ *     the end of the run, the bits are unchanged (the golden objective); set,
+ *     the run is the same bits as without it up to h_max before it, and from it on every device's torque and power is exactly 0
+ *     (the built-in kinds and a caller's callback), while before it the
+ *     devices worked; a negative or NaN time is refused by name. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -351,6 +356,87 @@ static void test_clutch_run(void)
            "net work within %.2g of that\n", cycles, took, worst);
 }
 
+/* ------------------------------------------------ the device switched off */
+
+/* A caller's device for the failure test: 0.5 N m of plantarflexion on each
+ * ankle in stance. */
+static void off_callback(const gait_device_state *st, void *user, double *tau)
+{
+    int L;
+    (void)user;
+    for (L = 0; L < 2; L++)
+        if (st->mode[L] == GAIT_MODE_STANCE) tau[GAIT_Q_ANKLE_R + 3 * L] -= 0.5;
+}
+
+static void test_device_off(void)
+{
+    static gait_sim a, b;
+    gait_spec sp, none;
+    gait_env env, off;
+    gait_result r, r2;
+    double p[GAIT_NPARAM], t_off = 1.5, sum = 0.0, pos = 0.0;
+    long n_prev = 0;
+    int same_before = 0, diff_before = 0, zero_after = 0, bad_after = 0, on_before = 0, rhs_bad = 0, i;
+    const char *range = NULL;
+    gait_params_default(p);
+    gait_spec_default(&none);
+    gait_env_default(&env);
+    CHECK(env.device_off_t == 0.0);
+    /* refused by name */
+    off = env; off.device_off_t = -1.0;
+    CHECK(gait_env_check(&off) == GAIT_EINVAL && gait_env_invalid(&off, &range) &&
+          !strcmp(gait_env_invalid(&off, NULL), "device_off_t") && range && range[0]);
+    off = env; off.device_off_t = NAN;
+    CHECK(gait_env_check(&off) == GAIT_EINVAL && !strcmp(gait_env_invalid(&off, NULL), "device_off_t"));
+    CHECK(gait_env_set(&off, "device_off_t", "5") == GAIT_OK && off.device_off_t == 5.0);
+    /* unset, or past the run's end: the golden bits, with no device and with one */
+    off = env; off.device_off_t = 11.0;
+    CHECK(gait_eval_spec(p, &off, &none, &r) == GAIT_OK && r.objective == GOLDEN_DEFAULT_OBJECTIVE);
+    gait_spec_default(&sp);
+    sp.exo_phase_peak = 0.01, sp.exo_phase_peak_time = 53.0, sp.exo_emg_gain = 0.002;
+    sp.clutch_k = 1.0;
+    env.duration = 3.0;
+    off = env; off.device_off_t = 3.5;
+    CHECK(gait_eval_spec(p, &env, &sp, &r) == GAIT_OK && gait_eval_spec(p, &off, &sp, &r2) == GAIT_OK);
+    CHECK(r.objective == r2.objective && r.device_power == r2.device_power && r.device_power_pos != 0.0 &&
+          r.device_power_pos == r2.device_power_pos);
+    /* set: the devices work before t_off, and from it on put in nothing */
+    off = env; off.device_off_t = t_off;
+    CHECK(gait_sim_init_spec(&a, p, &off, &sp) == GAIT_OK);
+    CHECK(gait_sim_set_device(&a, off_callback, NULL) == GAIT_OK);
+    while (gait_sim_step(&a) == GAIT_OK) {
+        gaitE_eval_out o;
+        /* the samples of this step: all at or after t_off add exactly 0 */
+        if (a.nsample > n_prev) {
+            if ((double)n_prev / 100.0 >= t_off) {
+                if (a.dev_sum == sum && a.dev_pos_sum == pos) zero_after++;
+                else bad_after++;
+            }
+            n_prev = a.nsample;
+        }
+        sum = a.dev_sum, pos = a.dev_pos_sum; /* the sums as they were */
+        gaitE_rhs_eval(&a, a.ode.t, a.ode.y, &o);
+        if (a.ode.t >= t_off)
+            for (i = 0; i < GAIT_NQ; i++) rhs_bad += o.dev[i] != 0.0;
+        if (a.ode.t < t_off && a.dev_pos_sum > 0.0) on_before = 1;
+    }
+    CHECK(bad_after == 0 && zero_after > 50 && rhs_bad == 0 && on_before);
+    /* (this gait falls at 2.42 s, 0.9 s after its small devices fail) */
+    CHECK(a.ode.t > t_off + 0.5);
+    /* the same bits as the run without it up to h_max before t_off */
+    CHECK(gait_sim_init_spec(&a, p, &off, &sp) == GAIT_OK && gait_sim_init_spec(&b, p, &env, &sp) == GAIT_OK);
+    /* (a step, a rejected trial too, is at most h_max = 5 ms long: one that
+     * starts 10 ms before t_off never reaches it) */
+    while (b.ode.t < t_off - 0.01 && gait_sim_step(&a) == GAIT_OK && gait_sim_step(&b) == GAIT_OK) {
+        if (a.ode.t == b.ode.t && !memcmp(a.ode.y, b.ode.y, sizeof a.ode.y)) same_before++;
+        else diff_before++;
+    }
+    CHECK(diff_before == 0 && same_before > 100);
+    gait_sim_result(&a, &r);
+    printf("info: devices off from %.1f s: %d steps the same bits before, %d samples at 0 W after\n", t_off,
+           same_before, zero_after);
+}
+
 void test_device(void)
 {
     test_shapes();
@@ -359,4 +445,5 @@ void test_device(void)
     test_phase_run();
     test_emg_run();
     test_clutch_run();
+    test_device_off();
 }

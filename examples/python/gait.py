@@ -78,7 +78,8 @@ class Env(ctypes.Structure):
                 ("integrator", ctypes.c_long)] + \
                [(n, ctypes.c_double) for n in
                 ("push_fx", "push_fy", "push_start", "push_duration")] + \
-               [("locate_events", ctypes.c_long), ("terrain", Terrain)]
+               [("locate_events", ctypes.c_long), ("device_off_t", ctypes.c_double),
+                ("terrain", Terrain)]
 
 
 class Result(ctypes.Structure):
