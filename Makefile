@@ -15,6 +15,8 @@
 #                         (make model-study-check: the committed ones are current)
 #   make ensemble         docs/ensemble.md from the independent searches of docs/runs/ensemble/
 #                         (make ensemble-check: the committed page is current)
+#   make devices          docs/devices.md from the device protocol's runs of docs/runs/devices/
+#                         (make devices-check: the committed page is current)
 #   make web              the page build/web/gait.html (docs/web.md); make check-web
 #   make fuzz             libFuzzer targets (docs/hardening.md); make check-fuzz
 #                         (in make check): each for 10 s, skipped without libFuzzer
@@ -128,7 +130,7 @@ ARCHIVE_CHECK ?= 1
 .SUFFIXES:
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx check-stability stability \
-        check-valgrind check-bits run bench reproduce reproduce-beyond results results-check model-study model-study-check ensemble ensemble-check install \
+        check-valgrind check-bits run bench reproduce reproduce-beyond results results-check model-study model-study-check ensemble ensemble-check devices devices-check install \
         uninstall check-install stack-sizes clean FORCE help check-docs check-layers
 
 all: lib examples
@@ -210,6 +212,7 @@ check:
 	$(MAKE) results-check
 	$(MAKE) model-study-check
 	$(MAKE) ensemble-check
+	$(MAKE) devices-check
 	$(MAKE) check-stability
 
 # Every command line of the ```sh blocks of README.md, docs/cli.md,
@@ -377,6 +380,21 @@ ensemble-check: $(BUILD)/walk
 	sh examples/ensemble_table.sh $(BUILD) docs/runs/ensemble $(BUILD)/ensemble-check/ensemble.md
 	cmp $(BUILD)/ensemble-check/ensemble.md docs/ensemble.md
 	@echo "ensemble-check: docs/ensemble.md is up to date"
+
+# docs/devices.md (issue 31) from the device protocol's searches of
+# docs/runs/devices/ (docs/runs/devices/run_devices.sh runs them;
+# examples/devices_table.sh tabulates them: each verified best evaluated again
+# by build/gait eval --json with its model, and walked 120 s with the devices
+# switched off at 5 s; a condition without runs says "not run yet").
+devices: $(BUILD)/gait
+	sh examples/devices_table.sh $(BUILD) docs/runs/devices docs/devices.md
+
+# docs/devices.md regenerated under $(BUILD) and compared with the committed one.
+devices-check: $(BUILD)/gait
+	@mkdir -p $(BUILD)/devices-check
+	sh examples/devices_table.sh $(BUILD) docs/runs/devices $(BUILD)/devices-check/devices.md
+	cmp $(BUILD)/devices-check/devices.md docs/devices.md
+	@echo "devices-check: docs/devices.md is up to date"
 
 # Fails if docs/ is not what `make results` would write now (a stale page).
 results-check: $(BUILD)/results $(BUILD)/exo
@@ -563,6 +581,7 @@ EXAMPLE_SMOKE += sh tests/check_robust.sh $(BUILD);
 # the device kinds through the tools: fields, refusals, --co-opt's errors,
 # a search with a fixed device (issue 31)
 EXAMPLE_SMOKE += sh tests/check_devices.sh $(BUILD);
+EXAMPLE_SMOKE += sh tests/check_devices_table.sh $(BUILD);
 ifeq ($(findstring sanitize,$(XCFLAGS)),)
 EXAMPLE_SMOKE += sh tests/test_python.sh $(BUILD);
 test: $(LIB_SO)
