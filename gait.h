@@ -936,7 +936,7 @@ enum gait_clutch {
     GAIT_CLUTCH_ENGAGED        /* the spring acts */
 };
 
-/* A running simulation: everything that evolves, pointer-free (<!--gen:sizeof.gait_sim-->40,032<!--/gen--> B on
+/* A running simulation: everything that evolves, pointer-free (<!--gen:sizeof.gait_sim-->40,040<!--/gen--> B on
  * x86-64, filled in by make stack-sizes; copy it to branch a run). Fields are documented in src/gait_internal.h;
  * read them through the functions below. Only gait_sim_init makes a sim:
  * every other gait_sim_ function refuses one it did not initialise (a
