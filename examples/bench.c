@@ -1081,6 +1081,7 @@ static void time_dopri(int blocks, double *ns_attempt, double *ns_dense)
             gait_ode_dense(&ode, ode.t_prev + 1e-5 * (double)(k % 10), y);
             sink += y[k % NS];
         }
+        (void)sink; /* read: the stores must happen (clang: set but not used) */
         td[b] = 1e9 * (cpu_s() - c0) / 100000.0;
     }
     *ns_attempt = summarize(ta, blocks).med;

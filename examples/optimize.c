@@ -392,7 +392,7 @@ static void coopt_add_arg(coopt *co, const char *val)
 {
     char name[COOPT_NAME], *e;
     const char *c1 = strchr(val, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
-    double lo, hi;
+    double lo, hi = 0.0;
     if (!c1 || !c2 || (size_t)(c1 - val) >= sizeof name) die("bad --co-opt '%s' (need FIELD:LO:HI)", val);
     memcpy(name, val, (size_t)(c1 - val));
     name[c1 - val] = '\0';

@@ -951,9 +951,9 @@ static int spread_gather(condition *c, const char *dir, const options *o)
 static const char *spread_cell(const condition *c, int k, int dec, char *buf, size_t cap)
 {
     char v[32];
-    num(c, spread_value(c, k), dec, v, sizeof v);
-    if (c->sp_used < 2 || !usable(c)) snprintf(buf, cap, "%s", v);
-    else snprintf(buf, cap, "%s (%.*f-%.*f)", v, dec, c->sp_lo[k], dec, c->sp_hi[k]);
+    const char *t = num(c, spread_value(c, k), dec, v, sizeof v); /* v, or "n/a" (v not written) */
+    if (c->sp_used < 2 || !usable(c)) snprintf(buf, cap, "%s", t);
+    else snprintf(buf, cap, "%s (%.*f-%.*f)", t, dec, c->sp_lo[k], dec, c->sp_hi[k]);
     return buf;
 }
 

@@ -48,6 +48,13 @@ echo "$row" | awk -F'|' -v lo="$lo" -v hi="$hi" '
       if (r[1] == r[2]) fail("R range is empty")
     }
     END { exit bad }' || exit 1
+# a run too short for an analysed stride: every figure "n/a" (it once printed
+# whatever its buffers held)
+"$b/results" --quiet --no-presets --duration 1 --out "$t/out1" --ensemble "$e" "lvl:0:0:$c" > "$t/log" 2>&1 ||
+    fail "results --duration 1: $(cat "$t/log")"
+grep '^| lvl .*`lvl`' "$t/out1/results.md" | awk -F'|' '
+    { for (k = 7; k <= 15; k++) if ($k !~ /^ *n\/a *$/) { print "check_spread: FAIL: cell " k " of a run without strides: " $k; bad = 1 } n++ }
+    END { exit bad || n != 1 }' || fail "the spread row of a run without strides"
 # a recipe of another condition is refused with its reason
 printf '%s\n' "--start x --load 8" > "$e/lvl.recipe"
 if "$b/results" --quiet --no-presets --duration $D --out "$t/out2" --ensemble "$e" "lvl:0:0:$c" \
