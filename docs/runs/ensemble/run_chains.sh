@@ -4,7 +4,7 @@
 # condition continued from the previous one's shipped gait (the lowest verified
 # R among that condition's seeds; the first from the shipped level gait).
 # Run from the repository's top directory:
-#   nohup sh docs/runs/ensemble/run_chains.sh [loads|inclines|inclines_v1|deficits_v1|robust|queue_a|queue_b|extra ...] &
+#   nohup sh docs/runs/ensemble/run_chains.sh [loads|inclines|inclines_v1|deficits_v1|weaks|contracts|robust|queue_a|queue_b|extra ...] &
 # Two searches at a time (one core each); resumable (run it again).
 set -eu
 OPT=${OPTIMIZE:-build/optimize}
@@ -79,9 +79,11 @@ inclines_v1() {
 deficit_v1() {
     stage -j 1 "$1_v1s" 2951,2952 "docs/runs/v1/$1.txt" --model "docs/models/$1.txt"
 }
+weaks() { deficit_v1 weak40; deficit_v1 weak60; deficit_v1 weak80; }
+contracts() { deficit_v1 contract20; deficit_v1 contract40; deficit_v1 contract60; }
 deficits_v1() {
-    { deficit_v1 weak40; deficit_v1 weak60; deficit_v1 weak80; } &
-    { deficit_v1 contract20; deficit_v1 contract40; deficit_v1 contract60; } &
+    weaks &
+    contracts &
     wait
 }
 # A robust level gait (issue 32; docs/optimize.md, "Robust gaits"): the level
@@ -92,8 +94,12 @@ robust() {
 }
 # The two queues of the session that ran the version-2 inclines, the robust
 # gait and the deficits, one core each (docs/runs/ensemble/README.md)
-queue_a() { incline_v1 20; incline_v1 15; robust; deficit_v1 weak40; deficit_v1 weak60; deficit_v1 weak80; }
-queue_b() { incline_v1 10; incline_v1 5; deficit_v1 contract20; deficit_v1 contract40; deficit_v1 contract60; }
+# (queue_a was ended in its robust search and its place taken by incline5's
+# second seed, `sh examples/ensemble.sh -j 1 ... incline5_v1s 2942 -- OPTIONS`
+# with the options of incline5_v1s.recipe, beside queue_b's first; then
+# `run_chains.sh robust weaks`, the robust search resumed from its checkpoint)
+queue_a() { incline_v1 20; incline_v1 15; robust; weaks; }
+queue_b() { incline_v1 10; incline_v1 5; contracts; }
 # the third seed at the ends of the paper's trends (load32, incline10, incline20),
 # from the same starts as the condition's first two
 # (the first two resume and stop at once; two conditions at a time)
