@@ -5,6 +5,7 @@
 #   make check            -Werror rebuild, ASan+UBSan, header as C++, valgrind,
 #                         the fuzz targets briefly (check-fuzz),
 #                         results-check (docs/ and the README table current),
+#                         robustness-check (docs/robustness.md current),
 #                         same bits across compilers and platforms, installs
 #   make run              the main job: the shipped walking gait's summary
 #   make bench            speed, accuracy and memory figures
@@ -15,6 +16,9 @@
 #                         (make model-study-check: the committed ones are current)
 #   make ensemble         docs/ensemble.md from the independent searches of docs/runs/ensemble/
 #                         (make ensemble-check: the committed page is current)
+#   make robustness       docs/robustness.md: steps, rough ground, strength, pushes per gait,
+#                         measuring only the gaits whose cache key changed (docs/runs/robustness/;
+#                         make robustness-check, in make check: the page is current, no simulation)
 #   make web              the page build/web/gait.html (docs/web.md); make check-web
 #   make fuzz             libFuzzer targets (docs/hardening.md); make check-fuzz
 #                         (in make check): each for 10 s, skipped without libFuzzer
@@ -128,7 +132,7 @@ ARCHIVE_CHECK ?= 1
 .SUFFIXES:
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx check-stability stability \
-        check-valgrind check-bits run bench reproduce reproduce-beyond results results-check model-study model-study-check ensemble ensemble-check install \
+        check-valgrind check-bits run bench reproduce reproduce-beyond results results-check model-study model-study-check ensemble ensemble-check robustness robustness-check install \
         uninstall check-install stack-sizes clean FORCE help check-docs check-layers
 
 all: lib examples
@@ -210,6 +214,7 @@ check:
 	$(MAKE) results-check
 	$(MAKE) model-study-check
 	$(MAKE) ensemble-check
+	$(MAKE) robustness-check
 	$(MAKE) check-stability
 
 # Every command line of the ```sh blocks of README.md, docs/cli.md,
@@ -377,6 +382,27 @@ ensemble-check: $(BUILD)/walk
 	sh examples/ensemble_table.sh $(BUILD) docs/runs/ensemble $(BUILD)/ensemble-check/ensemble.md
 	cmp $(BUILD)/ensemble-check/ensemble.md docs/ensemble.md
 	@echo "ensemble-check: docs/ensemble.md is up to date"
+
+# docs/robustness.md (issue 32): gait robustness for every preset and the
+# gaits of ROBUSTNESS_GAITS ([NAME=]FILE[:MODEL]), with the metabolic power on
+# rough ground against the flat (examples/robustness_table.sh). Each gait's
+# runs are cached in docs/runs/robustness/NAME.json under a key of its vector,
+# model, environment and the options: only a gait whose key changed is measured
+# again (1-2 min of CPU each, two at a time). ROBUSTNESS_FLAGS=--force measures all.
+# level_v1.0: the level gait re-optimised for 1.0 m/s (model version 1), Voloshina's speed
+ROBUSTNESS_GAITS ?= level_v1.0=docs/runs/deficits/level_v1.0.verified.txt:docs/models/v1.txt
+ROBUSTNESS_TABLE = sh examples/robustness_table.sh --voloshina level_v1.0
+robustness: $(BUILD)/gait
+	$(ROBUSTNESS_TABLE) $(ROBUSTNESS_FLAGS) $(BUILD) docs/runs/robustness docs/robustness.md $(ROBUSTNESS_GAITS)
+
+# docs/robustness.md again from the cache alone (no simulation: every gait's
+# entry must have its current key) under $(BUILD), compared with the committed one.
+robustness-check: $(BUILD)/gait
+	@mkdir -p $(BUILD)/robustness-check
+	$(ROBUSTNESS_TABLE) --cached $(BUILD) docs/runs/robustness $(BUILD)/robustness-check/robustness.md \
+	    $(ROBUSTNESS_GAITS)
+	cmp $(BUILD)/robustness-check/robustness.md docs/robustness.md
+	@echo "robustness-check: docs/robustness.md is up to date"
 
 # Fails if docs/ is not what `make results` would write now (a stale page).
 results-check: $(BUILD)/results $(BUILD)/exo
@@ -560,6 +586,8 @@ EXAMPLE_SMOKE += sh tests/test_opensim.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_track.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_trace.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_robust.sh $(BUILD);
+# make robustness's page generator on one preset, short: its row against the tools, the cache
+EXAMPLE_SMOKE += sh tests/check_robustness_table.sh $(BUILD);
 # the device kinds through the tools: fields, refusals, --co-opt's errors,
 # a search with a fixed device (issue 31)
 EXAMPLE_SMOKE += sh tests/check_devices.sh $(BUILD);
