@@ -356,22 +356,26 @@ BEGIN { while ((getline l < rows) > 0) { split(l, c, "\t"); if (c[4] != "true") 
 $1 == g { k = $2; tot[k]++; amp[k] = $3; if ($7 == "time" && $12 > 0) { ok[k]++; sp[k] += $8; m[k] += $9 / $11; mb[k] += ($9 + $10) / $11 } }
 END {
     if (!have || !ok["0"]) { printf "(The Voloshina comparison names the gait %s, which is not on this page, fell on the flat or has no flat run.)\n", g; exit }
-    printf "%s Voloshina'"'"'s terrain varied by up to 2.5 cm; the largest rough",
-        2 * best < 0.025 ? "**The comparison is not possible yet.**" : "**The comparison.**"
-    printf " ground any gait on this page walks is a median A of %.4g mm over the seeds (%s; 2A = %.4g mm), and the", 1000 * best, bestg, 2000 * best
-    printf " largest A walked for any one seed %.4g mm (%s; 2A = %.4g mm): ", 1000 * top, topg, 2000 * top
-    if (top <= 0) printf "no gait here walks rough ground."
-    else if (2 * top < 0.025) printf "2.5 cm is beyond every gait here, %.2g times the largest.", 0.025 / (2 * top)
-    else printf "some gait walks 2.5 cm peak to peak, for some seeds."
     f0 = m["0"] / ok["0"]; fb = mb["0"] / ok["0"]
-    printf " The gait of the comparison, %s, walks the flat at %.3f m/s over the analysed strides (Voloshina: 1.0 m/s)", g, sp["0"] / ok["0"]
-    printf " at %.3f W/kg (%.3f with basal), and rough ground up to A = %.4g mm (the smallest over %d seeds) and %.4g mm (their median).", f0, fb, 1000 * gmin, gseeds, 1000 * gmed
+    # 2.5 cm read as the peak to peak 2A (A = 12.5 mm), the more generous reading, and as A
+    printf "%s Voloshina'"'"'s terrain varied by up to 2.5 cm: peak to peak 2A = 25 mm on our ground (A = 12.5 mm),",
+        (2 * gmed < 0.025 ? "**The comparison at 2.5 cm is not possible yet.**" : "**The comparison.**")
+    printf " or A = 25 mm if read as the amplitude. The gait of the comparison, %s, walks the flat at %.3f m/s over", g, sp["0"] / ok["0"]
+    printf " the analysed strides (Voloshina: 1.0 m/s) at %.3f W/kg (%.3f with basal), and rough ground up to A = %.4g mm", f0, fb, 1000 * gmin
+    printf " (the smallest of its limits over %d seeds) and %.4g mm (their median; 2A = %.4g mm)", gseeds, 1000 * gmed, 2000 * gmed
+    if (2 * gmed < 0.025) printf ": 2.5 cm peak to peak is %.2g times its median limit.", 0.025 / (2 * gmed)
+    else printf "."
+    printf " Of all the gaits here, the largest median limit is A = %.4g mm (%s; 2A = %.4g mm)", 1000 * best, bestg, 2000 * best
+    printf " and the largest A walked for any one seed %.4g mm (%s; 2A = %.4g mm)", 1000 * top, topg, 2000 * top
+    if (2 * best < 0.025) printf ": 2.5 cm peak to peak is beyond the median limit of every gait on this page%s.",
+        (2 * top >= 0.025 ? " (single seeds of " topg " walk it)" : "")
+    else printf "."
     nf = split(fractions, fr, " ")
     for (j = 1; j <= nf; j++) {
         k = fr[j]; if (!(k in tot)) continue
         if (!ok[k]) { printf " At A = %.4g mm (%g %% of its median) none of the %d seeds walked the whole run.", 1000 * amp[k], 100 * k, tot[k]; continue }
-        printf " At A = %.4g mm (2A = %.4g mm, %g %% of its median; %d of %d seeds walked the whole run) its muscles'"'"' metabolic power over the strides is %+.1f %% against the flat (%.3f W/kg), %+.1f %% with basal (%.3f W/kg), at %.3f m/s.",
-            1000 * amp[k], 2000 * amp[k], 100 * k, ok[k], tot[k], 100 * (m[k] / ok[k] / f0 - 1), m[k] / ok[k],
+        printf " At A = %.4g mm (2A = %.4g mm, %g %% of its median; %d of %d seeds walked the whole run) the muscles'"'"' metabolic power of %s over the strides is %+.1f %% against the flat (%.3f W/kg), %+.1f %% with basal (%.3f W/kg), at %.3f m/s.",
+            1000 * amp[k], 2000 * amp[k], 100 * k, ok[k], tot[k], g, 100 * (m[k] / ok[k] / f0 - 1), m[k] / ok[k],
             100 * (mb[k] / ok[k] / fb - 1), mb[k] / ok[k], sp[k] / ok[k]
     }
     printf " Voloshina et al. 2013: +28 %% net metabolic power at 2.5 cm, 1.0 m/s.\n"
