@@ -5,6 +5,7 @@
 #   make check            -Werror rebuild, ASan+UBSan, header as C++, valgrind,
 #                         the fuzz targets briefly (check-fuzz),
 #                         results-check (docs/ and the README table current),
+#                         robustness-check (docs/robustness.md current),
 #                         same bits across compilers and platforms, installs
 #   make run              the main job: the shipped walking gait's summary
 #   make bench            speed, accuracy and memory figures
@@ -18,6 +19,9 @@
 #   make basins           the generated tables of docs/basins.md (issue 30; make basins-check)
 #   make devices          docs/devices.md from the device protocol's runs of docs/runs/devices/
 #                         (make devices-check: the committed page is current)
+#   make robustness       docs/robustness.md: steps, rough ground, strength, pushes per gait,
+#                         measuring only the gaits whose cache key changed (docs/runs/robustness/;
+#                         make robustness-check, in make check: the page is current, no simulation)
 #   make web              the page build/web/gait.html (docs/web.md); make check-web
 #   make fuzz             libFuzzer targets (docs/hardening.md); make check-fuzz
 #                         (in make check): each for 10 s, skipped without libFuzzer
@@ -131,7 +135,7 @@ ARCHIVE_CHECK ?= 1
 .SUFFIXES:
 .DELETE_ON_ERROR:
 .PHONY: all lib examples test check check-werror check-asan check-cxx check-stability stability \
-        check-valgrind check-bits run bench reproduce reproduce-beyond results results-check model-study model-study-check ensemble ensemble-check basins basins-check devices devices-check install \
+        check-valgrind check-bits run bench reproduce reproduce-beyond results results-check model-study model-study-check ensemble ensemble-check basins basins-check devices devices-check robustness robustness-check install \
         uninstall check-install stack-sizes clean FORCE help check-docs check-layers
 
 all: lib examples
@@ -215,6 +219,7 @@ check:
 	$(MAKE) ensemble-check
 	$(MAKE) basins-check
 	$(MAKE) devices-check
+	$(MAKE) robustness-check
 	$(MAKE) check-stability
 
 # Every command line of the ```sh blocks of README.md, docs/cli.md,
@@ -390,6 +395,7 @@ basins: $(BUILD)/walk $(BUILD)/gait
 
 basins-check: $(BUILD)/walk $(BUILD)/gait
 	sh examples/basins_page.sh $(BUILD) --check
+
 # docs/devices.md (issue 31) from the device protocol's searches of
 # docs/runs/devices/ (docs/runs/devices/run_devices.sh runs them;
 # examples/devices_table.sh tabulates them: each verified best evaluated again
@@ -404,6 +410,27 @@ devices-check: $(BUILD)/gait
 	sh examples/devices_table.sh $(BUILD) docs/runs/devices $(BUILD)/devices-check/devices.md
 	cmp $(BUILD)/devices-check/devices.md docs/devices.md
 	@echo "devices-check: docs/devices.md is up to date"
+
+# docs/robustness.md (issue 32): gait robustness for every preset and the
+# gaits of ROBUSTNESS_GAITS ([NAME=]FILE[:MODEL]), with the metabolic power on
+# rough ground against the flat (examples/robustness_table.sh). Each gait's
+# runs are cached in docs/runs/robustness/NAME.json under a key of its vector,
+# model, environment and the options: only a gait whose key changed is measured
+# again (1-2 min of CPU each, two at a time). ROBUSTNESS_FLAGS=--force measures all.
+# level_v1.0: the level gait re-optimised for 1.0 m/s (model version 1), Voloshina's speed
+ROBUSTNESS_GAITS ?= level_v1.0=docs/runs/deficits/level_v1.0.verified.txt:docs/models/v1.txt
+ROBUSTNESS_TABLE = sh examples/robustness_table.sh --voloshina level_v1.0
+robustness: $(BUILD)/gait
+	$(ROBUSTNESS_TABLE) $(ROBUSTNESS_FLAGS) $(BUILD) docs/runs/robustness docs/robustness.md $(ROBUSTNESS_GAITS)
+
+# docs/robustness.md again from the cache alone (no simulation: every gait's
+# entry must have its current key) under $(BUILD), compared with the committed one.
+robustness-check: $(BUILD)/gait
+	@mkdir -p $(BUILD)/robustness-check
+	$(ROBUSTNESS_TABLE) --cached $(BUILD) docs/runs/robustness $(BUILD)/robustness-check/robustness.md \
+	    $(ROBUSTNESS_GAITS)
+	cmp $(BUILD)/robustness-check/robustness.md docs/robustness.md
+	@echo "robustness-check: docs/robustness.md is up to date"
 
 # Fails if docs/ is not what `make results` would write now (a stale page).
 results-check: $(BUILD)/results $(BUILD)/exo
@@ -587,6 +614,8 @@ EXAMPLE_SMOKE += sh tests/test_opensim.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_track.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_trace.sh $(BUILD);
 EXAMPLE_SMOKE += sh tests/check_robust.sh $(BUILD);
+# make robustness's page generator on one preset, short: its row against the tools, the cache
+EXAMPLE_SMOKE += sh tests/check_robustness_table.sh $(BUILD);
 # the device kinds through the tools: fields, refusals, --co-opt's errors,
 # a search with a fixed device (issue 31)
 EXAMPLE_SMOKE += sh tests/check_devices.sh $(BUILD);
