@@ -98,9 +98,9 @@ static void set_prog(void)
 #define QD0_FIRST 65
 #define QD0_LAST 73
 #define CKPT_MAGIC "gait-optimize-checkpoint"
-#define CKPT_VERSION 12 /* 12: --robust; 11: --co-opt; 10: --track; 9: early rejection; 8: --verify-horizon by fresh runs; 7: --model;
+#define CKPT_VERSION 13 /* 13: a robust search verifies by its key; 12: --robust; 11: --co-opt; 10: --track; 9: early rejection; 8: --verify-horizon by fresh runs; 7: --model;
                           6: --horizon; 3: the integrator; 4: restarts (IPOP), the speed band; 5: --verify;
-                          1-11 are still read */
+                          1-12 are still read */
 #define COND_MAX 1e14  /* stop a run when the condition number of C exceeds this */
 
 /* ================================================================== options */
@@ -1503,6 +1503,9 @@ static int load_checkpoint(const char *path, options *o, state *s)
         o->rb.push = rd_d(&r);
         o->rb.fmax = rd_d(&r);
         if (!r.bad && (o->rb.k < 0 || o->rb.k > ROBUST_MAX || o->rb.k == 1)) rd_fail(&r, "robust");
+        /* version 12 ranked a robust search's verified bests by the
+           condition's objective alone: verified again by its key */
+        if (version == 12 && o->rb.k > 1 && s->ver_have) s->ver_recheck = 1;
     }
     if (version >= 9) {
         rd_key(&r, "reject");
@@ -2617,7 +2620,11 @@ static void verify_vec(const options *o, state *s, const double *x, long gen, lo
     vh = o->verify_horizon > 0 ? o->verify_horizon : o->horizon;
     {
         outcome out;
-        st = eval_horizon(x, &v, &cs, vh, NULL, NULL, &r, &out);
+        /* a robust search ranks its verified bests by its own key: the mean
+         * objective over its scenarios, here under the verifying integrator;
+         * the walk it must show is the condition's (scenario 0's) */
+        st = o->rb.k > 1 ? eval_robust(x, &v, &cs, vh, &o->rb, &r, &out)
+                         : eval_horizon(x, &v, &cs, vh, NULL, NULL, &r, &out);
         walked = out.walked;
     }
     s->ver_count++;
