@@ -2,20 +2,27 @@
  *
  * "level" is the shipped default (gait_params_default) at gait_env_default().
  * The experiment conditions of Dorn et al. (2015), loads on the level and
- * unloaded inclines, are optimised in a chain from it (docs/results.md); each
- * table is generated from an optimiser output file. */
+ * unloaded inclines, are optimised from it and from earlier gaits (docs/results.md);
+ * each table is generated from an optimiser output file. */
 
 #include <string.h>
 
 #include "gait_internal.h"
 
-/* incline20: the model's prediction, not the paper's condition (its speed is
- * below the paper's 1.45-1.55 m/s; docs/results.md): the speed range its
- * preset test checks, around the speed it walks at under gait_env_default. */
+/* incline15 and incline20 under model version 2: the model's predictions, not
+ * the paper's condition (their speeds are below the paper's 1.45-1.55 m/s;
+ * docs/results.md). The description gives the speed over the analysed strides
+ * (the paper's window, gait report); the range is what the preset test
+ * checks, around the whole run's speed under gait_env_default (1.432 and
+ * 1.098 m/s). */
+#define INCLINE15_DESCRIPTION \
+    "15 deg uphill, unloaded: the model's prediction, 1.37 m/s over the analysed strides (below the paper's 1.45)"
+#define INCLINE15_SPEED_LO 1.40
+#define INCLINE15_SPEED_HI 1.46
 #define INCLINE20_DESCRIPTION \
-    "20 deg uphill, unloaded: the model's prediction, 1.09 m/s (below the paper's 1.45)"
-#define INCLINE20_SPEED_LO 1.06
-#define INCLINE20_SPEED_HI 1.12
+    "20 deg uphill, unloaded: the model's prediction, 1.02 m/s over the analysed strides (below the paper's 1.45)"
+#define INCLINE20_SPEED_LO 1.07
+#define INCLINE20_SPEED_HI 1.13
 
 typedef struct {
     const char *name;
@@ -84,9 +91,10 @@ static const double contract60_params[GAIT_NPARAM] = {
 #define CONTRACT(sol, gas) V1 "mtu.SOL.lopt " sol "\nmtu.GAS.lopt " gas "\n"
 
 /* Chain order (docs/experiments.md): level -> load8 -> load16 -> load24 ->
- * load32, and level -> incline5 -> incline10 -> incline15 -> incline20, with
- * intermediate stages (7.5, 8.75, 12.5, ... deg) that are not presets; the
- * loads are 10, 20, 30, 40 % of the 80 kg body. */
+ * load32 under model version 2; the inclines under version 2 each from
+ * version 1's gait of that incline (version 1's chain level -> incline5 ->
+ * 7.5 -> 8.75 -> 10 -> 12.5 -> ... -> 20 deg; docs/runs/ensemble/README.md);
+ * the loads are 10, 20, 30, 40 % of the 80 kg body. */
 static const preset presets[] = {
     {"level", "level ground, unloaded (the shipped default)", 0.0, 0.0, level_params, 1.45, 1.55, NULL},
     {"load8", "level ground, 8 kg backpack (10 % of body mass)", 0.0, 8.0, load8_params, 1.45, 1.55,
@@ -97,12 +105,14 @@ static const preset presets[] = {
      NULL},
     {"load32", "level ground, 32 kg backpack (40 % of body mass)", 0.0, 32.0, load32_params, 1.45, 1.55,
      NULL},
-    {"incline5", "5 deg uphill, unloaded; model version 1", 5.0, 0.0, incline5_params, 1.45, 1.55, V1},
-    {"incline10", "10 deg uphill, unloaded; model version 1", 10.0, 0.0, incline10_params, 1.45, 1.55, V1},
-    {"incline15", "15 deg uphill, unloaded; model version 1", 15.0, 0.0, incline15_params, 1.45, 1.55, V1},
+    {"incline5", "5 deg uphill, unloaded", 5.0, 0.0, incline5_params, 1.45, 1.55, NULL},
+    {"incline10", "10 deg uphill, unloaded", 10.0, 0.0, incline10_params, 1.45, 1.55, NULL},
+    /* below the paper's band (issue 29): the fastest 15 deg climb found under version 2 */
+    {"incline15", INCLINE15_DESCRIPTION, 15.0, 0.0, incline15_params, INCLINE15_SPEED_LO, INCLINE15_SPEED_HI,
+     NULL},
     /* below the paper's band: the fastest climb the model sustains (issue 21) */
-    {"incline20", INCLINE20_DESCRIPTION "; model version 1", 20.0, 0.0, incline20_params, INCLINE20_SPEED_LO,
-     INCLINE20_SPEED_HI, V1},
+    {"incline20", INCLINE20_DESCRIPTION, 20.0, 0.0, incline20_params, INCLINE20_SPEED_LO, INCLINE20_SPEED_HI,
+     NULL},
     /* plantarflexor deficits, each chain from level (docs/deficits.md) */
     {"weak40", "level, SOL and GAS F_max -40 % (plantarflexor weakness); model version 1", 0.0, 0.0, weak40_params,
      1.45, 1.55, WEAK("2400", "900")},

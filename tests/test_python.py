@@ -250,7 +250,7 @@ for name, _ in gait.presets():
 # a preset brings its model (issue 34): evaluate(*preset(name)) is `gait eval
 # --preset NAME` to the bit, for a deficit preset (its SOL and GAS) and a
 # version-1 preset (its foot); under model.md's they are other gaits
-for name in ("weak60", "incline10"):
+for name in ("weak60", "contract40"):
     pr = gait.preset(name)
     rp = gait.evaluate(*gait.preset(name))
     jp = json.loads(tool("eval", "--preset", name, "--json").stdout)

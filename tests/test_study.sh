@@ -164,7 +164,7 @@ cp "$tmp/out" "$tmp/rank.json"
 expect "every preset ranked once" "[ \$(grep -c '\"rank\": ' '$tmp/rank.json') -eq \$('$gait' presets | tail -n +2 | wc -l) ]"
 expect "ranked by walk time, then by R" "sed 's/.*\"rank\": \([0-9]*\),.*\"walks_s\": \([^,]*\), \"objective\": \([^,]*\),.*/\1 \2 \3/' '$tmp/rank.json' |
     awk 'NR > 1 && (\$1 != r + 1 || \$2 > w || (\$2 == w && \$3 < o)) { bad = 1 } { r = \$1; w = \$2; o = \$3 } END { exit bad || NR < 2 }'"
-expect "the version-1 presets walk under the version-1 model, level (a version-2 gait) does not" \
+expect "incline10 walks the 2 s under the version-1 model and ranks so, level does not" \
     "grep -q '\"name\": \"incline10\", .*\"end\": \"time\"' '$tmp/rank.json' && grep -Eq '\"name\": \"level\", .*\"end\": \"(fall|range)\"' '$tmp/rank.json'"
 "$gait" presets --show incline10 >"$tmp/incline10.txt"
 check "incline10's vector under the model, by gait eval" 0 "$gait" eval --params "$tmp/incline10.txt" --incline 10 \
