@@ -12,15 +12,8 @@
 #     against gait eval --env device_off_t, the conditions not run "not run yet";
 #   - the page is the same bits when generated again.
 # Run by `make test` from the top directory.
-set -u
-build=${1:-build}
-gait="$build/gait"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-passes=0
 suite=check_devices_table
-. "$(dirname "$0")/cli_harness.sh" # check, expect
+. "$(dirname "$0")/cli_harness.sh" # build, gait, tmp, the counters; check, expect, finish
 
 # no runs: "not run yet" everywhere
 mkdir -p "$tmp/none"
@@ -105,5 +98,4 @@ for lab in 'proportional myoelectric (gain and cap)' 'clutch-spring (stiffness)'
     expect "'$lab': not run yet" "grep -qF '| $lab | not run yet |' '$tmp/page.md'"
 done
 
-echo "check_devices_table: $passes passed, $fails failed"
-[ $fails -eq 0 ]
+finish

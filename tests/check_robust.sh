@@ -6,14 +6,10 @@
 # the F_max scale by a model file of the scaled F_max), to the 10 digits it
 # prints; a robust search gives the same bits on 1 and 2 threads and across a
 # resume; bad sizes and --robust with --track are refused.
-set -u
-build=${1:-build}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-passes=0
+suite=check_robust
+. "$(dirname "$0")/cli_harness.sh" # build, tmp, the counters; finish
 ok() { passes=$((passes + 1)); }
-bad() { fails=$((fails + 1)); echo "FAIL check_robust: $1"; }
+bad() { fails=$((fails + 1)); echo "FAIL $suite: $1"; }
 
 "$build/optimize" --robust 8 --from default --gens 0 --threads 1 > "$tmp/o.txt" 2>&1 || { bad "optimize --robust 8"; exit 1; }
 got=$(sed -n 's/^gen    0  start objective \([0-9.e+-]*\) .*/\1/p' "$tmp/o.txt")
@@ -66,5 +62,4 @@ for a in "--robust 1" "--robust 33" "--robust x" "--robust 4 --robust-step -1" "
     if "$build/optimize" $a --gens 1 > "$tmp/x.txt" 2>&1; then bad "accepted: $a"; else ok; fi
 done
 
-echo "check_robust: $passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

@@ -1,5 +1,6 @@
 # cli_harness.sh - what the shell tests of the tools share (tests/test_cli.sh,
-# test_study.sh, test_compare.sh, test_terrain_cli.sh, check_devices.sh),
+# test_study.sh, test_compare.sh, test_terrain_cli.sh, check_devices.sh,
+# check_devices_table.sh, check_robust.sh),
 # sourced once the test has set suite (its name in FAIL lines and the summary):
 #   build  the test's first argument (default build), gait  $build/gait,
 #   tmp    a scratch directory, removed on exit, fails, passes  the counters;
