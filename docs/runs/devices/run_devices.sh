@@ -42,14 +42,8 @@ LOAD24=$E/load24_s2931.verified.txt         # the shipped load24 gait (src/prese
 DOSES=${DOSES:-"0.1 0.2 0.4 0.6"}                   # N m/kg of the 80 kg body
 
 # best NAME: the verified best of NAME's searches with the lowest verified R
-# (line 1 of each NAME_sS.verified.txt; ties to the lower seed), as run_chains.sh
-best() {
-    for f in "$D/$1"_s*.verified.txt; do
-        [ -f "$f" ] || continue
-        r=$(sed -n '1s/^# gait optimize: verified objective \([^ ]*\).*/\1/p' "$f")
-        [ -n "$r" ] && printf '%s %s\n' "$r" "$f"
-    done | sort -g -k1,1 -k2,2 | sed -n '1s/^[^ ]* //p'
-}
+# (line 1 of each NAME_sS.verified.txt; ties to the lower seed; examples/ensemble_best.sh)
+best() { sh examples/ensemble_best.sh "$D" "$1"; }
 # stage [-j J] NAME START OPTIONS...: one condition's searches from START
 stage() {
     j=2

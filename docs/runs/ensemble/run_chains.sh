@@ -15,14 +15,8 @@ REC="--sigma-rel 0.02 --pop 16 --gens 150 --patience 60 --patience-tol 1e-4 --en
 LEVEL=$D/level_v2_cont_s2904.verified.txt    # the shipped level gait (src/default_params.def)
 
 # best NAME: the verified best of NAME's searches with the lowest verified R
-# (line 1 of each NAME_sS.verified.txt; ties to the lower seed)
-best() {
-    for f in "$D/$1"_s*.verified.txt; do
-        [ -f "$f" ] || continue
-        r=$(sed -n '1s/^# gait optimize: verified objective \([^ ]*\).*/\1/p' "$f")
-        [ -n "$r" ] && printf '%s %s\n' "$r" "$f"
-    done | sort -g -k1,1 -k2,2 | sed -n '1s/^[^ ]* //p'
-}
+# (line 1 of each NAME_sS.verified.txt; ties to the lower seed; examples/ensemble_best.sh)
+best() { sh examples/ensemble_best.sh "$D" "$1"; }
 # stage [-j J] NAME SEEDS START OPTIONS...: one condition's searches from START
 stage() {
     j=2
