@@ -170,9 +170,10 @@ void test_stability(void)
         CHECK(r.objective != GOLDEN_DEFAULT_OBJECTIVE && fabs(r.objective / GOLDEN_DEFAULT_OBJECTIVE - 1) < 0.05);
     }
 
-    /* ---- push recovery, confirmed by fresh runs. load16 is a gait of its
-     * own model (model version 1's foot, gait_preset_model): every run of
-     * its vector, the measure's and the confirming ones, takes that spec */
+    /* ---- push recovery, confirmed by fresh runs. load16 is run with its
+     * preset's spec (gait_preset_spec; model.md's since it was found under
+     * version 2, a preset's own model for the deficits): every run of its
+     * vector, the measure's and the confirming ones, takes that spec */
     {
         gait_push pr;
         int preset = gait_preset_index("load16");

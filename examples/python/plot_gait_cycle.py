@@ -21,7 +21,7 @@ ap.add_argument("--duration", type=float, default=10.0, help="simulated time, s"
 ap.add_argument("--out", default="gait_cycle.png", help="figure (needs matplotlib)")
 args = ap.parse_args()
 
-params, env, model = gait.preset(args.preset)  # the preset's model too (load8 ...: version 1's foot)
+params, env, model = gait.preset(args.preset)  # the preset's model too (weak40 ...: their deficit)
 env.duration = args.duration
 sim = gait.Sim(params, env, model)
 frames = list(sim.frames(every=4))  # every 4th step: ~0.7 ms apart, plenty

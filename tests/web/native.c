@@ -26,9 +26,11 @@
  *                   GC_SKIP_STRIDES and model.md's body mass and gravity
  *                   (exit 1 if the shim's differ)
  *   rebound_*       a gait whose right heel lands again before the left one
- *                   lands (docs/runs/decline5.txt at -5 deg, a gait of model
- *                   version 1 run on incline5's preset model, read from the
- *                   working directory, the project root under make): the
+ *                   lands (docs/runs/decline5.txt, a gait of model version 1,
+ *                   at -10 deg under model.md's model, the level preset's:
+ *                   it walks the 10 s and its right heel lands twice once;
+ *                   read from the working directory, the project root under
+ *                   make): the
  *                   page's strides, rebounds, stride time and length, toe-off
  *                   and mean cycles, from gaitcycle.h with the page's static
  *                   buffer (gc_init_buffer), must be those of gaitcycle.h's
@@ -92,7 +94,7 @@ static double now_ms(void)
 static int rebound_check(void)
 {
     static const char path[] = "docs/runs/decline5.txt";
-    const double incline = -5.0 * 3.14159265358979323846 / 180.0;
+    const double incline = -10.0 * 3.14159265358979323846 / 180.0;
     const double *c;
     double p[GAIT_NPARAM], worst = 0.0;
     gait_env env;
@@ -102,13 +104,13 @@ static int rebound_check(void)
     char *text = web_text();
     size_t n;
     int st, ok, v, i, cap = web_text_cap();
-    /* decline5 was found under model version 1: run it on a preset that
-       carries version 1's foot and nothing else (incline5), as the page
-       does with a preset's model */
-    int base = gait_preset_index("incline5");
+    /* decline5 was found under model version 1 at -5 deg; under model.md's
+       model (version 2, the level preset's, which no gait search changes)
+       it falls at -5 deg and walks at -10 deg with a rebound */
+    int base = gait_preset_index("level");
     gait_spec spec;
     if (base < 0 || gait_preset_spec(base, &spec) != GAIT_OK) {
-        fprintf(stderr, "native: no preset incline5\n");
+        fprintf(stderr, "native: no preset level\n");
         return 1;
     }
     if (!fp) {
