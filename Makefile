@@ -450,9 +450,9 @@ results-check: $(BUILD)/results $(BUILD)/exo
 	sh tests/check_readme_table.sh docs/results_readme.md README.md
 	@echo "results-check: docs/ and the README's preset table are up to date"
 
-$(BUILD)/walk: examples/gaitcycle.h examples/svgplot.h examples/bovi2011_medium.h examples/bovi2011_speeds.h examples/emg_onoff.h
+$(BUILD)/walk: examples/gaitcycle.h examples/svgplot.h examples/data/bovi2011_medium.h examples/data/bovi2011_speeds.h examples/data/emg_onoff.h
 $(BUILD)/results: examples/gaitcycle.h examples/svgplot.h examples/results_experiments.h \
-    examples/dorn2015_reported.h examples/bovi2011_medium.h examples/emg_onoff.h
+    examples/data/dorn2015_reported.h examples/data/bovi2011_medium.h examples/data/emg_onoff.h
 
 # make test: a short run of every preset plus one falling condition, written
 # under $(BUILD) (never docs/), then the consistency check and its self-test,
@@ -604,7 +604,7 @@ MANDIR ?= $(PREFIX)/share/man
 # the Python module (examples/python/gait.py, with the installed library's
 # path written in): Debian's directory for modules of every python3
 PYTHONDIR ?= $(PREFIX)/lib/python3/dist-packages
-EXAMPLE_HEADERS := $(wildcard examples/*.h)
+EXAMPLE_HEADERS := $(wildcard examples/*.h examples/data/*.h)
 $(EXAMPLES) $(TEST_OBJ): $(EXAMPLE_HEADERS)
 EXAMPLE_SMOKE += sh tests/test_cli.sh $(BUILD);
 # --terrain in every tool (docs/terrain.md)

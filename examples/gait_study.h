@@ -33,7 +33,7 @@
 
 #include "gaitcycle.h"
 #include "svgplot.h"
-#include "bovi2011_medium.h"
+#include "data/bovi2011_medium.h"
 
 #define GS_MAX_GAITS 16     /* gaits of one comparison */
 #define GS_MAX_MEMBERS 64   /* searches of one ensemble */

@@ -68,7 +68,7 @@
 #include "budget.h"
 #include "cmaes.h" /* the CMA-ES engine: ask, tell, stop tests, the RNG */
 #include "gaitcycle.h"       /* --track: the mean gait cycle of a candidate */
-#include "bovi2011_medium.h" /* --track: the experimental means and SDs it tracks */
+#include "data/bovi2011_medium.h" /* --track: the experimental means and SDs it tracks */
 #include "outfile.h"
 #include "terrain_opt.h"     /* --terrain */
 #include "toolkit.h"

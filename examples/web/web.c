@@ -32,7 +32,7 @@
 #include <string.h>
 
 #include "../../gait.h"
-#include "../bovi2011_medium.h"
+#include "../data/bovi2011_medium.h"
 #define GC_NO_MALLOC
 #include "../gaitcycle.h"
 

@@ -26,7 +26,7 @@ WEB_FLAGS = --target=wasm32-wasi -mexec-model=reactor -std=c99 -pedantic -Wall -
             -ffp-contract=off $(XCFLAGS) -I. -Wl,--strip-all -Wl,-z,stack-size=1048576 \
             -Wl,--stack-first
 WEB_SRC := $(sort $(wildcard src/*.c)) examples/web/web.c
-WEB_DEPS := $(HEADERS) examples/bovi2011_medium.h examples/gaitcycle.h examples/web/web.mk
+WEB_DEPS := $(HEADERS) examples/data/bovi2011_medium.h examples/gaitcycle.h examples/web/web.mk
 WEB_DIR = $(BUILD)/web
 CHROMIUM ?= chromium
 PYTHON ?= python3
