@@ -97,6 +97,7 @@ LIB_A := $(BUILD)/libgait.a
 LIB_SO := $(BUILD)/libgait.so
 RUNNER := $(BUILD)/run_tests
 EXAMPLES := $(addprefix $(BUILD)/,$(EXAMPLE_NAMES))
+BENCH_INTERNAL := $(BUILD)/bench-internal
 
 # Recompile everything when the compiler or its flags change (not only when
 # sources do), so `make CFLAGS=...` never mixes objects of two settings.
@@ -140,7 +141,7 @@ ARCHIVE_CHECK ?= 1
 
 all: lib examples
 lib: $(LIB_A) $(LIB_SO)
-examples: $(EXAMPLES)
+examples: $(EXAMPLES) $(BENCH_INTERNAL)
 
 # ---------------------------------------------------------------- library
 
@@ -179,6 +180,12 @@ $(EXAMPLES): $(BUILD)/%: examples/%.c $(LIB_A) $(HEADERS) $(FLAGS_STAMP)
 	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -pthread $(LDFLAGS) -o $@ $< \
 	    $(LIB_A) $(LDLIBS) -lm
 
+# bench's sections 4 and 5 time the library's internal pieces
+# (src/gait_internal.h), which only src/ and tests/ include: tests/bench_internal.c
+$(BENCH_INTERNAL): tests/bench_internal.c $(LIB_A) $(HEADERS) $(FLAGS_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(LIB_A) $(LDLIBS) -lm
+
 # ------------------------------------------------------------------ tests
 
 $(BUILD)/obj/tests/%.o: tests/%.c $(HEADERS) $(TEST_HEADERS) $(FLAGS_STAMP)
@@ -189,7 +196,7 @@ $(RUNNER): $(TEST_OBJ) $(LIB_A)
 	$(CC) $(ALL_CFLAGS) -pthread $(LDFLAGS) -o $@ $(TEST_OBJ) $(LIB_A) \
 	    $(LDLIBS) -lm
 
-test: $(RUNNER) $(LIB_A) $(EXAMPLES)
+test: $(RUNNER) $(LIB_A) $(EXAMPLES) $(BENCH_INTERNAL)
 ifeq ($(ARCHIVE_CHECK),1)
 test: $(LIB_SO)
 endif
@@ -199,6 +206,7 @@ ifeq ($(ARCHIVE_CHECK),1)
 	NM='$(NM)' CC='$(CC)' sh tests/check_exports.sh $(LIB_SO) $(SONAME)
 	NM='$(NM)' sh tests/check_layers.sh $(LIB_A)
 endif
+	sh tests/check_internal_header.sh
 	@mkdir -p $(SMOKE_TMP)
 	@export TMPDIR='$(abspath $(SMOKE_TMP))'; set -ex; $(EXAMPLE_SMOKE) :
 
@@ -244,9 +252,11 @@ check-docs: $(BUILD)/gait $(BUILD)/optimize $(BUILD)/walk $(BUILD)/amalgamation/
 
 # The files of src/ call each other in layers, with no circle: the calls
 # between them from nm on the archive, then the layers (docs/embedding.md,
-# "The files of src/"); fails naming the files of a circle.
+# "The files of src/"); fails naming the files of a circle. Only src/ and
+# tests/ include src/gait_internal.h (tests/check_internal_header.sh).
 check-layers: $(LIB_A)
 	NM='$(NM)' sh tests/check_layers.sh $(LIB_A)
+	sh tests/check_internal_header.sh
 
 # The targets, from the list at the top of this file.
 help:
@@ -298,8 +308,9 @@ run: $(BUILD)/walk
 	$(BUILD)/walk --csv $(BUILD)/gait_cycle.csv --svg $(BUILD)/gait_cycle.svg
 
 # Speed, accuracy and memory figures (docs/performance.md); about 3 minutes.
-bench: $(BUILD)/bench $(BUILD)/optimize
+bench: $(BUILD)/bench $(BENCH_INTERNAL) $(BUILD)/optimize
 	$(BUILD)/bench
+	$(BENCH_INTERNAL)
 	sh examples/bench_search.sh $(BUILD)
 
 # Stack needed per compiler and optimisation level (docs/embedding.md, the
@@ -462,6 +473,7 @@ $(BUILD)/results: examples/gaitcycle.h examples/svgplot.h examples/results_exper
 # build/walk's output now.
 # (level_v1: the level of the chains' model, version 1, that the trends are drawn against)
 RESULTS_SMOKE_ARGS = fall5:5:0: level_v1:0:0:docs/runs/v1/level.txt:docs/models/v1.txt
+EXAMPLE_SMOKE += $(BENCH_INTERNAL) --quick >/dev/null;
 EXAMPLE_SMOKE += sh tests/check_spread.sh $(BUILD);
 EXAMPLE_SMOKE += $(BUILD)/results --quiet --out $(BUILD)/results-smoke --duration 4 \
     $(RESULTS_SMOKE_ARGS) && $(BUILD)/walk --duration 4 --csv $(BUILD)/results-smoke-walk.csv \
@@ -605,7 +617,7 @@ MANDIR ?= $(PREFIX)/share/man
 # path written in): Debian's directory for modules of every python3
 PYTHONDIR ?= $(PREFIX)/lib/python3/dist-packages
 EXAMPLE_HEADERS := $(wildcard examples/*.h examples/data/*.h)
-$(EXAMPLES) $(TEST_OBJ): $(EXAMPLE_HEADERS)
+$(EXAMPLES) $(TEST_OBJ) $(BENCH_INTERNAL): $(EXAMPLE_HEADERS)
 EXAMPLE_SMOKE += sh tests/test_cli.sh $(BUILD);
 # --terrain in every tool (docs/terrain.md)
 EXAMPLE_SMOKE += sh tests/test_terrain_cli.sh $(BUILD);
