@@ -18,20 +18,12 @@
 #
 # Deterministic: the same runs give the same page (two runs at a time).
 set -eu
-build=${1:?usage: devices_table.sh BUILD_DIR RUNS_DIR OUT_MD}
-runs=${2:?usage: devices_table.sh BUILD_DIR RUNS_DIR OUT_MD}
-out=${3:?usage: devices_table.sh BUILD_DIR RUNS_DIR OUT_MD}
+. "$(dirname "$0")/runs_table.sh"
+rt_init devices_table "$@"
 off_t=${OFF_T:-5}
 off_dur=${OFF_DURATION:-120}
 gait=$build/gait
 [ -x "$gait" ] || { echo "devices_table: no $gait (make)" >&2; exit 2; }
-odir=$(dirname "$out")
-[ -d "$odir" ] && [ -w "$odir" ] || { echo "devices_table: cannot write $out (no writable $odir)" >&2; exit 3; }
-[ ! -e "$out" ] || { [ -f "$out" ] && [ -w "$out" ]; } ||
-    { echo "devices_table: $out is not a writable regular file" >&2; exit 3; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-TAB=$(printf '\t')
 
 # the protocol's searches, in the page's order: NAME CONTROL KIND
 NAMES="control - none
@@ -45,17 +37,6 @@ dose_0.6 control dose
 load23_control - none
 load23_phase load23_control phase"
 
-# the option VALUE of OPT in a recipe text ('' if absent)
-optval() { printf '%s\n' "$1" | tr ' ' '\n' | awk -v o="$2" 'p { print; exit } $0 == o { p = 1 }'; }
-# the recipe's condition as gait options
-condargs() {
-    a=""
-    for o in --incline --load --speed --duration; do
-        v=$(optval "$1" $o)
-        [ -z "$v" ] || a="$a $o $v"
-    done
-    printf '%s' "${a# }"
-}
 # the number of KEY in a gait eval --json output ('' if null or absent)
 jnum() { sed -n "s/.*\"$2\": \([-+0-9.eE][-+0-9.eE]*\).*/\1/p" "$1" | head -n 1; }
 jstr() { sed -n "s/.*\"$2\": \"\([^\"]*\)\".*/\1/p" "$1" | head -n 1; }
@@ -82,26 +63,21 @@ done
 # the page's order, then the seed
 sort -t "$TAB" -k1,1n -k3,3n "$tmp/list" | cut -f2- > "$tmp/sorted"
 
-measure() { # ID PARAMS MODEL COND KIND
-    margs="--params $2"
-    [ "$3" = - ] || margs="$margs --model $3"
-    [ "$4" = - ] || margs="$margs $4"
+measure() { # NAME SEED PARAMS MODEL COND KIND (a line of the list)
+    id=${1}_$2
+    margs="--params $3"
+    [ "$4" = - ] || margs="$margs --model $4"
+    [ "$5" = - ] || margs="$margs $5"
     # shellcheck disable=SC2086
-    "$gait" eval $margs --json > "$tmp/$1.json" 2> "$tmp/$1.err" || true
-    if [ "$5" != none ]; then
+    "$gait" eval $margs --json > "$tmp/$id.json" 2> "$tmp/$id.err" || true
+    if [ "$6" != none ]; then
         # the failure test: the devices off at off_t, the run as long as off_dur
         # (its --duration after the recipe's)
         # shellcheck disable=SC2086
-        "$gait" eval $margs --duration "$off_dur" --env device_off_t="$off_t" > "$tmp/$1.off" 2>&1 || true
+        "$gait" eval $margs --duration "$off_dur" --env device_off_t="$off_t" > "$tmp/$id.off" 2>&1 || true
     fi
 }
-set --
-while IFS="$TAB" read -r name seed params model cond kind; do
-    measure "${name}_$seed" "$params" "$model" "$cond" "$kind" &
-    set -- "$@" $!
-    if [ $# -ge 2 ]; then wait "$1"; shift; fi
-done < "$tmp/sorted"
-wait
+rt_parallel measure "$tmp/sorted"
 
 # one row per search: NAME SEED WALKS T_END R SPEED MET BASAL COT COTB DEVPOS DEV F1 F2 F3 F4 OFF GENS
 : > "$tmp/rows"

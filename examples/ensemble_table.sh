@@ -14,29 +14,8 @@
 #
 # Deterministic: the same runs give the same page (two gaits at a time).
 set -eu
-build=${1:?usage: ensemble_table.sh BUILD_DIR RUNS_DIR OUT_MD}
-runs=${2:?usage: ensemble_table.sh BUILD_DIR RUNS_DIR OUT_MD}
-out=${3:?usage: ensemble_table.sh BUILD_DIR RUNS_DIR OUT_MD}
-# the page is written at the end: its directory must be writable before the runs
-odir=$(dirname "$out")
-[ -d "$odir" ] && [ -w "$odir" ] || { echo "ensemble_table: cannot write $out (no writable $odir)" >&2; exit 3; }
-[ ! -e "$out" ] || { [ -f "$out" ] && [ -w "$out" ]; } ||
-    { echo "ensemble_table: $out is not a writable regular file" >&2; exit 3; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-# the option VALUE of OPT in a recipe text ('' if absent)
-optval() { printf '%s\n' "$1" | tr ' ' '\n' | awk -v o="$2" 'p { print; exit } $0 == o { p = 1 }'; }
-
-# the recipe's condition as walk options (its --incline, --load, --speed, --duration)
-condargs() {
-    a=""
-    for o in --incline --load --speed --duration; do
-        v=$(optval "$1" $o)
-        [ -z "$v" ] || a="$a $o $v"
-    done
-    printf '%s' "${a# }"
-}
+. "$(dirname "$0")/runs_table.sh"
+rt_init ensemble_table "$@"
 
 # every search with a verified vector: NAME SEED MODEL(-) START PARAMS
 : > "$tmp/list"
@@ -56,21 +35,15 @@ for rec in "$runs"/*.recipe; do
 done
 sort -t "$(printf '\t')" -k1,1 -k2,2n "$tmp/list" > "$tmp/sorted"
 
-measure() {
-    id=$1 model=$2 params=$3 cond=$4
+measure() { # NAME SEED MODEL START PARAMS COND (a line of the list)
+    id=${1}_$2 model=$3 params=$5 cond=$6
     margs="--params $params"
     [ "$model" = - ] || margs="$margs --model $model"
     [ "$cond" = - ] || margs="$margs $cond"
     # shellcheck disable=SC2086
     "$build/walk" $margs --csv "$tmp/$id.csv" --svg "$tmp/$id.svg" > "$tmp/$id.walk" 2>&1 || true
 }
-set --
-while IFS="$(printf '\t')" read -r name seed model start params cond; do
-    measure "${name}_$seed" "$model" "$params" "$cond" &
-    set -- "$@" $!
-    if [ $# -ge 2 ]; then wait "$1"; shift; fi
-done < "$tmp/sorted"
-wait
+rt_parallel measure "$tmp/sorted"
 
 # field K of the walk output line starting with LABEL
 wf() { awk -v l="$2" -v k="$3" 'index($0, l) == 1 { s = substr($0, length(l) + 1); n = split(s, w, " "); print w[k]; exit }' "$tmp/$1.walk"; }

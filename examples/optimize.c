@@ -1665,61 +1665,75 @@ static double robust_u(unsigned long seed, int k, int what)
     return (double)(z >> 11) * (1.0 / 9007199254740992.0);
 }
 
-/* Scenario k >= 1 of rb (the comment at struct robust) over env and spec,
- * into e and sp. Returns 0, or -1 if the library refuses it. */
-static int robust_scenario(const robust *rb, int k, const gait_env *env, const gait_spec *spec, gait_env *e,
-                           gait_spec *sp)
+/* The kinds of scenario, in the order scenarios 1, 2, ... cycle through them
+ * (the comment at struct robust), and their names in robust_print. */
+enum { RB_ROUGH, RB_STEP_DOWN, RB_STEP_UP, RB_PUSH_FORWARD, RB_PUSH_BACKWARD, RB_FMAX_DOWN,
+       RB_FMAX_UP, RB_NKIND };
+static const char *const robust_kind_name[RB_NKIND] = {
+    "rough ground", "step down", "step up", "push forward", "push backward", "F_max down",
+    "F_max up"};
+
+/* Scenario k >= 1 of rb over env and spec, into e and sp, and, if desc is
+ * not NULL, the scenario exactly (its terrain form, push or F_max factor, to
+ * 17 digits; tests/check_robust.sh reads it) into desc. Returns 0, or -1 if
+ * the library refuses it. */
+static int robust_scenario(const robust *rb, int k, const gait_env *env, const gait_spec *spec,
+                           gait_env *e, gait_spec *sp, char *desc, size_t cap)
 {
-    int kind = (k - 1) % 7, m;
-    double u = robust_u(rb->seed, k, 0);
+    int kind = (k - 1) % RB_NKIND, m, st;
+    double u = robust_u(rb->seed, k, 0), f;
+    char unused[160];
+    if (!desc) desc = unused, cap = sizeof unused;
     *e = *env;
     *sp = *spec;
     switch (kind) {
-    case 0:
-        return gait_terrain_rough(&e->terrain, rb->rough, 0.25,
-                                  1u + (unsigned long)(robust_u(rb->seed, k, 1) * 2147483647.0), 1.0) == GAIT_OK
-                   ? 0 : -1;
-    case 1: return gait_terrain_step(&e->terrain, -rb->step, 3.0 + 6.0 * u) == GAIT_OK ? 0 : -1;
-    case 2: return gait_terrain_step(&e->terrain, rb->step, 3.0 + 6.0 * u) == GAIT_OK ? 0 : -1;
-    case 3: case 4:
-        e->push_fx = kind == 3 ? rb->push : -rb->push;
+    case RB_ROUGH:
+        st = gait_terrain_rough(&e->terrain, rb->rough, 0.25,
+                                1u + (unsigned long)(robust_u(rb->seed, k, 1) * 2147483647.0), 1.0);
+        snprintf(desc, cap, "rough:%.17g:%.17g:%lu:%.17g", rb->rough, e->terrain.cell,
+                 e->terrain.seed, e->terrain.start);
+        return st == GAIT_OK ? 0 : -1;
+    case RB_STEP_DOWN: case RB_STEP_UP:
+        f = kind == RB_STEP_DOWN ? -rb->step : rb->step;
+        st = gait_terrain_step(&e->terrain, f, 3.0 + 6.0 * u);
+        snprintf(desc, cap, "step:%.17g@%.17g", f, e->terrain.x[0]);
+        return st == GAIT_OK ? 0 : -1;
+    case RB_PUSH_FORWARD: case RB_PUSH_BACKWARD:
+        e->push_fx = kind == RB_PUSH_FORWARD ? rb->push : -rb->push;
         e->push_fy = 0.0;
         e->push_start = 2.0 + 6.0 * u;
         e->push_duration = 0.1;
+        snprintf(desc, cap, "push %.17g:%.17g:%.17g", e->push_fx, e->push_start, e->push_duration);
         return gait_env_invalid(e, NULL) ? -1 : 0;
     default:
-        for (m = 0; m < 8; m++) sp->mtu[m].fmax *= kind == 5 ? 1.0 - rb->fmax : 1.0 + rb->fmax;
+        f = kind == RB_FMAX_DOWN ? 1.0 - rb->fmax : 1.0 + rb->fmax;
+        for (m = 0; m < 8; m++) sp->mtu[m].fmax *= f;
+        snprintf(desc, cap, "F_max x %.17g", f);
         return gait_spec_check(sp) == GAIT_OK ? 0 : -1;
     }
 }
 
 /* Prints each scenario of rb for x: its objective and how long it walked. */
-static void robust_print(const double *x, const gait_env *env, const gait_spec *spec, const robust *rb)
+static void robust_print(const double *x, const gait_env *env, const gait_spec *spec,
+                         const robust *rb)
 {
-    static const char *const kind[7] = {"rough ground", "step down", "step up", "push forward",
-                                        "push backward", "F_max down", "F_max up"};
     int k;
     for (k = 0; k < rb->k; k++) {
         gait_env e = *env;
         gait_spec sp = *spec;
         gait_result r;
-        int st = k == 0 ? 0 : robust_scenario(rb, k, env, spec, &e, &sp);
+        char desc[160] = "";
+        int st = k == 0 ? 0 : robust_scenario(rb, k, env, spec, &e, &sp, desc, sizeof desc);
         if (st == 0) st = gait_eval_spec(x, &e, &sp, &r);
-        printf("  robust scenario %2d %-13s", k, k == 0 ? "the condition" : kind[(k - 1) % 7]);
+        printf("  robust scenario %2d %-13s", k,
+               k == 0 ? "the condition" : robust_kind_name[(k - 1) % RB_NKIND]);
         if (st != GAIT_OK && !budget_stop(st)) {
             printf("  refused (%s)\n", gait_status_string(st));
             continue;
         }
         printf("  objective %-12.6g walked %6.3f s", r.objective,
                r.end_reason == GAIT_END_TIME ? e.duration : r.t_end);
-        switch (k == 0 ? -1 : (k - 1) % 7) { /* the scenario, exactly (tests/check_robust.sh) */
-        case 0: printf("  rough:%.17g:%.17g:%lu:%.17g", rb->rough, e.terrain.cell, e.terrain.seed, e.terrain.start); break;
-        case 1: case 2: printf("  step:%.17g@%.17g", (k - 1) % 7 == 1 ? -rb->step : rb->step, e.terrain.x[0]); break;
-        case 3: case 4: printf("  push %.17g:%.17g:%.17g", e.push_fx, e.push_start, e.push_duration); break;
-        case 5: case 6: printf("  F_max x %.17g", (k - 1) % 7 == 5 ? 1.0 - rb->fmax : 1.0 + rb->fmax); break;
-        default: break;
-        }
-        printf("\n");
+        printf("%s%s\n", desc[0] ? "  " : "", desc);
     }
 }
 
@@ -1740,7 +1754,7 @@ static int eval_robust(const double *x, const gait_env *env, const gait_spec *sp
         gait_spec sp;
         gait_result rk;
         int sk;
-        if (robust_scenario(rb, k, env, spec, &e, &sp) != 0) return GAIT_EINVAL;
+        if (robust_scenario(rb, k, env, spec, &e, &sp, NULL, 0) != 0) return GAIT_EINVAL;
         sk = gait_eval_spec(x, &e, &sp, &rk);
         if ((sk != GAIT_OK && !budget_stop(sk)) || !isfinite(rk.objective)) return sk != GAIT_OK ? sk : GAIT_EINVAL;
         sum += rk.objective;
