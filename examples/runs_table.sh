@@ -50,7 +50,8 @@ rt_parallel() {
     rt_pids=""
     rt_n=0
     while IFS= read -r rt_line; do
-        ( IFS=$TAB; set -f; set -- $rt_line; "$rt_fn" "$@" ) &
+        # split at tabs only, then FN runs with the default IFS and globbing
+        ( IFS=$TAB; set -f; set -- $rt_line; unset IFS; set +f; "$rt_fn" "$@" ) &
         rt_pids="$rt_pids $!"
         rt_n=$((rt_n + 1))
         if [ "$rt_n" -ge 2 ]; then
