@@ -177,8 +177,18 @@ $(LIB_SO): $(PIC_OBJ)
 
 $(EXAMPLES): $(BUILD)/%: examples/%.c $(LIB_A) $(HEADERS) $(FLAGS_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -pthread $(LDFLAGS) -o $@ $< \
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -pthread $(LDFLAGS) -o $@ $< $(LINKED_OBJ) \
 	    $(LIB_A) $(LDLIBS) -lm
+
+# build/gait links the optimiser and the gait-cycle report in (gait optimize,
+# gait report, gait sweep --reoptimise run them in a child process, no exec):
+# examples/optimize.c and walk.c built with -DGAIT_LINKED, without their main.
+LINKED_OBJ_ALL := $(BUILD)/obj/linked/optimize.o $(BUILD)/obj/linked/walk.o
+$(BUILD)/gait: LINKED_OBJ = $(LINKED_OBJ_ALL)
+$(BUILD)/gait: $(LINKED_OBJ_ALL)
+$(BUILD)/obj/linked/%.o: examples/%.c $(HEADERS) $(FLAGS_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -DGAIT_LINKED -pthread -c -o $@ $<
 
 # bench's sections 4 and 5 time the library's internal pieces
 # (src/gait_internal.h), which only src/ and tests/ include: tests/bench_internal.c
@@ -617,7 +627,7 @@ MANDIR ?= $(PREFIX)/share/man
 # path written in): Debian's directory for modules of every python3
 PYTHONDIR ?= $(PREFIX)/lib/python3/dist-packages
 EXAMPLE_HEADERS := $(wildcard examples/*.h examples/data/*.h)
-$(EXAMPLES) $(TEST_OBJ) $(BENCH_INTERNAL): $(EXAMPLE_HEADERS)
+$(EXAMPLES) $(TEST_OBJ) $(BENCH_INTERNAL) $(LINKED_OBJ_ALL): $(EXAMPLE_HEADERS)
 EXAMPLE_SMOKE += sh tests/test_cli.sh $(BUILD);
 # --terrain in every tool (docs/terrain.md)
 EXAMPLE_SMOKE += sh tests/test_terrain_cli.sh $(BUILD);
@@ -700,7 +710,8 @@ check-amalgamation: $(AMALG)/gait.c $(AMALG)/gait.h $(TEST_OBJ) $(BUILD)/gait
 	    $(AMALG)/gait.o $(LDLIBS) -lm
 	$(AMALG)/run_tests
 	$(CC) $(CFLAGS) $(STD_CFLAGS) $(XCFLAGS) -Werror -I$(AMALG) -Iexamples -pthread $(LDFLAGS) \
-	    -o $(AMALG)/gait examples/gait.c $(AMALG)/gait.o $(LDLIBS) -lm
+	    -DGAIT_LINKED -o $(AMALG)/gait examples/gait.c examples/optimize.c examples/walk.c \
+	    $(AMALG)/gait.o $(LDLIBS) -lm
 	set -e; for a in "presets --eval --json" "eval --json --load 8 --incline 3" \
 	        "eval --json --preset level --speed 1.2 --duration 4 --rtol 1e-7" \
 	        "eval --json --integrator rkc --rtol 1e-4 --duration 4" \

@@ -6,8 +6,8 @@
  *   gait presets    list the shipped gaits, show or evaluate them
  *   gait robustness the largest step, rough ground, strength change and push
  *                   a gait walks through (examples/robustness.h)
- *   gait optimize   CMA-ES (runs gait-optimize, the optimiser example)
- *   gait report     gait-cycle comparison and figures (runs gait-walk)
+ *   gait optimize   CMA-ES (examples/optimize.c, linked in)
+ *   gait report     gait-cycle comparison and figures (examples/walk.c, linked in)
  *   gait compare    gaits side by side, ensembles with their spread (gait_study.h)
  *   gait sweep      a gait over a range of a model or environment field (gait_study.h)
  *   gait version    library version and struct sizes
@@ -20,8 +20,8 @@
  * line or environment, 3 a file could not be read, parsed or written, 4 a
  * budget (--max-calls, max_steps, h_min) stopped the run before its end, 5
  * out of memory, 6 (stability) walks but a converged multiplier is not
- * shown, 127 a helper program was not found; `optimize` and `report`
- * otherwise pass on the helper's own exit code.
+ * shown, 127 a program named by $GAIT_OPTIMIZE or $GAIT_WALK cannot be run;
+ * `optimize` and `report` otherwise pass on the linked program's exit code.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -2023,35 +2023,39 @@ static int cmd_presets(int argc, char **argv)
 
 /* ===================================================== optimize and report */
 
-/* Runs a helper program with argv (argv[0] is replaced by the path found).
- * Looks in $envvar, then next to this program (installed name, then build
- * name), then on PATH. The helper gets $GAIT_PROGNAME = as (e.g. "gait
+/* The programs linked into gait (examples/optimize.c and walk.c, built with
+ * -DGAIT_LINKED): gait optimize and gait sweep --reoptimise run the
+ * optimiser, gait report the gait-cycle report. */
+int gait_optimize_main(int argc, char **argv);
+int gait_walk_main(int argc, char **argv);
+
+/* Runs the program installed as `installed` (gait-optimize or gait-walk) on
+ * args (args[0] is replaced): the copy linked into this binary, in a child
+ * process (its exit() and state stay its own, as a separate program's
+ * would), or, if $envvar names one, that program (another build of it, e.g.
+ * gait-optimize-mpi) by exec. The child gets $GAIT_PROGNAME = as (e.g. "gait
  * optimize"), the name its messages start with, so that they name the verb
- * the user typed. Returns its exit code (128 + signal if killed) or
- * EXIT_NOTFOUND. */
+ * the user typed. Returns its exit code (128 + signal if killed), or
+ * EXIT_NOTFOUND if $envvar's program cannot be run. argv0 and built are
+ * unused since the programs are linked in (kept for the callers' one form). */
 static int run_helper(const char *argv0, const char *envvar, const char *installed,
                       const char *built, const char *as, char **args)
 {
-    const char *slash = strrchr(argv0, '/'), *over = getenv(envvar);
-    char cand[3][4096];
-    int ncand = 0, k, status;
+    const char *over = getenv(envvar);
+    int (*linked)(int, char **) = !strcmp(installed, "gait-optimize") ? gait_optimize_main
+                                                                       : gait_walk_main;
+    int status, n;
     pid_t pid;
-    /* a helper named by the environment is the one meant: not another */
+    (void)argv0;
+    (void)built;
+    /* a program named by the environment is the one meant: not the linked one */
     if (over && *over && access(over, X_OK) != 0) {
-        fprintf(stderr, "%s: $%s is '%s', which cannot be run: %s (unset it to run the %s next to "
-                "%s or on PATH)\n", prog, envvar, over, strerror(errno), installed, prog);
+        fprintf(stderr, "%s: $%s is '%s', which cannot be run: %s (unset it to run the %s linked "
+                "into %s)\n", prog, envvar, over, strerror(errno), installed, prog);
         return EXIT_NOTFOUND;
-    }
-    if (over && *over) snprintf(cand[ncand++], sizeof cand[0], "%s", over);
-    if (slash) {
-        int dl = (int)(slash - argv0);
-        snprintf(cand[ncand++], sizeof cand[0], "%.*s/%s", dl, argv0, installed);
-        snprintf(cand[ncand++], sizeof cand[0], "%.*s/%s", dl, argv0, built);
     }
     fflush(stdout);
     fflush(stderr);
-    for (k = 0; k < ncand; k++)
-        if (access(cand[k], X_OK) == 0) break;
     pid = fork();
     if (pid < 0) {
         perror("gait: fork");
@@ -2059,16 +2063,17 @@ static int run_helper(const char *argv0, const char *envvar, const char *install
     }
     if (pid == 0) {
         if (setenv("GAIT_PROGNAME", as, 1) != 0) _exit(EXIT_NOMEM);
-        if (k < ncand) {
-            args[0] = cand[k];
-            execv(cand[k], args);
-        } else {
-            args[0] = (char *)installed;
-            execvp(installed, args);
+        if (over && *over) {
+            args[0] = (char *)over;
+            execv(over, args);
+            fprintf(stderr, "%s: cannot run $%s (%s): %s\n", prog, envvar, over, strerror(errno));
+            _exit(EXIT_NOTFOUND);
         }
-        fprintf(stderr, "%s: cannot run %s (looked in $%s, next to %s, and on PATH): %s\n", prog,
-                installed, envvar, argv0, strerror(errno));
-        _exit(EXIT_NOTFOUND);
+        /* the name a search's "reproduce" line gives: gait optimize passes
+           the optimiser's own options through */
+        args[0] = linked == gait_optimize_main ? "gait optimize" : "gait report";
+        for (n = 0; args[n]; n++) {}
+        exit(linked(n, args)); /* exit, not _exit: the child's stdio is flushed */
     }
     while (waitpid(pid, &status, 0) < 0)
         if (errno != EINTR) return EXIT_NOTFOUND;
@@ -2197,14 +2202,14 @@ static int translate(const char *verb, int argc, char **argv, int to_optimize, c
             char prefix[64];
             snprintf(prefix, sizeof prefix, "%s %s", prog, verb);
             if (!strcmp(argv[i + 1], "file:-")) {
-                errmsg(verb, "%s", "--terrain file:- (standard input) is not passed on to the helper "
+                errmsg(verb, "%s", "--terrain file:- (standard input) is not passed on to the linked "
                        "program: give a file");
                 return EXIT_USAGE;
             }
             if ((st = terrain_option(stderr, prefix, argv[i + 1], &t)) != 0) return st;
         }
         if (i + 1 < argc && !strcmp(a, "--model") && !strcmp(argv[i + 1], "-")) {
-            errmsg(verb, "%s", "--model - (standard input) is not passed on to the helper "
+            errmsg(verb, "%s", "--model - (standard input) is not passed on to the linked "
                    "program: give a file");
             return EXIT_USAGE;
         }
@@ -2274,7 +2279,7 @@ static int translate(const char *verb, int argc, char **argv, int to_optimize, c
 }
 
 static const char optimize_help[] =
-"usage: gait optimize [options]   (runs gait-optimize, the optimiser example)\n"
+"usage: gait optimize [options]   (the optimiser, gait-optimize, linked in)\n"
 "  CMA-ES over the free design variables, minimising the objective, with one\n"
 "  progress line per generation. The gait options are translated:\n"
 "  --preset NAME      start from the preset, in its environment\n"
@@ -2306,17 +2311,17 @@ static const char optimize_help[] =
 "  --gens 3 is a quick look (about 10-20 s).\n"
 "  The files named by --params, --preset, --model, --start and --resume are\n"
 "  checked here first (exit 3 with the reason, as in gait eval).\n"
-"  The helper is looked for in $GAIT_OPTIMIZE, next to this program (as\n"
-"  gait-optimize, then optimize), then on PATH; a $GAIT_OPTIMIZE that cannot\n"
-"  be run is exit 127.\n"
-"  Outputs (--out, --checkpoint, --verify, --log) are checked by the helper\n"
+"  The optimiser is linked into gait and runs in a child process; a\n"
+"  $GAIT_OPTIMIZE naming another build of it (gait-optimize-mpi) runs that\n"
+"  instead, and one that cannot be run is exit 127.\n"
+"  Outputs (--out, --checkpoint, --verify, --log) are checked by the optimiser\n"
 "  before the search (docs/cli.md, \"Output files\").\n"
-"exit: the helper's exit code (0 done, 2 bad option or environment, 3 an\n"
+"exit: the optimiser's exit code (0 done, 2 bad option or environment, 3 an\n"
 "      output not writable or its last write failed), 3 a file above\n"
-"      unreadable or invalid, 5 out of memory, 127 helper not found\n";
+"      unreadable or invalid, 5 out of memory, 127 $GAIT_OPTIMIZE cannot be run\n";
 
 static const char report_help[] =
-"usage: gait report [options]   (runs gait-walk, the gait-cycle report example)\n"
+"usage: gait report [options]   (the gait-cycle report, gait-walk, linked in)\n"
 "  Simulates one gait and compares its mean gait cycle with Bovi et al. 2011:\n"
 "  spatio-temporal table, % within 1 SD, a CSV table and an SVG figure (what\n"
 "  `make run` prints).\n"
@@ -2330,12 +2335,13 @@ static const char report_help[] =
 "  compares unperturbed strides). The --params, --model and\n"
 "  --preset files are checked here first (exit 3 with the reason, as in\n"
 "  gait eval).\n"
-"  The helper is looked for in $GAIT_WALK, next to this program (as\n"
-"  gait-walk, then walk), then on PATH; a $GAIT_WALK that cannot be run is\n"
-"  exit 127.\n"
-"exit: the helper's exit code, the same table as gait eval: 0 walked, 1 fell,\n"
+"  The report is linked into gait and runs in a child process; a $GAIT_WALK\n"
+"  naming another build of it runs that instead, and one that cannot be run\n"
+"  is exit 127.\n"
+"exit: the report's exit code, the same table as gait eval: 0 walked, 1 fell,\n"
 "      2 bad option or environment, 3 file unreadable, invalid or not\n"
-"      written, 4 stopped by a budget, 5 out of memory; 127 helper not found\n";
+"      written, 4 stopped by a budget, 5 out of memory; 127 $GAIT_WALK cannot\n"
+"      be run\n";
 
 static int cmd_helper(int argc, char **argv, const char *argv0, int to_optimize)
 {
@@ -2396,8 +2402,8 @@ static const char main_help[] =
 "  compare     the measures of gaits side by side, ensembles with their spread\n"
 "  sweep       a gait over a range of one model or environment field\n"
 "  model       the model's constants as data: show, check (docs/spec.md)\n"
-"  optimize    CMA-ES optimisation (runs gait-optimize)\n"
-"  report      gait-cycle comparison with experimental data (runs gait-walk)\n"
+"  optimize    CMA-ES optimisation (gait-optimize, linked in)\n"
+"  report      gait-cycle comparison with experimental data (gait-walk, linked in)\n"
 "  version     library version and struct sizes\n"
 "Units on the command line: degrees (incline), kg (load), m/s, s.\n"
 "Exit codes (every verb; docs/cli.md, man gait):\n"
@@ -2411,8 +2417,8 @@ static const char main_help[] =
 "  5    out of memory\n"
 "  6    stability: walks the cap under all three settings, but a converged\n"
 "       multiplier below 0.95 (or push recovery) is not shown\n"
-"  127  optimize / report / sweep --reoptimise: the helper program was not\n"
-"       found\n"
+"  127  optimize / report / sweep --reoptimise: the program named by\n"
+"       $GAIT_OPTIMIZE or $GAIT_WALK cannot be run\n"
 "compare and sweep: 1 if a gait or point fell, 4 if a budget stopped one and\n"
 "  none fell (the table is printed either way); docs/fair_study.md is how to\n"
 "  run a fair study with them.\n";

@@ -2308,7 +2308,10 @@ static void print_command(FILE *f, const char *argv0, const options *o, const st
     char b1[40], b2[40], b3[40];
     gait_env_default(&def);
     if (mpi_size > 0) fprintf(f, "mpirun -np %d ", mpi_size);
-    shell_quote(f, argv0);
+    /* run as `gait optimize` (examples/gait.c links this program in), the
+       command is that verb, two words */
+    if (!strcmp(argv0, "gait optimize")) fputs(argv0, f);
+    else shell_quote(f, argv0);
     fprintf(f, " --from %s", o->from_default ? "default" : "guess");
     if (o->start_file) { fputs(" --start ", f); shell_quote(f, o->start_file); }
     if (o->model_file) { fputs(" --model ", f); shell_quote(f, o->model_file); }
@@ -2726,7 +2729,9 @@ static const char *fmt_hms(char *buf, size_t cap, double sec)
 
 /* =================================================================== main */
 
-int main(int argc, char **argv)
+/* The program: build/optimize runs it as main; examples/gait.c links it in
+ * (built with -DGAIT_LINKED, no main) and runs it in a child process. */
+int gait_optimize_main(int argc, char **argv)
 {
     options o;
     state s;
@@ -3268,3 +3273,7 @@ int main(int argc, char **argv)
     free(o.saved_verify); free(o.out_model); free(o.verify_model);
     return rc;
 }
+
+#ifndef GAIT_LINKED
+int main(int argc, char **argv) { return gait_optimize_main(argc, argv); }
+#endif

@@ -1137,7 +1137,9 @@ static int simulate(const double *params, const gait_env *env, const gait_spec *
     return 0;
 }
 
-int main(int argc, char **argv)
+/* The program: build/walk runs it as main; examples/gait.c links it in
+ * (built with -DGAIT_LINKED, no main) and runs it in a child process. */
+int gait_walk_main(int argc, char **argv)
 {
     options o;
     gait_env env;
@@ -1225,3 +1227,7 @@ int main(int argc, char **argv)
     if (res.end_reason == GAIT_END_TIME) return 0;
     return res.end_reason == GAIT_END_BUDGET ? EXIT_BUDGET : EXIT_FELL;
 }
+
+#ifndef GAIT_LINKED
+int main(int argc, char **argv) { return gait_walk_main(argc, argv); }
+#endif

@@ -100,7 +100,7 @@ check "simulate to an unwritable file" 3 "$gait" simulate --duration 0.2 --csv "
 check "simulate a fall still writes" 1 "$gait" simulate --incline 12 --duration 3 --mot "$tmp/f.mot" --quiet
 expect "the fall's file" "[ -s '$tmp/f.mot' ]"
 
-# optimize and report run the helpers next to the gait binary
+# optimize and report run the optimiser and the report linked into gait
 check "optimize (2 generations)" 0 "$gait" optimize --gens 2 --pop 4 --threads 1 --duration 0.2 \
     --preset level --rtol 1e-5 --out "$tmp/best.txt"
 expect "optimize wrote its best vector" "[ -s '$tmp/best.txt' ]"
@@ -109,7 +109,15 @@ check "report" 0 "$gait" report --preset level --duration 3 --quiet --csv "$tmp/
 expect "report wrote its figure" "[ -s '$tmp/c.svg' ] && [ -s '$tmp/c.csv' ]"
 mkdir "$tmp/alone"
 cp "$gait" "$tmp/alone/gait"
-check "a helper that is not there" 127 env PATH=/nonexistent GAIT_WALK= "$tmp/alone/gait" report
+# the report and the optimiser are linked into gait: a copy alone, with no
+# gait-walk or gait-optimize beside it or on PATH, runs both
+check "report from a gait alone" 0 env PATH=/nonexistent GAIT_WALK= "$tmp/alone/gait" report \
+    --duration 0.5 --quiet --csv "$tmp/alone/c.csv" --svg "$tmp/alone/c.svg"
+expect "its figure and table" "[ -s '$tmp/alone/c.svg' ] && [ -s '$tmp/alone/c.csv' ]"
+check "optimize from a gait alone" 0 env PATH=/nonexistent GAIT_OPTIMIZE= "$tmp/alone/gait" optimize \
+    --gens 1 --pop 4 --threads 1 --duration 0.2 --out "$tmp/alone/b.txt"
+expect "its best vector, and the reproduce line names the verb" \
+    "[ -s '$tmp/alone/b.txt' ] && grep -q '^reproduce.*: gait optimize --from guess' '$tmp/out'"
 check "GAIT_WALK naming a missing program" 127 env GAIT_WALK="$tmp/no-such-walk" "$gait" report \
     --duration 0.5 --quiet --csv "$tmp/gw.csv" --svg "$tmp/gw.svg"
 expect "the variable and its value named" "grep -q \"GAIT_WALK is '$tmp/no-such-walk', which cannot be run\" '$tmp/err' && [ ! -e '$tmp/gw.csv' ]"
