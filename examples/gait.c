@@ -2108,39 +2108,6 @@ static int write_temp(const char *verb, const char *text, char *path, size_t cap
     return 0;
 }
 
-/* Writes preset name's design vector into a temporary file, its path into
- * path (of size cap), and, if the preset has a model of its own (the deficit
- * presets), that model into a second one, its path into mpath ("" if none);
- * the preset's environment into *env. Returns 0, EXIT_USAGE (no such
- * preset), EXIT_FILE (a file could not be written) or EXIT_NOMEM; message
- * printed. */
-static int preset_file(const char *verb, const char *name, char *path, char *mpath, size_t cap,
-                       gait_env *env)
-{
-    double p[GAIT_NPARAM];
-    char *buf;
-    size_t len;
-    int k = gait_preset_index(name), st;
-    path[0] = mpath[0] = '\0';
-    if (k < 0) {
-        errmsg(verb, "no preset '%s' (gait presets lists them)", name);
-        return EXIT_USAGE;
-    }
-    gait_preset(k, p, env);
-    len = gait_params_format(p, NULL, 0);
-    buf = malloc(len + 1);
-    if (!buf) {
-        errmsg(verb, "%s", "out of memory");
-        return EXIT_NOMEM;
-    }
-    gait_params_format(p, buf, len + 1);
-    st = write_temp(verb, buf, path, cap);
-    free(buf);
-    if (st == 0 && gait_preset_model(k) && (st = write_temp(verb, gait_preset_model(k), mpath, cap)))
-        remove(path), path[0] = '\0';
-    return st;
-}
-
 /* The files a helper will read, checked first, so that a missing or broken
  * one is exit 3 with its reason as in every verb (the helpers have their own
  * codes): --params (parsed), --model (parsed and checked; exit 2 for a field
@@ -2155,6 +2122,12 @@ static int check_helper_file(const char *verb, const char *opt, const char *path
     if (!strcmp(opt, "--model")) {
         gait_spec sp;
         return load_model(verb, path, &sp);
+    }
+    if (!strcmp(opt, "--start") && !strncmp(path, TK_PRESET_FORM, sizeof TK_PRESET_FORM - 1)) {
+        /* preset:NAME (toolkit.h) */
+        char prefix[64];
+        snprintf(prefix, sizeof prefix, "%s %s", prog, verb);
+        return tk_preset_form(prefix, path) >= 0 ? 0 : EXIT_FILE;
     }
     if (strcmp(path, "-")) {
         FILE *f = fopen(path, "rb");
@@ -2173,11 +2146,10 @@ static int check_helper_file(const char *verb, const char *opt, const char *path
  * --env h_max=) brings h_init down with it unless --env h_init= is given,
  * as in eval. Returns 0 or an exit code (message printed). */
 static int translate(const char *verb, int argc, char **argv, int to_optimize, char **out,
-                     char (*store)[128], char *tmp, char *tmpm, size_t tmp_cap)
+                     char (*store)[128])
 {
     int i, n = 1, ns = 0, st, h_init_given = 0, model_given = 0;
     double h_max = 0.0;
-    tmp[0] = tmpm[0] = '\0';
     for (i = 1; i + 1 < argc; i++)
         if (!strcmp(argv[i], "--model")) model_given = 1;
     for (i = 1; i < argc; i++) {
@@ -2219,6 +2191,7 @@ static int translate(const char *verb, int argc, char **argv, int to_optimize, c
             return st;
         if (i + 1 < argc && !strcmp(a, "--preset")) {
             gait_env env;
+            double pv[GAIT_NPARAM];
             int k = gait_preset_index(argv[++i]);
             /* a search records its model file in its checkpoint and reads it
              * again on --resume: a temporary file would be gone by then */
@@ -2229,13 +2202,19 @@ static int translate(const char *verb, int argc, char **argv, int to_optimize, c
                         to_optimize ? "; a search must read it again on --resume" : "");
                 return EXIT_USAGE;
             }
-            if (tmp[0]) remove(tmp);
-            if (tmpm[0]) remove(tmpm);
-            if ((st = preset_file(verb, argv[i], tmp, tmpm, tmp_cap, &env)) != 0) return st;
+            if (k < 0) {
+                errmsg(verb, "no preset '%s' (gait presets lists them)", argv[i]);
+                return EXIT_USAGE;
+            }
+            gait_preset(k, pv, &env);
+            /* the preset by name, no temporary file: the linked program reads
+               preset:NAME as the preset's vector and model (toolkit.h) */
+            snprintf(store[ns], 128, "preset:%s", argv[i]);
             if (to_optimize) out[n++] = "--from", out[n++] = "default", out[n++] = "--start";
             else out[n++] = "--params";
-            out[n++] = tmp;
-            if (tmpm[0]) out[n++] = "--model", out[n++] = tmpm;
+            out[n++] = store[ns];
+            if (gait_preset_model(k)) out[n++] = "--model", out[n++] = store[ns];
+            ns++;
             snprintf(store[ns], 128, "%.17g", env.incline * GX_DEG);
             out[n++] = "--incline", out[n++] = store[ns++];
             snprintf(store[ns], 128, "%.17g", env.load);
@@ -2346,7 +2325,7 @@ static const char report_help[] =
 static int cmd_helper(int argc, char **argv, const char *argv0, int to_optimize)
 {
     const char *verb = to_optimize ? "optimize" : "report";
-    char store[64][128], tmp[4096], tmpm[4096];
+    char store[64][128];
     char **args;
     int i, rc;
     for (i = 1; i < argc; i++)
@@ -2359,16 +2338,12 @@ static int cmd_helper(int argc, char **argv, const char *argv0, int to_optimize)
         errmsg(verb, "%s", "out of memory");
         return EXIT_NOMEM;
     }
-    if ((rc = translate(verb, argc, argv, to_optimize, args, store, tmp, tmpm, sizeof tmp)) != 0) {
+    if ((rc = translate(verb, argc, argv, to_optimize, args, store)) != 0) {
         free(args);
-        if (tmp[0]) remove(tmp);
-        if (tmpm[0]) remove(tmpm);
         return rc;
     }
     rc = to_optimize ? run_helper(argv0, "GAIT_OPTIMIZE", "gait-optimize", "optimize", "gait optimize", args)
                      : run_helper(argv0, "GAIT_WALK", "gait-walk", "walk", "gait report", args);
-    if (tmp[0]) remove(tmp);
-    if (tmpm[0]) remove(tmpm);
     free(args);
     return rc;
 }

@@ -2423,10 +2423,15 @@ static void print_terms(const gait_result *r)
 /* Builds the start vector, the box, the scales and the free set (new runs). */
 static void setup_problem(const options *o, state *s)
 {
-    int i, j, n = 0;
+    int i, j, n = 0, pk;
     if (o->from_default) gait_params_default(s->start);
     else gait_params_guess(s->start);
-    if (o->start_file) {
+    pk = o->start_file ? tk_preset_form(prog, o->start_file) : -1;
+    if (pk == -2) exit(3); /* preset:NAME with no such preset (message printed) */
+    if (pk >= 0) {         /* --start preset:NAME (toolkit.h): the preset's vector */
+        gait_env pe;
+        if (gait_preset(pk, s->start, &pe) != GAIT_OK) exit(3);
+    } else if (o->start_file) {
         size_t len;
         int line = 0, st;
         char *text = tk_read_file(o->start_file, 0, &len);

@@ -106,8 +106,27 @@ static inline double tk_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* "preset:NAME" in place of a parameter or model file names a shipped gait
+ * (gait presets): its design vector, or its model (model.md's for a preset
+ * without one of its own). How gait report and gait optimize hand a preset
+ * to the programs linked into gait without a temporary file (docs/cli.md).
+ * Returns the preset's index, -1 if path is not of that form, or -2 if NAME
+ * is no preset (message printed after "PREFIX: "). */
+#define TK_PRESET_FORM "preset:"
+static inline int tk_preset_form(const char *prefix, const char *path)
+{
+    int k;
+    if (strncmp(path, TK_PRESET_FORM, sizeof TK_PRESET_FORM - 1) != 0) return -1;
+    k = gait_preset_index(path + sizeof TK_PRESET_FORM - 1);
+    if (k < 0)
+        fprintf(stderr, "%s: %s: no such preset (gait presets lists them; a file of that name: "
+                "./%s)\n", prefix, path, path);
+    return k < 0 ? -2 : k;
+}
+
 /* Reads the parameter file path ("-": standard input, with TK_DASH_STDIN)
- * over p (names it does not set keep their values). Returns 0, or 3 (the
+ * over p (names it does not set keep their values; "preset:NAME": the
+ * preset's whole vector, tk_preset_form). Returns 0, or 3 (the
  * tools' file error, docs/cli.md) with the message printed after "PREFIX: ":
  * "cannot read PATH: REASON", an input with no "name value" line
  * (input_empty), or a parse error with its line, reason and word
@@ -117,7 +136,12 @@ static inline int tk_load_params(const char *prefix, const char *path, int flags
     size_t len;
     int line = 0, st;
     const char *why = NULL;
-    char *text = tk_read_file(path, flags, &len);
+    char *text;
+    gait_env env;
+    int k = tk_preset_form(prefix, path);
+    if (k >= 0) return gait_preset(k, p, &env) == GAIT_OK ? 0 : 3;
+    if (k == -2) return 3;
+    text = tk_read_file(path, flags, &len);
     if (!text) {
         fprintf(stderr, "%s: cannot read %s: %s\n", prefix, path, strerror(errno));
         return 3;
@@ -135,15 +159,19 @@ static inline int tk_load_params(const char *prefix, const char *path, int flags
 }
 
 /* Reads the model file path (flags as tk_load_params) over *sp (fields it
- * does not set keep their values) and checks it (model_error). Returns 0,
+ * does not set keep their values; "preset:NAME": the preset's whole spec,
+ * gait_preset_spec) and checks it (model_error). Returns 0,
  * 3 (unreadable: "PREFIX: cannot read PATH: REASON"; empty; a parse error)
  * or 2 (a field out of range, named with its range: the usage error);
  * message printed. */
 static inline int tk_load_model(const char *prefix, const char *path, int flags, gait_spec *sp)
 {
     size_t len;
-    int st;
-    char *text = tk_read_file(path, flags, &len);
+    int st, k = tk_preset_form(prefix, path);
+    char *text;
+    if (k >= 0) return gait_preset_spec(k, sp) == GAIT_OK ? 0 : 3;
+    if (k == -2) return 3;
+    text = tk_read_file(path, flags, &len);
     if (!text) {
         fprintf(stderr, "%s: cannot read %s: %s\n", prefix, path, strerror(errno));
         return 3;

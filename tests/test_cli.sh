@@ -123,6 +123,18 @@ check "GAIT_WALK naming a missing program" 127 env GAIT_WALK="$tmp/no-such-walk"
 expect "the variable and its value named" "grep -q \"GAIT_WALK is '$tmp/no-such-walk', which cannot be run\" '$tmp/err' && [ ! -e '$tmp/gw.csv' ]"
 check "GAIT_OPTIMIZE naming a missing program" 127 env GAIT_OPTIMIZE="$tmp/no-such-opt" "$gait" optimize --gens 1
 
+# a preset reaches the linked programs by name (preset:NAME), no temporary file
+mkdir "$tmp/td"
+check "report --preset weak40 (a model of its own)" 0 env TMPDIR="$tmp/td" "$gait" report --preset weak40 \
+    --duration 0.5 --quiet --csv "$tmp/td.csv" --svg "$tmp/td.svg"
+expect "no temporary file made" "[ -z \"\$(ls -A '$tmp/td')\" ]"
+check "eval --params preset:load8" 0 "$gait" eval --params preset:load8 --duration 0.5
+check "--params preset:NOPE is a file error" 3 "$gait" eval --params preset:nope --duration 0.5
+expect "the preset named" "grep -q 'preset:nope: no such preset' '$tmp/err'"
+check "optimize --start preset:level" 0 "$gait" optimize --from default --start preset:level --gens 1 \
+    --pop 4 --threads 1 --duration 0.2 --out "$tmp/sp.txt"
+expect "its reproduce line runs as printed" "grep -q '^reproduce.*: gait optimize --from default --start preset:level ' '$tmp/out'"
+
 # walk --band: another speed of Bovi 2011 (fast: stride length 1.6665 m);
 # medium is the default, byte for byte (the wall-time line aside)
 check "walk --band fast" 0 "$build/walk" --band fast --duration 3 --csv "$tmp/w.csv" --svg "$tmp/w.svg"
