@@ -98,9 +98,9 @@ static void set_prog(void)
 #define QD0_FIRST 65
 #define QD0_LAST 73
 #define CKPT_MAGIC "gait-optimize-checkpoint"
-#define CKPT_VERSION 13 /* 13: a robust search verifies by its key; 12: --robust; 11: --co-opt; 10: --track; 9: early rejection; 8: --verify-horizon by fresh runs; 7: --model;
+#define CKPT_VERSION 14 /* 14: the count of generations whose active update may differ; 13: a robust search verifies by its key; 12: --robust; 11: --co-opt; 10: --track; 9: early rejection; 8: --verify-horizon by fresh runs; 7: --model;
                           6: --horizon; 3: the integrator; 4: restarts (IPOP), the speed band; 5: --verify;
-                          1-12 are still read */
+                          1-13 are still read */
 #define COND_MAX 1e14  /* stop a run when the condition number of C exceeds this */
 
 /* ================================================================== options */
@@ -706,6 +706,9 @@ typedef struct state {
     long rej_stopped;            /* candidates stopped early, all generations */
     long rej_gens;               /* generations with at least one stopped candidate */
     long rej_inexact;            /* generations whose selection may differ from a full one */
+    long rej_cdiff;              /* generations with a candidate left stopped: the active
+                                    update (cmaes.h's negative weights) ranks it by its
+                                    bound, so C may differ from a full one's (version 14) */
     long rej_completed;          /* stopped candidates run on to their ends for the selection */
     double sim_spent;            /* simulated seconds of all candidate runs */
     double sim_saved;            /* simulated seconds not run (an upper bound: a stopped run might have fallen) */
@@ -1060,8 +1063,9 @@ static void write_checkpoint(const state *s, const options *o)
     fprintf(f, "track %d\n", o->track);
     fprintf(f, "robust %d %lu %a %a %a %a\n", o->rb.k, o->rb.seed, o->rb.rough, o->rb.step, o->rb.push,
             o->rb.fmax);
-    fprintf(f, "reject %d %a %ld %ld %ld %ld %a %a %a\n", o->no_reject, s->rej_thr, s->rej_stopped,
-            s->rej_gens, s->rej_inexact, s->rej_completed, s->sim_spent, s->sim_saved, s->calls_spent);
+    fprintf(f, "reject %d %a %ld %ld %ld %ld %a %a %a %ld\n", o->no_reject, s->rej_thr, s->rej_stopped,
+            s->rej_gens, s->rej_inexact, s->rej_completed, s->sim_spent, s->sim_saved, s->calls_spent,
+            s->rej_cdiff);
     put_terrain(f, o);
     fprintf(f, "end\n");
     finish_atomic(&of, o->checkpoint);
@@ -1518,6 +1522,8 @@ static int load_checkpoint(const char *path, options *o, state *s)
         s->sim_spent = rd_d(&r);
         s->sim_saved = rd_d(&r);
         s->calls_spent = rd_d(&r);
+        /* before version 14 not counted: the count starts at the resume */
+        s->rej_cdiff = version >= 14 ? rd_l(&r) : 0;
     } else { /* a search begun without early rejection goes on without it */
         o->no_reject = 1;
         s->rej_thr = HUGE_VAL;
@@ -2946,7 +2952,7 @@ int gait_optimize_main(int argc, char **argv)
 
     for (;;) {
         double tg0, tg, rate, med, gbest_f, iqr, rej_used, pen_before;
-        int nvalid, ninv, nbudget, nstop, inexact = 0, gbest, improved = 0, flags;
+        int nvalid, ninv, nbudget, nstop, inexact = 0, cdiff = 0, gbest, improved = 0, flags;
         const char *why;
 
         /* ---- the stop rules, from the (checkpointed) state: the whole
@@ -3123,6 +3129,11 @@ int gait_optimize_main(int argc, char **argv)
                 s.rej_inexact++;
                 inexact = 1;
             }
+            for (k = 0; k < lambda && !out[k].stopped; k++) {}
+            if (k < lambda) { /* one left stopped: ranked among the worst by its bound */
+                s.rej_cdiff++;
+                cdiff = 1;
+            }
         }
         /* ---- best so far (the evaluated, in-box vector; a stopped
          * candidate cannot be it: the threshold is never below it) */
@@ -3185,7 +3196,9 @@ int gait_optimize_main(int argc, char **argv)
                    left < left_run ? " (budget)" : o.restarts > 0 ? " (run)" : "");
             if (o.restarts > 0) printf("  [run %d, lambda %d]", s.restart, lambda);
             if (ninv) printf("  (%d invalid)", ninv);
-            if (nstop) printf("  (%d stopped early%s)", nstop, inexact ? ", selection not exact" : "");
+            if (nstop)
+                printf("  (%d stopped early%s)", nstop,
+                       inexact ? ", selection not exact" : cdiff ? ", C may differ" : "");
             if (nbudget) printf("  (%d stopped by a budget, scored as falls)", nbudget);
             if (improved) printf("  *");
             printf("\n");
@@ -3238,10 +3251,11 @@ int gait_optimize_main(int argc, char **argv)
         double per_s = s.sim_spent > 0 ? s.calls_spent / s.sim_spent : 0.0;
         printf("simulated: %.1f s in %.0f derivative calls; early rejection %s: %ld candidates stopped in %ld "
                "generations, %ld of them run on for the selection, %ld generations with a selection that may "
-               "differ from a full evaluation; %.1f s not simulated (at most; about %.0f derivative calls at %.0f "
-               "per simulated second)\n",
+               "differ from a full evaluation, %ld with an active covariance update that may (a candidate left "
+               "stopped); %.1f s not simulated (at most; about %.0f derivative calls at %.0f per simulated "
+               "second)\n",
                s.sim_spent, s.calls_spent, o.no_reject ? "off" : "on", s.rej_stopped, s.rej_gens, s.rej_completed,
-               s.rej_inexact, s.sim_saved, s.sim_saved * per_s, per_s);
+               s.rej_inexact, s.rej_cdiff, s.sim_saved, s.sim_saved * per_s, per_s);
     }
     if (o.verify) {
         if (s.ver_have)

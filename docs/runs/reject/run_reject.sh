@@ -6,10 +6,13 @@
 # same machine load. Run from the repository's top directory:
 #   nohup sh docs/runs/reject/run_reject.sh &
 # Resumable (run it again). The table: sh docs/runs/reject/table.sh.
+# GENS=N caps each search at N generations (default 150, the level recipe's);
+# the runs recorded here used GENS=40 (README.md).
 set -eu
 OPT=${OPTIMIZE:-build/optimize}
 D=docs/runs/reject
-REC="--from guess --sigma-rel 0.03 --pop 16 --gens 150 --patience 60 --patience-tol 1e-4
+GENS=${GENS:-150}
+REC="--from guess --sigma-rel 0.03 --pop 16 --gens $GENS --patience 60 --patience-tol 1e-4
      --env integrator=rkc --env rtol=1e-4 --speed-band 1.45:1.55 --horizon 30 --verify-horizon 120"
 for seed in 3301 3302 3303 3304 3305; do
     # shellcheck disable=SC2086
