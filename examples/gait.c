@@ -787,15 +787,20 @@ static void print_result_text(FILE *f, const gait_env *env, const gait_result *r
     fprintf(f, "  J_head          %-12.6g (x 25 = %.6g) (m/s)^2\n", r->j_head, 25.0 * r->j_head);
     fprintf(f, "  J_effort        %-12.6g W/kg (muscle metabolic power + 0.005 HPE, per kg of body "
                "+ load: %g kg)\n", r->j_effort, mass);
-    fprintf(f, "speed             %.4f m/s (%.3f m in %.3f s)\n", r->speed, r->distance, r->t_end);
+    fprintf(f, "speed             %.4f m/s (%.3f m in %.3f s, whole run)", r->speed, r->distance,
+            r->t_end);
+    if (isfinite(v) && v > 0.0) fprintf(f, "; strides: %.4f m/s", v);
+    fputc('\n', f);
     fprintf(f, "heel strikes      right %d, left %d\n", r->heel_strikes_leg[0], r->heel_strikes_leg[1]);
     if (sd->n)
         fprintf(f, "strides           %d (from stride %d): length %.3f m, time %.3f s, cadence %.1f steps/min\n",
                 sd->n, SKIP_STRIDES + 1, sd->length, sd->time, 120.0 / sd->time);
     else fprintf(f, "strides           none past the first %d\n", SKIP_STRIDES);
     fprintf(f, "metabolic         %.3f W/kg muscles, %.3f W/kg with basal %.2f (per kg of the %g kg "
-               "body, not the load; whole run)\n",
+               "body, not the load; whole run)",
             r->metabolic / body, r->metabolic / body + BASAL_W_PER_KG, BASAL_W_PER_KG, body);
+    if (isfinite(ms)) fprintf(f, "; strides: %.3f, %.3f", ms / body, ms / body + BASAL_W_PER_KG);
+    fputc('\n', f);
     if (m->nsample > 0) {
         fprintf(f, "  per muscle      W, right + left:");
         for (i = 0; i < 8; i++)
@@ -834,6 +839,10 @@ static const char eval_help[] =
 "  speed, heel strikes, stride length and cadence, metabolic power (per muscle\n"
 "  too), the cost of transport with and without basal, and each joint's\n"
 "  positive and negative work per stride (docs/cli.md: the JSON keys, units).\n"
+"  Windows: R and its terms are of the whole run; speed, metabolic power and\n"
+"  cost of transport are given for the whole run and, after \"strides:\", over\n"
+"  the analysed strides (strides 3 on, the paper's window, as gait report and\n"
+"  the README); stride figures and joint work are over the analysed strides.\n"
 "  --json             print one JSON object instead of text\n"
 "%s"
 "  On a terminal, a run of over a second shows its progress on stderr.\n"
@@ -1829,7 +1838,8 @@ static const char presets_help[] =
 "usage: gait presets [--eval [NAME...]] [--model FILE] [--show NAME] [--json]\n"
 "  Lists the shipped gaits (gait_preset_*): name, incline, load, description.\n"
 "  --eval [NAME...]   evaluate every preset (or the named ones) in its own\n"
-"                     environment and with its own model: objective, speed,\n"
+"                     environment and with its own model: objective, speed\n"
+"                     (of the whole run: gait eval gives the strides' too),\n"
 "                     heel strikes, end\n"
 "  --model FILE       with --eval: every preset's gait under this model\n"
 "                     instead (FILE over model.md's, not over the presets'\n"
@@ -1958,7 +1968,7 @@ static int cmd_presets(int argc, char **argv)
         qsort(rk, (size_t)m, sizeof *rk, ranked_cmp);
         if (!json)
             printf("# the presets' gaits under %s (over model.md's; not their own models), in their "
-                   "environments, ranked by how long they walk, then by R\n%4s %-12s %9s %8s %10s "
+                   "environments, ranked by how long they walk, then by R\n%4s %-13s %9s %8s %10s "
                    "%14s %9s  %s\n", model_file, "rank", "name", "incline", "load", "walks (s)",
                    "objective", "speed", "end");
         for (i = 0; i < m; i++) {
@@ -1971,16 +1981,16 @@ static int cmd_presets(int argc, char **argv)
                        q->env.incline * GX_DEG, q->env.load, q->r.t_fall, q->r.objective, q->r.speed,
                        end_name(q->r.end_reason), q->r.t_end);
             } else
-                printf("%4d %-12s %5.1f deg %5.1f kg %10.2f %14.10g %5.3f m/s  %s\n", i + 1,
+                printf("%4d %-13s %5.1f deg %5.1f kg %10.2f %14.10g %5.3f m/s  %s\n", i + 1,
                        gait_preset_name(q->k), q->env.incline * GX_DEG, q->env.load, q->r.t_fall,
                        q->r.objective, q->r.speed, end_text(&q->r));
         }
         free(rk);
         return fell;
     }
-    if (!json && !eval) printf("%-12s %9s %8s  %s\n", "name", "incline", "load", "description");
+    if (!json && !eval) printf("%-13s %9s %8s  %s\n", "name", "incline", "load", "description");
     if (!json && eval)
-        printf("%-12s %9s %8s %14s %9s %11s  %s\n", "name", "incline", "load", "objective", "speed",
+        printf("%-13s %9s %8s %14s %9s %11s  %s\n", "name", "incline", "load", "objective", "speed",
                "heel str.", "end");
     for (k = 0; k < n; k++) {
         double p[GAIT_NPARAM];
@@ -1997,7 +2007,7 @@ static int cmd_presets(int argc, char **argv)
                 printf("{\"name\": \"%s\", \"incline_deg\": %.17g, \"load_kg\": %.17g, \"description\": \"%s\"}\n",
                        gait_preset_name(k), env.incline * GX_DEG, env.load, gait_preset_description(k));
             else
-                printf("%-12s %5.1f deg %5.1f kg  %s\n", gait_preset_name(k), env.incline * GX_DEG, env.load,
+                printf("%-13s %5.1f deg %5.1f kg  %s\n", gait_preset_name(k), env.incline * GX_DEG, env.load,
                        gait_preset_description(k));
             continue;
         }
@@ -2013,7 +2023,7 @@ static int cmd_presets(int argc, char **argv)
                    gait_preset_name(k), env.incline * GX_DEG, env.load, r.objective, r.speed, r.heel_strikes,
                    end_name(r.end_reason), r.t_end);
         else
-            printf("%-12s %5.1f deg %5.1f kg %14.10g %5.3f m/s %5d + %-3d  %s\n", gait_preset_name(k),
+            printf("%-13s %5.1f deg %5.1f kg %14.10g %5.3f m/s %5d + %-3d  %s\n", gait_preset_name(k),
                    env.incline * GX_DEG, env.load, r.objective, r.speed, r.heel_strikes_leg[0],
                    r.heel_strikes_leg[1], end_text(&r));
         fflush(stdout);
