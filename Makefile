@@ -366,11 +366,16 @@ SWEEP = $(foreach c,level weak80 contract60,$(foreach v,1.25 1.0,\
 # the ensemble runner's runs; level's are the recipe level_v2_cont, level_v1's level_v1_cont
 RESULTS_ENSEMBLE = --ensemble docs/runs/ensemble --recipe level=level_v2_cont \
     --recipe level_v1=level_v1_cont --recipe incline5=incline5_v1s --recipe incline10=incline10_v1s \
-    --recipe incline15=incline15_v1s --recipe incline20=incline20_v1s
+    --recipe incline15=incline15_v1s --recipe incline20=incline20_v1s \
+    $(foreach d,weak40 weak60 weak80 contract20 contract40 contract60,--recipe $(d)=$(d)_v1s) \
+    --recipe level_robust=level_v2_robust --recipe level_tracked=level_v2_track
 # version 1's incline gaits (the presets before issue 29 found them again under
 # version 2), kept as conditions for the history results_notes.md tells
 INCLINES_V1 = $(foreach d,5 10 15 20,incline$(d)_v1:$(d):0:docs/runs/v1/incline$(d).txt:docs/models/v1.txt)
-RESULTS_ARGS ?= level_v1:0:0:docs/runs/v1/level.txt:docs/models/v1.txt $(INCLINES_V1) decline5:-5:0:docs/runs/decline5.txt:docs/models/v1.txt $(SWEEP)
+# and version 1's deficit gaits, with their version-1 models, likewise (and the
+# sweeps' 1.5 m/s points)
+DEFICITS_V1 = $(foreach d,weak40 weak60 weak80 contract20 contract40 contract60,$(d)_v1:0:0:docs/runs/v1/$(d).txt:docs/models/v1/$(d).txt)
+RESULTS_ARGS ?= level_v1:0:0:docs/runs/v1/level.txt:docs/models/v1.txt $(INCLINES_V1) $(DEFICITS_V1) decline5:-5:0:docs/runs/decline5.txt:docs/models/v1.txt $(SWEEP)
 # the ankle exoskeleton example (examples/exo.c) with its re-optimised gait;
 # exit 1 = a run fell (the shipped gait with the assist does), reported in the file
 # (found under model version 1: run with that model and its default, the same figures)
@@ -443,8 +448,7 @@ devices-check: $(BUILD)/gait
 # model, environment and the options: only a gait whose key changed is measured
 # again (1-2 min of CPU each, two at a time). ROBUSTNESS_FLAGS=--force measures all.
 # level_v1.0: the level gait re-optimised for 1.0 m/s (model version 1), Voloshina's speed
-ROBUSTNESS_GAITS ?= level_v1.0=docs/runs/deficits/level_v1.0.verified.txt:docs/models/v1.txt \
-    level_robust=docs/runs/ensemble/level_v2_robust_s3201.verified.txt
+ROBUSTNESS_GAITS ?= level_v1.0=docs/runs/deficits/level_v1.0.verified.txt:docs/models/v1.txt
 ROBUSTNESS_TABLE = sh examples/robustness_table.sh --voloshina level_v1.0
 robustness: $(BUILD)/gait
 	$(ROBUSTNESS_TABLE) $(ROBUSTNESS_FLAGS) $(BUILD) docs/runs/robustness docs/robustness.md $(ROBUSTNESS_GAITS)

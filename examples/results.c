@@ -78,7 +78,7 @@ typedef struct summary {
 typedef struct condition {
     char name[NAME_CAP];
     char source[PATH_CAP];        /* "preset" or the parameter file */
-    char desc[160];
+    char desc[256];
     double incline_deg, load;
     gait_env env;
     double params[GAIT_NPARAM];
@@ -532,6 +532,13 @@ static void make_series(series *s, const char *what, const condition *conds, int
             s->c[j] = s->c[j - 1];
             s->c[j - 1] = t;
         }
+    /* one condition per point of a chain, the first given: the level gaits of
+       other searches (level_robust, level_tracked) are not the chains' level */
+    if (s->what[0] != 'v') {
+        for (i = j = 0; i < s->n; i++)
+            if (j == 0 || series_x(s, s->c[i]) != series_x(s, s->c[j - 1])) s->c[j++] = s->c[i];
+        s->n = j;
+    }
 }
 
 /* The first usable condition of series k's model at (incline, load) and the
@@ -1324,11 +1331,15 @@ static void table_outcome(FILE *f, const condition *c, int n)
     fprintf(f, "\n");
 }
 
+static const condition *level_of(const condition *conds, int n, const condition *c);
+
 /* The plantarflexor deficit conditions (and level, their 0 %): what the
- * deficit does to the gait. */
-static int deficit_row(const condition *k)
+ * deficit does to the gait. Of the level gaits at the target speed, only the
+ * chains' (level_of): not the level gaits of other searches. */
+static int deficit_row(const condition *k, const condition *c, int n)
 {
     if (fabs(k->incline_deg) > 1e-9 || fabs(k->load) > 1e-9) return 0;
+    if (!k->other_model && default_target(k) && level_of(c, n, k) != k) return 0;
     int w = k->weak_pct > 0.0 || (k->contract_pct == 0.0 && !k->other_model);
     return k->foot == series_foot[w ? SER_WEAK : SER_CONTRACT] &&
            !(k->other_model && k->weak_pct == 0.0 && k->contract_pct == 0.0);
@@ -1341,7 +1352,7 @@ static void table_deficits(FILE *f, const condition *c, int n)
     /* "SOL+GAS" in the header only when every row's model changes the two
      * alike; otherwise each cell names the muscles its model changes */
     for (i = 0; i < n; i++)
-        if (deficit_row(&c[i])) {
+        if (deficit_row(&c[i], c, n)) {
             alike[0] &= deficit_alike(&c[i], 'w');
             alike[1] &= deficit_alike(&c[i], 'c');
         }
@@ -1357,7 +1368,7 @@ static void table_deficits(FILE *f, const condition *c, int n)
     for (i = 0; i < n; i++) {
         const condition *k = &c[i];
         const summary *s = &k->s;
-        if (!deficit_row(k)) continue;
+        if (!deficit_row(k, c, n)) continue;
         row_name(f, k);
         fprintf(f, " %s | %s | %.3g | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s "
                 "| %s | %s |\n", deficit_text(k, 'w', alike[0], dw, sizeof dw),

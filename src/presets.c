@@ -24,6 +24,22 @@
 #define INCLINE20_SPEED_LO 1.07
 #define INCLINE20_SPEED_HI 1.13
 
+/* Two level gaits beside the default (issues 30 and 32), each under model
+ * version 2 with model.md's model: level_robust, searched for the mean R over
+ * the plane and seven disturbed scenarios (below the band: the model's
+ * prediction; range around the whole run's 1.429 m/s), and level_tracked, the
+ * paper's objective from a start that tracked Bovi 2011's angles (so its
+ * Bovi figures are not a prediction). */
+#define LEVEL_ROBUST_DESCRIPTION \
+    "level ground, unloaded, searched robust to steps, rough ground, pushes and strength (issue 32): " \
+    "the model's prediction, 1.43 m/s over the analysed strides (below the paper's 1.45), R 3.086 " \
+    "(the default's 2.791)"
+#define LEVEL_ROBUST_SPEED_LO 1.40
+#define LEVEL_ROBUST_SPEED_HI 1.46
+#define LEVEL_TRACKED_DESCRIPTION \
+    "level ground, unloaded, the paper's objective from a start tracking Bovi 2011's angles (issue 30; " \
+    "its fit to Bovi is not a prediction): R 3.413 (the default's 2.791)"
+
 typedef struct {
     const char *name;
     const char *description;
@@ -84,17 +100,23 @@ static const double contract40_params[GAIT_NPARAM] = {
 static const double contract60_params[GAIT_NPARAM] = {
 #include "preset_contract60.def"
 };
-/* Model version 1's foot (docs/models/v1.txt): the gaits found under version
- * 1 carry it until they are found again under version 2 (issue 29). */
-#define V1 "sphere_radius 0.01\nheel_x -0.04\nheel_y -0.08\nball_x 0.16\nball_y -0.08\n"
-#define WEAK(sol, gas) V1 "mtu.SOL.fmax " sol "\nmtu.GAS.fmax " gas "\n"
-#define CONTRACT(sol, gas) V1 "mtu.SOL.lopt " sol "\nmtu.GAS.lopt " gas "\n"
+static const double level_robust_params[GAIT_NPARAM] = {
+#include "preset_level_robust.def"
+};
+static const double level_tracked_params[GAIT_NPARAM] = {
+#include "preset_level_tracked.def"
+};
+/* The deficit presets' models: the deficit over model.md's (version 2;
+ * docs/models/weak40.txt ...). */
+#define WEAK(sol, gas) "mtu.SOL.fmax " sol "\nmtu.GAS.fmax " gas "\n"
+#define CONTRACT(sol, gas) "mtu.SOL.lopt " sol "\nmtu.GAS.lopt " gas "\n"
 
 /* Chain order (docs/experiments.md): level -> load8 -> load16 -> load24 ->
  * load32 under model version 2; the inclines under version 2 each from
  * version 1's gait of that incline (version 1's chain level -> incline5 ->
  * 7.5 -> 8.75 -> 10 -> 12.5 -> ... -> 20 deg; docs/runs/ensemble/README.md);
- * the loads are 10, 20, 30, 40 % of the 80 kg body. */
+ * the deficits under version 2 each from version 1's gait of that deficit
+ * (docs/deficits.md); the loads are 10, 20, 30, 40 % of the 80 kg body. */
 static const preset presets[] = {
     {"level", "level ground, unloaded (the shipped default)", 0.0, 0.0, level_params, 1.45, 1.55, NULL},
     {"load8", "level ground, 8 kg backpack (10 % of body mass)", 0.0, 8.0, load8_params, 1.45, 1.55,
@@ -113,19 +135,23 @@ static const preset presets[] = {
     /* below the paper's band: the fastest climb the model sustains (issue 21) */
     {"incline20", INCLINE20_DESCRIPTION, 20.0, 0.0, incline20_params, INCLINE20_SPEED_LO, INCLINE20_SPEED_HI,
      NULL},
-    /* plantarflexor deficits, each chain from level (docs/deficits.md) */
-    {"weak40", "level, SOL and GAS F_max -40 % (plantarflexor weakness); model version 1", 0.0, 0.0, weak40_params,
+    /* plantarflexor deficits, each from version 1's gait of the deficit (docs/deficits.md) */
+    {"weak40", "level, SOL and GAS F_max -40 % (plantarflexor weakness)", 0.0, 0.0, weak40_params,
      1.45, 1.55, WEAK("2400", "900")},
-    {"weak60", "level, SOL and GAS F_max -60 % (plantarflexor weakness); model version 1", 0.0, 0.0, weak60_params,
+    {"weak60", "level, SOL and GAS F_max -60 % (plantarflexor weakness)", 0.0, 0.0, weak60_params,
      1.45, 1.55, WEAK("1600", "600")},
-    {"weak80", "level, SOL and GAS F_max -80 % (plantarflexor weakness); model version 1", 0.0, 0.0, weak80_params,
+    {"weak80", "level, SOL and GAS F_max -80 % (plantarflexor weakness)", 0.0, 0.0, weak80_params,
      1.45, 1.55, WEAK("800", "300")},
-    {"contract20", "level, SOL and GAS l_opt -20 % (plantarflexor contracture); model version 1", 0.0, 0.0,
+    {"contract20", "level, SOL and GAS l_opt -20 % (plantarflexor contracture)", 0.0, 0.0,
      contract20_params, 1.45, 1.55, CONTRACT("0.032", "0.04")},
-    {"contract40", "level, SOL and GAS l_opt -40 % (plantarflexor contracture); model version 1", 0.0, 0.0,
+    {"contract40", "level, SOL and GAS l_opt -40 % (plantarflexor contracture)", 0.0, 0.0,
      contract40_params, 1.45, 1.55, CONTRACT("0.024", "0.03")},
-    {"contract60", "level, SOL and GAS l_opt -60 % (plantarflexor contracture); model version 1", 0.0, 0.0,
+    {"contract60", "level, SOL and GAS l_opt -60 % (plantarflexor contracture)", 0.0, 0.0,
      contract60_params, 1.45, 1.55, CONTRACT("0.016", "0.02")},
+    /* level gaits of other searches (issues 30, 32), after the chains' */
+    {"level_robust", LEVEL_ROBUST_DESCRIPTION, 0.0, 0.0, level_robust_params, LEVEL_ROBUST_SPEED_LO,
+     LEVEL_ROBUST_SPEED_HI, NULL},
+    {"level_tracked", LEVEL_TRACKED_DESCRIPTION, 0.0, 0.0, level_tracked_params, 1.45, 1.55, NULL},
 };
 
 #define NPRESET ((int)(sizeof presets / sizeof presets[0]))

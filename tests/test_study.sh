@@ -8,15 +8,16 @@ suite=test_study
 . "$(dirname "$0")/cli_harness.sh" # build, gait, tmp, the counters; check, expect, finish
 
 "$gait" presets --show weak60 >"$tmp/weak60.txt"
-# model version 1's foot (the presets' own models carry it), then the deficits
+# model version 1's foot (docs/models/v1.txt), for the ranking under a new model below
 v1='sphere_radius 0.01
 heel_x -0.04
 heel_y -0.08
 ball_x 0.16
 ball_y -0.08'
-printf '%s\nmtu.SOL.fmax 1600\nmtu.GAS.fmax 600\n' "$v1" >"$tmp/weak60_model.txt"
-printf '%s\nmtu.SOL.fmax 2000\n' "$v1" >"$tmp/sol50.txt"
-printf '%s\nmtu.GAS.fmax 750\n' "$v1" >"$tmp/gas50.txt"
+# the deficits over model.md's model (version 2, as the presets' own models)
+printf 'mtu.SOL.fmax 1600\nmtu.GAS.fmax 600\n' >"$tmp/weak60_model.txt"
+printf 'mtu.SOL.fmax 2000\n' >"$tmp/sol50.txt"
+printf 'mtu.GAS.fmax 750\n' >"$tmp/gas50.txt"
 
 # ---- walk: "% of F_max" is of the F_max of the model the gait ran with
 check "walk, weak60 with its model" 0 "$build/walk" --params "$tmp/weak60.txt" \
@@ -176,7 +177,7 @@ expect "two ranked rows and the header" "[ \$(grep -c '^ *[12] incline' '$tmp/ou
 check "presets --model without --eval" 2 "$gait" presets --model "$tmp/v1.txt"
 # --model over a preset that has a model of its own: said, with what the preset's model sets
 check "eval --preset weak60 --model F" 0 "$gait" eval --preset weak60 --model "$tmp/sol50.txt" --duration 1
-expect "the layering is noted" "grep -q 'note: preset weak60 has a model of its own (it sets sphere_radius heel_x heel_y ball_x ball_y mtu.SOL.fmax mtu.GAS.fmax); --model .* is read over it, not over model.md' '$tmp/err'"
+expect "the layering is noted" "grep -q 'note: preset weak60 has a model of its own (it sets mtu.SOL.fmax mtu.GAS.fmax); --model .* is read over it, not over model.md' '$tmp/err'"
 check "eval --preset level --model F" 0 "$gait" eval --preset level --model "$tmp/v1.txt" --duration 1
 expect "no note for a preset with model.md's" "! grep -q 'note:' '$tmp/err'"
 # a preset's vector as a file without its model: noted (Python refuses it)

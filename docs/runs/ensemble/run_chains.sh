@@ -43,7 +43,7 @@ inclines() {
 }
 # The inclines under version 2 from version 1's incline gaits (issue 29;
 # README.md here, "The inclines under version 2"): the 5 deg chain from the
-# level gait found no walker beyond 10 deg (docs/runs/pending/README.md), so
+# level gait found no walker beyond 10 deg (incline5_from_level.md here), so
 # each incline starts from a walking controller of that incline, as the paper
 # started from previous work: version 1's preset (docs/runs/v1/), or where that
 # falls under version 2 the version-1 chain stage that walks the 10 s at this
