@@ -369,9 +369,8 @@ Preset = collections.namedtuple("Preset", "params env model")
 
 def preset(name):
     """Preset(params, env, model) of a shipped gait: gait_preset's design
-    vector and environment and gait_preset_spec's model (model.md's for
-    "level"; model version 1's foot, and SOL and GAS changed for the
-    plantarflexor deficits, for the others). evaluate(*preset(name)) is
+    vector and environment and gait_preset_spec's model (model.md's, with
+    SOL and GAS changed for the plantarflexor deficit presets). evaluate(*preset(name)) is
     `gait eval --preset NAME`, to the bit. Three values: `p, e =
     preset(name)` raises ValueError, so that no caller runs a preset's
     vector without its model by accident."""
