@@ -426,7 +426,12 @@ static int make_gait(const char *verb, gaitspec *g, double *p, gait_env *env,
     }
     g->has_model = g->preset_model || g->model_file;
     if ((st = load_model_over(verb, g->model_file, &g->spec)) != 0) return st;
-    if (g->preset_model && g->model_file) {
+    if (g->preset_model && g->model_file &&
+        !strncmp(g->model_file, TK_PRESET_FORM, sizeof TK_PRESET_FORM - 1)) {
+        /* preset:NAME is a whole model (toolkit.h): not layered */
+        fprintf(stderr, "%s %s: note: --model %s replaces preset %s's own model whole\n", prog, verb,
+                g->model_file, g->preset);
+    } else if (g->preset_model && g->model_file) {
         /* layered: FILE over the preset's model, not over model.md's */
         const char *t = gait_preset_model(gait_preset_index(g->preset));
         fprintf(stderr, "%s %s: note: preset %s has a model of its own (it sets", prog, verb, g->preset);
@@ -2158,7 +2163,7 @@ static int check_helper_file(const char *verb, const char *opt, const char *path
 static int translate(const char *verb, int argc, char **argv, int to_optimize, char **out,
                      char (*store)[128])
 {
-    int i, n = 1, ns = 0, st, h_init_given = 0, model_given = 0;
+    int i, j, n = 1, ns = 0, st, h_init_given = 0, model_given = 0;
     double h_max = 0.0;
     for (i = 1; i + 1 < argc; i++)
         if (!strcmp(argv[i], "--model")) model_given = 1;
@@ -2203,13 +2208,13 @@ static int translate(const char *verb, int argc, char **argv, int to_optimize, c
             gait_env env;
             double pv[GAIT_NPARAM];
             int k = gait_preset_index(argv[++i]);
-            /* a search records its model file in its checkpoint and reads it
-             * again on --resume: a temporary file would be gone by then */
-            if (k >= 0 && gait_preset_model(k) && (model_given || to_optimize)) {
+            /* the preset's model goes on as --model preset:NAME (a search
+             * records it in its checkpoint and reads it again on --resume);
+             * with a --model of the user's too the layering would be unclear */
+            if (k >= 0 && gait_preset_model(k) && model_given) {
                 fprintf(stderr, "%s %s: preset %s has a model of its own: give it as a file "
                         "(gait model --show --preset %s > FILE, edit it if you like, --model "
-                        "FILE%s)\n", prog, verb, argv[i], argv[i],
-                        to_optimize ? "; a search must read it again on --resume" : "");
+                        "FILE)\n", prog, verb, argv[i], argv[i]);
                 return EXIT_USAGE;
             }
             if (k < 0) {
@@ -2220,6 +2225,14 @@ static int translate(const char *verb, int argc, char **argv, int to_optimize, c
             /* the preset by name, no temporary file: the linked program reads
                preset:NAME as the preset's vector and model (toolkit.h) */
             snprintf(store[ns], 128, "preset:%s", argv[i]);
+            /* a later --preset replaces an earlier one whole: its model too */
+            for (j = 1; j + 1 < n; j++)
+                if (!strcmp(out[j], "--model") && !strncmp(out[j + 1], TK_PRESET_FORM,
+                                                         sizeof TK_PRESET_FORM - 1)) {
+                    memmove(&out[j], &out[j + 2], (size_t)(n - j - 2) * sizeof *out);
+                    n -= 2;
+                    j--;
+                }
             if (to_optimize) out[n++] = "--from", out[n++] = "default", out[n++] = "--start";
             else out[n++] = "--params";
             out[n++] = store[ns];

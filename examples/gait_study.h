@@ -19,7 +19,7 @@
  * gaitspec, common_option and make_gait (the common options, the preset and
  * its model), run_gait (eval's run and measures, so that every number here
  * is the bits of `gait eval --json`), the JSON writers, write_temp and
- * run_helper (the optimiser, found as `gait optimize` finds it). The mean
+ * run_helper (the optimiser linked into gait, as `gait optimize` runs it). The mean
  * gait cycle and the percentages within 1 SD of Bovi 2011 are gaitcycle.h's
  * analysis (that of gait-walk, `gait report`) of a second run of the same
  * gait, since run_gait takes no frame hook. Static functions; tool-side code
@@ -1145,7 +1145,7 @@ static char *gs_spec_text(const gait_spec *sp)
     return t;
 }
 
-/* Runs the optimiser (gait optimize's helper, found as it finds it) for
+/* Runs the optimiser (linked into gait, as gait optimize runs it) for
  * gens generations from start (the file start_file if not NULL, else a
  * temporary file of the vector) under env and the model spec (NULL:
  * model.md's; written to model_file if not NULL, else to a temporary file),
@@ -1231,7 +1231,7 @@ static int gs_optimize(const char *verb, const char *argv0, const double *start,
     if (tmodel[0]) remove(tmodel);
     if (tterr[0]) remove(tterr);
     if (st != 0) {
-        fprintf(stderr, "%s %s: the optimiser (gait optimize's helper) exited with %d\n", prog, verb, st);
+        fprintf(stderr, "%s %s: the optimiser exited with %d\n", prog, verb, st);
         return st;
     }
     gait_params_default(best);
@@ -1313,7 +1313,7 @@ static const char sweep_help[] =
 "  fall, not of walking: do not average them with the others.\n"
 "  --reoptimise GENS  re-optimise each point from the previous point's best\n"
 "                     (the first from the gait), GENS generations of CMA-ES by\n"
-"                     gait optimize's helper (its progress on stderr), and\n"
+"                     the linked optimiser (its progress on stderr), and\n"
 "                     evaluate that best; the table gives the start's R at the\n"
 "                     point too. With it (passed to the optimiser):\n"
 "  --pop N, --seed S, --threads T   population (default 4 + 3 ln 74 = 16), seed\n"

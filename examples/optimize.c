@@ -2791,7 +2791,11 @@ int gait_optimize_main(int argc, char **argv)
                      "--max-calls, --env max_evals"))
         exit(2);
     gait_spec_default(&o.spec);
-    if (o.model_file) { /* the model (--model; re-read on --resume) */
+    if (o.model_file && !strncmp(o.model_file, TK_PRESET_FORM, sizeof TK_PRESET_FORM - 1)) {
+        /* --model preset:NAME (toolkit.h): the preset's model, by name */
+        int bad = tk_load_model(prog, o.model_file, 0, &o.spec);
+        if (bad) exit(bad);
+    } else if (o.model_file) { /* the model (--model; re-read on --resume) */
         size_t len;
         int bad;
         char *text = tk_read_file(o.model_file, 0, &len);

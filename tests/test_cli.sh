@@ -123,6 +123,10 @@ check "GAIT_WALK naming a missing program" 127 env GAIT_WALK="$tmp/no-such-walk"
 expect "the variable and its value named" "grep -q \"GAIT_WALK is '$tmp/no-such-walk', which cannot be run\" '$tmp/err' && [ ! -e '$tmp/gw.csv' ]"
 check "GAIT_OPTIMIZE naming a missing program" 127 env GAIT_OPTIMIZE="$tmp/no-such-opt" "$gait" optimize --gens 1
 
+# a later --preset replaces an earlier one whole, its model too
+check "report --preset weak40 --preset level" 0 "$gait" report --preset weak40 --preset level --duration 0.5 \
+    --csv "$tmp/pp2.csv" --svg "$tmp/pp2.svg"
+expect "level's vector under model.md's model" "head -n 1 '$tmp/out' | grep -q 'walk: preset:level,' && ! head -n 1 '$tmp/out' | grep -q 'model'"
 # a preset reaches the linked programs by name (preset:NAME), no temporary file
 mkdir "$tmp/td"
 check "report --preset weak40 (a model of its own)" 0 env TMPDIR="$tmp/td" "$gait" report --preset weak40 \
@@ -198,9 +202,13 @@ for p in $("$gait" presets | awk 'NR > 1 && ($1 ~ /^weak/ || $1 ~ /^contract/) {
     expect "preset $p = its vector with its model" "grep '^objective' '$tmp/out' | cmp -s - '$tmp/po1.txt'"
     "$gait" eval --params "$tmp/pp.txt" --duration 2 > "$tmp/out" 2>&1
     expect "preset $p without its model is another run" "! grep '^objective' '$tmp/out' | cmp -s - '$tmp/po1.txt'"
-    check "optimize --preset $p: its model as a file" 2 "$gait" optimize --preset "$p" --gens 1
+    check "optimize --preset $p: its model by name" 0 "$gait" optimize --preset "$p" --gens 1 --pop 4 \
+        --threads 1 --duration 0.3 --out "$tmp/op.txt"
+    expect "the search ran $p's model, and its reproduce line names it" \
+        "grep -q '^model: preset:$p ' '$tmp/out' && grep -q '^reproduce.* --model preset:$p ' '$tmp/out'"
+    check "optimize --preset $p --model F: refused" 2 "$gait" optimize --preset "$p" --model "$tmp/pm.txt" --gens 1
     expect "the reason given" "grep -q 'has a model of its own' '$tmp/err'"
-    check "report --preset $p (its model through a temporary file)" 0 "$gait" report --preset "$p" --duration 1 --csv "$tmp/rp.csv" --svg "$tmp/rp.svg"
+    check "report --preset $p (its model by name)" 0 "$gait" report --preset "$p" --duration 1 --csv "$tmp/rp.csv" --svg "$tmp/rp.svg"
     expect "report ran $p's model" "head -n 1 '$tmp/out' | grep -q ', model '"
 done
 # walk and report take --model
