@@ -20,8 +20,11 @@ sh examples/basins_table.sh "$build" \
     "level_v2_cont 2903=$E/level_v2_cont_s2903.verified.txt" \
     "level_v2_guess 2911=$E/level_v2_guess_s2911.verified.txt" \
     "level_v2_guess 2912=$E/level_v2_guess_s2912.verified.txt" \
+    "level_v2_guess 2913=$E/level_v2_guess_s2913.verified.txt" \
+    "level_v2_guess 2914=$E/level_v2_guess_s2914.verified.txt" \
     "tracking from the shipped gait (track_angles 3001)=$T/track_angles_s3001.txt" \
     "tracking from the guess (track_angles_guess 3011)=$T/track_angles_guess_s3011.txt" \
+    "tracking angles, moments and GRF from the guess (track_all_guess 3012)=$T/track_all_guess_s3012.txt" \
     "paper's objective from it, 2921=$E/level_v2_track_s2921.verified.txt" \
     "paper's objective from it, 2922=$E/level_v2_track_s2922.verified.txt" \
     "paper's objective from it, 2923=$E/level_v2_track_s2923.verified.txt" > "$tmp/table"
