@@ -27,7 +27,10 @@ sh examples/basins_table.sh "$build" \
     "tracking angles, moments and GRF from the guess (track_all_guess 3012)=$T/track_all_guess_s3012.txt" \
     "paper's objective from it, 2921=$E/level_v2_track_s2921.verified.txt" \
     "paper's objective from it, 2922=$E/level_v2_track_s2922.verified.txt" \
-    "paper's objective from it, 2923=$E/level_v2_track_s2923.verified.txt" > "$tmp/table"
+    "paper's objective from it, 2923=$E/level_v2_track_s2923.verified.txt" \
+    "paper's objective from track_all, 2924=$E/level_v2_trackall_s2924.verified.txt" \
+    "paper's objective from track_all, 2925=$E/level_v2_trackall_s2925.verified.txt" \
+    "paper's objective from track_all, 2926=$E/level_v2_trackall_s2926.verified.txt" > "$tmp/table"
 sh examples/basins_terms.sh "$build" "shipped (2904)=$E/level_v2_cont_s2904.verified.txt" \
     "tracked (3011)=$T/track_angles_guess_s3011.txt" > "$tmp/terms-tracked"
 sh examples/basins_terms.sh "$build" "shipped (2904)=$E/level_v2_cont_s2904.verified.txt" \
