@@ -11,7 +11,9 @@
 #   all:   the second variant, --track all (angles, moments and ground forces)
 #          from gait_params_guess (track_all_guess, seed 3012), then
 #          level_v2_trackall seeds 2924-2926 from its best, two at a time
-#          (not run yet)
+#          (run in the session that shipped the deficits under version 2: the
+#          pre-search alone, then 2924 and 2925 with -j 2 and 2926 by hand on
+#          a free core, the same options; wall times in the .runs files)
 # One search at a time (one core); resumable (run it again).
 set -eu
 OPT=${OPTIMIZE:-build/optimize}
