@@ -503,12 +503,7 @@ int main(int argc, char **argv)
     memset(&c, 0, sizeof c);
     c.runs = 7;
     if ((st = parse_args(argc, argv, &c)) >= 0) return st;
-    if (c.quick) c.runs = 1;
-    gait_params_default(c.p);
-    gait_env_default(&c.env);
-    c.duration = c.quick ? 1.0 : c.env.duration;
-    c.env.duration = c.duration;
-    init_state_names();
+    bench_cfg_finish(&c);
 
     if (c.one) {
         double t = time_eval(c.p, &c.env, &r, NULL);

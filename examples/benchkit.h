@@ -113,6 +113,18 @@ typedef struct bench_cfg {
     double p[GAIT_NPARAM]; /* shipped gait */
 } bench_cfg;
 
+/* The settings after the options: one run in --quick, the shipped gait in
+ * gait_env_default with the run's duration (1 s in --quick), the state names. */
+static inline void bench_cfg_finish(bench_cfg *c)
+{
+    if (c->quick) c->runs = 1;
+    gait_params_default(c->p);
+    gait_env_default(&c->env);
+    c->duration = c->quick ? 1.0 : c->env.duration;
+    c->env.duration = c->duration;
+    init_state_names();
+}
+
 static inline void print_machine(const bench_cfg *c)
 {
     struct utsname u;

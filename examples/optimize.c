@@ -2956,7 +2956,7 @@ int gait_optimize_main(int argc, char **argv)
 
     for (;;) {
         double tg0, tg, rate, med, gbest_f, iqr, rej_used, pen_before;
-        int nvalid, ninv, nbudget, nstop, inexact = 0, cdiff = 0, gbest, improved = 0, flags;
+        int nvalid, ninv, nbudget, nstop, inexact = 0, gbest, improved = 0, flags;
         const char *why;
 
         /* ---- the stop rules, from the (checkpointed) state: the whole
@@ -3133,11 +3133,9 @@ int gait_optimize_main(int argc, char **argv)
                 s.rej_inexact++;
                 inexact = 1;
             }
-            for (k = 0; k < lambda && !out[k].stopped; k++) {}
-            if (k < lambda) { /* one left stopped: ranked among the worst by its bound */
-                s.rej_cdiff++;
-                cdiff = 1;
-            }
+            /* nstop counts those left stopped after the completion: each is
+               ranked among the worst by its bound, so C may differ */
+            s.rej_cdiff++;
         }
         /* ---- best so far (the evaluated, in-box vector; a stopped
          * candidate cannot be it: the threshold is never below it) */
@@ -3202,7 +3200,7 @@ int gait_optimize_main(int argc, char **argv)
             if (ninv) printf("  (%d invalid)", ninv);
             if (nstop)
                 printf("  (%d stopped early%s)", nstop,
-                       inexact ? ", selection not exact" : cdiff ? ", C may differ" : "");
+                       inexact ? ", selection not exact" : ", C may differ");
             if (nbudget) printf("  (%d stopped by a budget, scored as falls)", nbudget);
             if (improved) printf("  *");
             printf("\n");

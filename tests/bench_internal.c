@@ -780,7 +780,7 @@ int main(int argc, char **argv)
     static snap_record rec;
     bench_cfg c;
     gait_result r;
-    double t[64], u[64], h_mean, t_eval;
+    double u[64], h_mean, t_eval;
     int i;
 
     memset(&c, 0, sizeof c);
@@ -802,19 +802,13 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench-internal: --runs must be in 1..64\n");
         return 2;
     }
-    if (c.quick) c.runs = 1;
-    gait_params_default(c.p);
-    gait_env_default(&c.env);
-    c.duration = c.quick ? 1.0 : c.env.duration;
-    c.env.duration = c.duration;
-    init_state_names();
+    bench_cfg_finish(&c);
     print_machine(&c);
     printf("  internal sizes     : gaitE_eval_out %lu B (the outputs of one right-hand side)\n",
            (unsigned long)sizeof(gaitE_eval_out));
 
     time_eval(c.p, &c.env, &r, NULL); /* warm-up */
-    for (i = 0; i < c.runs; i++) t[i] = time_eval(c.p, &c.env, &r, &u[i]);
-    (void)t;
+    for (i = 0; i < c.runs; i++) time_eval(c.p, &c.env, &r, &u[i]);
     t_eval = summarize(u, c.runs).med;
 
     rec.stride_t0 = rec.stride_t1 = -1.0;
